@@ -1,0 +1,251 @@
+//! The whole analysis of one parameter set, as the UI and the command line show it:
+//! modes, statics, frequency response, road, time response and ride metrics.
+
+use std::fmt;
+
+use crate::frequency::{Excitation, FrequencyResponse, log_grid};
+use crate::metrics::{RideMetrics, spectral_metrics, time_metrics};
+use crate::model::HalfCarModel;
+use crate::modes::{ModalError, Mode, modes};
+use crate::params::{ParameterError, Parameters};
+use crate::road::{ProfileRoad, Road, RoadError, iri};
+use crate::simulation::{InitialState, SimulationError, TimeResponse, simulate};
+use crate::statics::StaticEquilibrium;
+
+/// What to compute, beyond the parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisOptions {
+    /// Lowest frequency of the response grid, Hz.
+    pub frequency_min_hz: f64,
+    /// Highest frequency of the response grid, Hz.
+    pub frequency_max_hz: f64,
+    /// Number of log-spaced frequencies.
+    pub frequency_points: usize,
+    /// Time step of the simulation, s.
+    pub time_step: f64,
+    /// Simulated time, s; `None`: the road length over the speed.
+    pub duration: Option<f64>,
+    /// Start of the simulation; `None`: steady state on random roads, rest otherwise.
+    pub initial: Option<InitialState>,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        Self {
+            frequency_min_hz: 0.1,
+            frequency_max_hz: 25.0,
+            frequency_points: 400,
+            time_step: 1e-3,
+            duration: None,
+            initial: None,
+        }
+    }
+}
+
+impl AnalysisOptions {
+    /// Checks the grid and the step.
+    pub fn validate(&self) -> Result<(), AnalysisError> {
+        let bad = |what: &str| Err(AnalysisError::Options(what.to_string()));
+        if !(self.frequency_min_hz.is_finite() && self.frequency_min_hz > 0.0) {
+            return bad("the lowest frequency must be a finite number of Hz greater than 0");
+        }
+        if !(self.frequency_max_hz.is_finite() && self.frequency_max_hz > self.frequency_min_hz) {
+            return bad("the highest frequency must be finite and above the lowest");
+        }
+        if !(1..=1_000_000).contains(&self.frequency_points) {
+            return bad("the number of frequencies must be from 1 to 1000000");
+        }
+        if !(self.time_step.is_finite() && self.time_step > 0.0) {
+            return bad("the time step must be a finite number of seconds greater than 0");
+        }
+        if let Some(d) = self.duration
+            && !(d.is_finite() && d >= 0.0)
+        {
+            return bad("the duration must be a finite number of seconds, 0 or more");
+        }
+        Ok(())
+    }
+}
+
+/// Why an analysis failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AnalysisError {
+    /// A parameter is invalid.
+    Parameter(ParameterError),
+    /// The options are invalid.
+    Options(String),
+    /// The road could not be built.
+    Road(RoadError),
+    /// The modes could not be found.
+    Modes(ModalError),
+    /// The simulation could not run.
+    Simulation(SimulationError),
+}
+
+impl fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AnalysisError::Parameter(e) => e.fmt(f),
+            AnalysisError::Options(e) => f.write_str(e),
+            AnalysisError::Road(e) => e.fmt(f),
+            AnalysisError::Modes(e) => e.fmt(f),
+            AnalysisError::Simulation(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+/// What the road is, in numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadSummary {
+    /// Wavenumber band of a random road, cycles/m.
+    pub band: Option<(f64, f64)>,
+    /// ∫ G dν over the band, m² (random roads).
+    pub expected_variance: Option<f64>,
+    /// Variance of the profile sampled over its length, m².
+    pub sample_variance: f64,
+    /// International Roughness Index over the length, m/km (None when too short).
+    pub iri: Option<f64>,
+    /// Length, m.
+    pub length: f64,
+    /// Spacing of [`RoadSummary::samples`], m.
+    pub spacing: f64,
+    /// (x, z) over one length, both ends included, at the natural spacing, m.
+    pub samples: Vec<(f64, f64)>,
+}
+
+/// Spacing of the profile handed to the IRI golden car, m (ASTM E1926 asks ≤ 0.25 m).
+const IRI_SPACING: f64 = 0.025;
+
+impl RoadSummary {
+    /// Samples and measures `road`.
+    pub fn of(road: &Road) -> Self {
+        let length = road.length();
+        let start = road.start();
+        let count = ((length / road.natural_spacing()).ceil() as usize).max(2);
+        let spacing = length / count as f64;
+        let samples: Vec<(f64, f64)> = (0..=count)
+            .map(|k| {
+                let x = start + spacing * k as f64;
+                (x, road.elevation(x))
+            })
+            .collect();
+        // The last sample repeats the first of the next period: leave it out of the variance.
+        let z: Vec<f64> = samples[..count].iter().map(|s| s.1).collect();
+        let mean = z.iter().sum::<f64>() / z.len() as f64;
+        let sample_variance = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
+        let iri_count = (length / IRI_SPACING).round() as usize;
+        let iri_profile: Vec<f64> = (0..=iri_count)
+            .map(|k| road.elevation(start + IRI_SPACING * k as f64))
+            .collect();
+        let (band, expected_variance) = match road {
+            Road::Harmonic(h) => (Some(h.band), Some(h.expected_variance())),
+            _ => (None, None),
+        };
+        Self {
+            band,
+            expected_variance,
+            sample_variance,
+            iri: iri::iri(&iri_profile, IRI_SPACING),
+            length,
+            spacing,
+            samples,
+        }
+    }
+}
+
+/// Everything the tool computes for one parameter set.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    /// The parameters analysed.
+    pub parameters: Parameters,
+    /// The model's matrices.
+    pub model: HalfCarModel,
+    /// Static equilibrium.
+    pub statics: StaticEquilibrium,
+    /// The four modes, by frequency.
+    pub modes: Vec<Mode>,
+    /// Road-to-signal frequency response with the wheelbase delay.
+    pub frequency_response: FrequencyResponse,
+    /// The road.
+    pub road: Road,
+    /// The time response over the road.
+    pub time_response: TimeResponse,
+    /// Ride metrics of the time response.
+    pub time_metrics: RideMetrics,
+    /// Ride metrics from the response PSD (random roads only).
+    pub spectral_metrics: Option<RideMetrics>,
+}
+
+impl Analysis {
+    /// Runs every analysis. A profile road needs its samples in `profile`.
+    pub fn run(
+        parameters: &Parameters,
+        profile: Option<ProfileRoad>,
+        options: &AnalysisOptions,
+    ) -> Result<Self, AnalysisError> {
+        parameters.validate().map_err(AnalysisError::Parameter)?;
+        options.validate()?;
+        let vehicle = &parameters.vehicle;
+        let speed = parameters.road.speed;
+        let wheelbase = vehicle.wheelbase();
+        let model = HalfCarModel::new(vehicle);
+        let statics = StaticEquilibrium::new(vehicle);
+        let modes = modes(&model).map_err(AnalysisError::Modes)?;
+        let grid = log_grid(
+            options.frequency_min_hz,
+            options.frequency_max_hz,
+            options.frequency_points,
+        );
+        let frequency_response = FrequencyResponse::compute(
+            &model,
+            Excitation::Road {
+                delay: wheelbase / speed,
+            },
+            &grid,
+        );
+        let road = Road::from_parameters(&parameters.road, profile).map_err(AnalysisError::Road)?;
+        let initial = options
+            .initial
+            .unwrap_or(if matches!(road, Road::Harmonic(_)) {
+                InitialState::SteadyState
+            } else {
+                InitialState::Rest
+            });
+        let duration = options.duration.unwrap_or(road.length() / speed);
+        let time_response = simulate(
+            &model,
+            &road,
+            speed,
+            wheelbase,
+            options.time_step,
+            duration,
+            initial,
+        )
+        .map_err(AnalysisError::Simulation)?;
+        let time_metrics = time_metrics(&time_response, &statics);
+        let spectral_metrics = match &road {
+            Road::Harmonic(h) => Some(spectral_metrics(
+                &model,
+                &statics,
+                &h.psd,
+                speed,
+                wheelbase,
+                (h.band.0 * speed, h.band.1 * speed),
+            )),
+            _ => None,
+        };
+        Ok(Self {
+            parameters: parameters.clone(),
+            model,
+            statics,
+            modes,
+            frequency_response,
+            road,
+            time_response,
+            time_metrics,
+            spectral_metrics,
+        })
+    }
+}

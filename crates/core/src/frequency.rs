@@ -1,0 +1,300 @@
+//! Frequency response from the road to every signal, with the wheelbase delay:
+//! H(jω) = C_y·(jωI − A)⁻¹·(B_d + B_t·e^(−jωτ)) + D_d + D_t·e^(−jωτ).
+//!
+//! Solved in second-order form, (K − ω²M + jωC)·Q = K_u·U, which is the same system with
+//! half the unknowns.
+
+#[cfg(test)]
+use nalgebra::SMatrix;
+use nalgebra::{Complex, SVector};
+
+use crate::model::{DOF, HalfCarModel, INPUTS, SIGNALS, STATES, Signal};
+
+/// Which road input drives the car.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Excitation {
+    /// One road: the rear tyre sees the front's input one wheelbase later.
+    Road {
+        /// Wheelbase delay τ = (l_d + l_t)/V, s.
+        delay: f64,
+    },
+    /// Front tyre input only (rear road flat).
+    FrontOnly,
+    /// Rear tyre input only (front road flat).
+    RearOnly,
+}
+
+impl Excitation {
+    /// The input phasor U = [front, rear] per unit of road at angular frequency ω.
+    pub fn input(self, omega: f64) -> SVector<Complex<f64>, INPUTS> {
+        match self {
+            Excitation::Road { delay } => SVector::from([
+                Complex::new(1.0, 0.0),
+                Complex::from_polar(1.0, -omega * delay),
+            ]),
+            Excitation::FrontOnly => {
+                SVector::from([Complex::new(1.0, 0.0), Complex::new(0.0, 0.0)])
+            }
+            Excitation::RearOnly => SVector::from([Complex::new(0.0, 0.0), Complex::new(1.0, 0.0)]),
+        }
+    }
+}
+
+/// The complex state phasor X (x = Re(X·e^(jωt))) per metre of road.
+pub fn state_response(
+    model: &HalfCarModel,
+    excitation: Excitation,
+    frequency_hz: f64,
+) -> SVector<Complex<f64>, STATES> {
+    let omega = std::f64::consts::TAU * frequency_hz;
+    let u = excitation.input(omega);
+    let jw = Complex::new(0.0, omega);
+    let elastic = model.stiffness - model.mass * (omega * omega);
+    let dynamic = elastic.zip_map(&model.damping, |k, c| Complex::new(k, c * omega));
+    let force = model.road_stiffness.map(Complex::from) * u;
+    let q = dynamic
+        .lu()
+        .solve(&force)
+        .unwrap_or_else(|| SVector::from_element(Complex::new(f64::NAN, f64::NAN)));
+    let mut x = SVector::<Complex<f64>, STATES>::zeros();
+    x.fixed_rows_mut::<DOF>(0).copy_from(&q);
+    x.fixed_rows_mut::<DOF>(DOF).copy_from(&(q * jw));
+    x
+}
+
+/// The complex response of every signal (rows in [`Signal::ALL`] order) per metre of road.
+pub fn response_at(
+    model: &HalfCarModel,
+    excitation: Excitation,
+    frequency_hz: f64,
+) -> SVector<Complex<f64>, SIGNALS> {
+    let x = state_response(model, excitation, frequency_hz);
+    let u = excitation.input(std::f64::consts::TAU * frequency_hz);
+    model.c.map(Complex::from) * x + model.d.map(Complex::from) * u
+}
+
+/// `points` frequencies spaced evenly in log10 from `fmin` to `fmax` (both included), Hz.
+pub fn log_grid(fmin: f64, fmax: f64, points: usize) -> Vec<f64> {
+    if points == 1 {
+        return vec![fmin];
+    }
+    let (a, b) = (fmin.log10(), fmax.log10());
+    (0..points)
+        .map(|i| 10f64.powf(a + (b - a) * i as f64 / (points - 1) as f64))
+        .collect()
+}
+
+/// Magnitude and unwrapped phase of one signal over a frequency grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SignalResponse {
+    /// The signal.
+    pub signal: Signal,
+    /// |H|, signal unit per metre of road.
+    pub magnitude: Vec<f64>,
+    /// ∠H, degrees, unwrapped along the grid (no jumps larger than 180°).
+    pub phase_deg: Vec<f64>,
+    /// H itself.
+    pub complex: Vec<Complex<f64>>,
+}
+
+/// The frequency response of every signal on a grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyResponse {
+    /// The grid, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// One entry per signal, in [`Signal::ALL`] order.
+    pub responses: Vec<SignalResponse>,
+}
+
+impl FrequencyResponse {
+    /// Computes the response of every signal at each frequency of `grid`.
+    pub fn compute(model: &HalfCarModel, excitation: Excitation, grid: &[f64]) -> Self {
+        let values: Vec<SVector<Complex<f64>, SIGNALS>> = grid
+            .iter()
+            .map(|&f| response_at(model, excitation, f))
+            .collect();
+        let responses = Signal::ALL
+            .iter()
+            .map(|&signal| {
+                let complex: Vec<Complex<f64>> = values.iter().map(|v| v[signal.index()]).collect();
+                SignalResponse {
+                    signal,
+                    magnitude: complex.iter().map(|h| h.norm()).collect(),
+                    phase_deg: unwrap_degrees(complex.iter().map(|h| h.arg().to_degrees())),
+                    complex,
+                }
+            })
+            .collect();
+        Self {
+            frequency_hz: grid.to_vec(),
+            responses,
+        }
+    }
+
+    /// The response of one signal.
+    pub fn signal(&self, signal: Signal) -> &SignalResponse {
+        &self.responses[signal.index()]
+    }
+}
+
+/// Removes the 360° jumps of a wrapped phase sequence.
+pub fn unwrap_degrees(wrapped: impl IntoIterator<Item = f64>) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::new();
+    let mut offset = 0.0;
+    let mut previous: Option<f64> = None;
+    for p in wrapped {
+        if let Some(prev) = previous {
+            let jump = p - prev;
+            if jump > 180.0 {
+                offset -= 360.0 * ((jump + 180.0) / 360.0).floor();
+            } else if jump < -180.0 {
+                offset += 360.0 * ((-jump + 180.0) / 360.0).floor();
+            }
+        }
+        previous = Some(p);
+        out.push(p + offset);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Vehicle;
+    use std::f64::consts::TAU;
+
+    fn rel(a: Complex<f64>, b: Complex<f64>) -> f64 {
+        (a - b).norm() / b.norm().max(1e-300)
+    }
+
+    /// Independent path: the first-order formula C(jωI − A)⁻¹B·U + D·U with an 8×8 solve.
+    #[test]
+    fn second_order_solution_equals_the_state_space_formula() {
+        let v = Vehicle {
+            front_damping: 900.0,
+            ..Vehicle::default()
+        };
+        let model = HalfCarModel::new(&v);
+        let delay = v.wheelbase() / 17.0;
+        for f in [0.05, 0.9, 1.3, 4.0, 9.1, 23.0] {
+            let w = TAU * f;
+            let u = Excitation::Road { delay }.input(w);
+            let lhs = SMatrix::<Complex<f64>, STATES, STATES>::identity() * Complex::new(0.0, w)
+                - model.a.map(Complex::from);
+            let x = lhs.lu().solve(&(model.b.map(Complex::from) * u)).unwrap();
+            let expected = model.c.map(Complex::from) * x + model.d.map(Complex::from) * u;
+            let got = response_at(&model, Excitation::Road { delay }, f);
+            for s in Signal::ALL {
+                let i = s.index();
+                assert!(rel(got[i], expected[i]) < 1e-9, "{} at {f} Hz", s.key());
+            }
+        }
+    }
+
+    /// Closed-form quarter-car transfer function, valid for the half car when
+    /// J_v = m_v·l_d·l_t: body at the front attachment point per front road input.
+    #[test]
+    fn decoupled_front_matches_the_closed_form_quarter_car() {
+        let mut v = Vehicle {
+            front_damping: 1300.0,
+            ..Vehicle::default()
+        };
+        v.pitch_inertia = v.body_mass * v.front_distance * v.rear_distance;
+        let model = HalfCarModel::new(&v);
+        let ms = v.body_mass * v.rear_distance / v.wheelbase();
+        let (mu, ks, kt, c) = (
+            v.front_unsprung_mass,
+            v.front_spring_stiffness,
+            v.front_tire_stiffness,
+            v.front_damping,
+        );
+        for f in [0.2, 1.0, 1.7, 6.0, 9.0, 15.0] {
+            let w = TAU * f;
+            let jw = Complex::new(0.0, w);
+            let s_term = Complex::new(ks, 0.0) + jw * c;
+            let den = (Complex::new(ks + kt - mu * w * w, 0.0) + jw * c)
+                * (Complex::new(ks - ms * w * w, 0.0) + jw * c)
+                - s_term * s_term;
+            let body = kt * s_term / den;
+            let wheel = kt * (Complex::new(ks - ms * w * w, 0.0) + jw * c) / den;
+            let h = response_at(&model, Excitation::FrontOnly, f);
+            let front_point =
+                h[Signal::BodyBounce.index()] + h[Signal::BodyPitch.index()] * v.front_distance;
+            assert!(rel(front_point, body) < 1e-9, "body at {f} Hz");
+            assert!(rel(h[Signal::FrontWheelDisplacement.index()], wheel) < 1e-9);
+            // The rear corner does not move at all.
+            let rear_point =
+                h[Signal::BodyBounce.index()] - h[Signal::BodyPitch.index()] * v.rear_distance;
+            assert!(rear_point.norm() < 1e-12 * body.norm());
+        }
+    }
+
+    /// MODEL.md §7: invariant points of the quarter car, whatever c and k_s.
+    #[test]
+    fn quarter_car_invariant_points_hold_for_any_damping_and_spring() {
+        for (c, ks) in [
+            (0.0, 30_000.0),
+            (700.0, 30_000.0),
+            (2500.0, 18_000.0),
+            (9000.0, 45_000.0),
+        ] {
+            let mut v = Vehicle {
+                front_damping: c,
+                front_spring_stiffness: ks,
+                ..Vehicle::default()
+            };
+            v.pitch_inertia = v.body_mass * v.front_distance * v.rear_distance;
+            let model = HalfCarModel::new(&v);
+            let ms = v.body_mass * v.rear_distance / v.wheelbase();
+            let (mu, kt) = (v.front_unsprung_mass, v.front_tire_stiffness);
+
+            let f1 = (kt / mu).sqrt() / TAU;
+            let h = response_at(&model, Excitation::FrontOnly, f1);
+            let acc = h[Signal::BodyBounceAcceleration.index()]
+                + h[Signal::BodyPitchAcceleration.index()] * v.front_distance;
+            assert!(
+                (acc.norm() - kt / ms).abs() < 1e-9 * kt / ms,
+                "c={c}: {}",
+                acc.norm()
+            );
+
+            let f2 = (kt / (ms + mu)).sqrt() / TAU;
+            let h = response_at(&model, Excitation::FrontOnly, f2);
+            let travel = h[Signal::FrontSuspensionTravel.index()].norm();
+            assert!((travel - (1.0 + mu / ms)).abs() < 1e-9, "c={c}: {travel}");
+        }
+    }
+
+    #[test]
+    fn quasi_static_limits() {
+        let model = HalfCarModel::new(&Vehicle::default());
+        let h = response_at(&model, Excitation::Road { delay: 0.0 }, 1e-6);
+        // A slowly rising road lifts everything by the same amount and tilts nothing.
+        assert!((h[Signal::BodyBounce.index()].norm() - 1.0).abs() < 1e-9);
+        assert!(h[Signal::BodyPitch.index()].norm() < 1e-9);
+        assert!(h[Signal::FrontTireForce.index()].norm() < 1e-3);
+    }
+
+    #[test]
+    fn wheelbase_filtering_nulls_bounce_input_and_pitch_input() {
+        let v = Vehicle::default();
+        let speed = 20.0;
+        let delay = v.wheelbase() / speed;
+        let u = Excitation::Road { delay };
+        // Bounce input (front + rear)/2 vanishes at f = V/(2·wheelbase).
+        let f = speed / (2.0 * v.wheelbase());
+        let input = u.input(TAU * f);
+        assert!((input[0] + input[1]).norm() < 1e-12);
+        // Pitch input (front − rear) vanishes at f = V/wheelbase.
+        let input = u.input(TAU * speed / v.wheelbase());
+        assert!((input[0] - input[1]).norm() < 1e-12);
+    }
+
+    #[test]
+    fn unwrapping_removes_jumps() {
+        let unwrapped = unwrap_degrees([170.0, -170.0, -10.0, 175.0, -175.0]);
+        assert_eq!(unwrapped, vec![170.0, 190.0, 350.0, 175.0, 185.0]);
+        let grid = log_grid(0.1, 100.0, 4);
+        assert!((grid[1] - 1.0).abs() < 1e-12 && (grid[3] - 100.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,31 @@
+//! # halfcar-core
+//!
+//! The half-car ride model: a planar vehicle with bounce, pitch and two wheel-hop degrees of
+//! freedom, driven by a road generated from a roughness PSD. It gives the analyses of
+//! MODEL.md: natural frequencies and modal damping, static deflections, frequency and time
+//! responses, and the ride triad (comfort, suspension working space, road holding).
+//!
+//! The model is linear, so every analysis is exact linear algebra: eigenvalues of A for the
+//! modes, a complex solve per frequency for the response, a matrix exponential for each time
+//! step. Coordinates are measured from static equilibrium, positive up, pitch positive
+//! nose-up; every value is SI.
+//!
+//! This crate never does I/O, never touches a terminal and knows nothing of FMI: the FMU,
+//! the terminal UI and the command line are front ends over it. Text formats (TOML
+//! parameter sets, CSV profiles) are parsed from and written to strings only.
+
+pub mod analysis;
+pub mod comfort;
+pub mod discretize;
+pub mod frequency;
+pub mod metrics;
+pub mod model;
+pub mod modes;
+pub mod params;
+pub mod road;
+pub mod simulation;
+pub mod statics;
+
+pub use analysis::{Analysis, AnalysisError, AnalysisOptions, RoadSummary};
+pub use model::{HalfCarModel, Signal};
+pub use params::{Parameters, Value};

@@ -1,0 +1,383 @@
+//! The ride triad (MODEL.md §5): comfort (RMS and ISO 2631 W_k-weighted body acceleration),
+//! suspension working space, and road holding (dynamic tyre load, lift-off), from the
+//! frequency domain (response PSD S_y = |H|²·S_z) and from a time response.
+
+use std::f64::consts::SQRT_2;
+
+use rustfft::FftPlanner;
+use rustfft::num_complex::Complex as FftComplex;
+
+use crate::comfort::{comfort_label, wk};
+use crate::frequency::{Excitation, response_at};
+use crate::model::{HalfCarModel, SIGNALS, Signal};
+use crate::road::psd::RoadPsd;
+use crate::simulation::TimeResponse;
+use crate::statics::StaticEquilibrium;
+
+/// Ride metrics of one run or one spectrum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideMetrics {
+    /// RMS of every signal, in [`Signal::ALL`] order and the signal's unit.
+    pub rms: [f64; SIGNALS],
+    /// ISO 2631-1 W_k-weighted RMS of the body vertical acceleration at C, m/s².
+    pub weighted_acceleration_rms: f64,
+    /// The ISO 2631-1 comfort reaction to the weighted RMS.
+    pub comfort: String,
+    /// RMS of the dynamic front tyre load over the static front tyre load.
+    pub front_relative_tire_load: f64,
+    /// RMS of the dynamic rear tyre load over the static rear tyre load.
+    pub rear_relative_tire_load: f64,
+    /// Front wheel lift-off: probability (spectral, Gaussian) or fraction of time
+    /// (time response) that the dynamic load is below minus the static load.
+    pub front_lift_off: f64,
+    /// Rear wheel lift-off, as [`RideMetrics::front_lift_off`].
+    pub rear_lift_off: f64,
+    /// First time the front wheel lifted off, s (time response only).
+    pub front_first_lift_off: Option<f64>,
+    /// First time the rear wheel lifted off, s (time response only).
+    pub rear_first_lift_off: Option<f64>,
+}
+
+impl RideMetrics {
+    /// RMS of one signal.
+    pub fn rms_of(&self, signal: Signal) -> f64 {
+        self.rms[signal.index()]
+    }
+}
+
+/// P(X < −static) for a zero-mean Gaussian load of standard deviation `sigma`.
+fn gaussian_lift_off(static_load: f64, sigma: f64) -> f64 {
+    if sigma == 0.0 {
+        return 0.0;
+    }
+    0.5 * libm::erfc(static_load / (sigma * SQRT_2))
+}
+
+/// Points per interval pair of the spectral quadrature: fine enough that a lightly damped
+/// resonance (ζ = 1 %, half-power width 2ζf) holds more than ten of them.
+pub const SPECTRAL_POINTS: usize = 1200;
+
+/// Metrics from the response PSD over a random road of spectrum `psd` driven at `speed`,
+/// over the temporal band `band_hz`. The road PSD in time is S_z(f) = G(f/V)/V; the
+/// integrals use Simpson's rule on a log-spaced grid.
+///
+/// Undamped modes inside the band make the variance infinite; the result then holds
+/// infinities, which is the right answer.
+pub fn spectral_metrics(
+    model: &HalfCarModel,
+    statics: &StaticEquilibrium,
+    psd: &RoadPsd,
+    speed: f64,
+    wheelbase: f64,
+    band_hz: (f64, f64),
+) -> RideMetrics {
+    let excitation = Excitation::Road {
+        delay: wheelbase / speed,
+    };
+    let intervals = SPECTRAL_POINTS * 2;
+    let (la, lb) = (band_hz.0.ln(), band_hz.1.ln());
+    let h = (lb - la) / intervals as f64;
+    let mut variance = [0.0; SIGNALS];
+    let mut weighted = 0.0;
+    let acceleration = Signal::BodyBounceAcceleration.index();
+    for i in 0..=intervals {
+        let weight = if i == 0 || i == intervals {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        let f = (la + h * i as f64).exp();
+        // df = f·d(ln f)
+        let road = psd.density(f / speed) / speed * f * weight;
+        let response = response_at(model, excitation, f);
+        for (v, r) in variance.iter_mut().zip(response.iter()) {
+            *v += r.norm_sqr() * road;
+        }
+        weighted += wk(f).norm_sqr() * response[acceleration].norm_sqr() * road;
+    }
+    let scale = h / 3.0;
+    let rms = variance.map(|v| (v * scale).sqrt());
+    let weighted_acceleration_rms = (weighted * scale).sqrt();
+    finish(
+        rms,
+        weighted_acceleration_rms,
+        statics,
+        gaussian_lift_off(statics.front_tire_load, rms[Signal::FrontTireForce.index()]),
+        gaussian_lift_off(statics.rear_tire_load, rms[Signal::RearTireForce.index()]),
+        (None, None),
+    )
+}
+
+fn finish(
+    rms: [f64; SIGNALS],
+    weighted_acceleration_rms: f64,
+    statics: &StaticEquilibrium,
+    front_lift_off: f64,
+    rear_lift_off: f64,
+    first: (Option<f64>, Option<f64>),
+) -> RideMetrics {
+    RideMetrics {
+        rms,
+        weighted_acceleration_rms,
+        comfort: comfort_label(weighted_acceleration_rms),
+        front_relative_tire_load: rms[Signal::FrontTireForce.index()] / statics.front_tire_load,
+        rear_relative_tire_load: rms[Signal::RearTireForce.index()] / statics.rear_tire_load,
+        front_lift_off,
+        rear_lift_off,
+        front_first_lift_off: first.0,
+        rear_first_lift_off: first.1,
+    }
+}
+
+/// W_k-weighted RMS of a uniformly sampled record, weighting every DFT bin (the record is
+/// treated as one period, which is exact for a steady state over a whole road period).
+pub fn weighted_rms(samples: &[f64], dt: f64) -> f64 {
+    let n = samples.len();
+    if n == 0 {
+        return 0.0;
+    }
+    let mut buffer: Vec<FftComplex<f64>> =
+        samples.iter().map(|&v| FftComplex::new(v, 0.0)).collect();
+    FftPlanner::new().plan_fft_forward(n).process(&mut buffer);
+    let bin = 1.0 / (n as f64 * dt);
+    let total: f64 = buffer
+        .iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, x)| {
+            let f = bin * k.min(n - k) as f64;
+            wk(f).norm_sqr() * x.norm_sqr()
+        })
+        .sum();
+    (total / (n as f64 * n as f64)).sqrt()
+}
+
+/// Metrics of a time response. Lift-off is the fraction of samples whose dynamic tyre
+/// load is below minus the static load (the tyre would leave the road).
+pub fn time_metrics(response: &TimeResponse, statics: &StaticEquilibrium) -> RideMetrics {
+    let rms: [f64; SIGNALS] = std::array::from_fn(|i| response.rms(Signal::ALL[i]));
+    let dt = if response.time.len() > 1 {
+        response.time[1] - response.time[0]
+    } else {
+        1.0
+    };
+    let weighted = weighted_rms(&response.column(Signal::BodyBounceAcceleration), dt);
+    let lift_off = |signal: Signal, static_load: f64| {
+        let i = signal.index();
+        let lifted: Vec<usize> = (0..response.values.len())
+            .filter(|&k| response.values[k][i] < -static_load)
+            .collect();
+        (
+            lifted.len() as f64 / response.values.len().max(1) as f64,
+            lifted.first().map(|&k| response.time[k]),
+        )
+    };
+    let (front_fraction, front_first) = lift_off(Signal::FrontTireForce, statics.front_tire_load);
+    let (rear_fraction, rear_first) = lift_off(Signal::RearTireForce, statics.rear_tire_load);
+    finish(
+        rms,
+        weighted,
+        statics,
+        front_fraction,
+        rear_fraction,
+        (front_first, rear_first),
+    )
+}
+
+/// The exact mean-square response of a harmonic road realisation: Σ (A_i²/2)·|H(ω_i)|².
+/// This is what a steady-state time response over one road period must reproduce.
+pub fn line_spectrum_rms(
+    model: &HalfCarModel,
+    wavenumbers: &[f64],
+    amplitudes: &[f64],
+    speed: f64,
+    wheelbase: f64,
+) -> [f64; SIGNALS] {
+    let excitation = Excitation::Road {
+        delay: wheelbase / speed,
+    };
+    let mut variance = [0.0; SIGNALS];
+    for (nu, a) in wavenumbers.iter().zip(amplitudes) {
+        let response = response_at(model, excitation, nu * speed);
+        for (v, r) in variance.iter_mut().zip(response.iter()) {
+            *v += a * a / 2.0 * r.norm_sqr();
+        }
+    }
+    variance.map(f64::sqrt)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::{IsoClass, Parameters};
+    use crate::road::Road;
+    use crate::simulation::{InitialState, simulate};
+
+    #[test]
+    fn steady_time_response_over_one_period_equals_the_line_spectrum() {
+        let p = Parameters::default();
+        let model = HalfCarModel::new(&p.vehicle);
+        let statics = StaticEquilibrium::new(&p.vehicle);
+        let Road::Harmonic(road) = Road::from_parameters(&p.road, None).unwrap() else {
+            unreachable!()
+        };
+        let (speed, wheelbase) = (p.road.speed, p.vehicle.wheelbase());
+        let dt = 2.5e-4;
+        let period = road.length / speed;
+        let run = simulate(
+            &model,
+            &Road::Harmonic(road.clone()),
+            speed,
+            wheelbase,
+            dt,
+            period - dt,
+            InitialState::SteadyState,
+        )
+        .unwrap();
+        let time = time_metrics(&run, &statics);
+        let line = line_spectrum_rms(
+            &model,
+            &road.wavenumbers,
+            &road.amplitudes,
+            speed,
+            wheelbase,
+        );
+        for s in [
+            Signal::BodyBounce,
+            Signal::BodyPitch,
+            Signal::BodyBounceAcceleration,
+            Signal::FrontSuspensionTravel,
+            Signal::RearTireForce,
+        ] {
+            let (t, l) = (time.rms_of(s), line[s.index()]);
+            assert!(
+                (t - l).abs() < 1e-3 * l,
+                "{}: time {t} vs line {l}",
+                s.key()
+            );
+        }
+        // Weighting in the DFT of a whole period equals weighting each harmonic.
+        let excitation = Excitation::Road {
+            delay: wheelbase / speed,
+        };
+        let weighted_line: f64 = road
+            .wavenumbers
+            .iter()
+            .zip(&road.amplitudes)
+            .map(|(nu, a)| {
+                let f = nu * speed;
+                a * a / 2.0
+                    * (wk(f)
+                        * response_at(&model, excitation, f)
+                            [Signal::BodyBounceAcceleration.index()])
+                    .norm_sqr()
+            })
+            .sum::<f64>()
+            .sqrt();
+        assert!((time.weighted_acceleration_rms - weighted_line).abs() < 1e-3 * weighted_line);
+    }
+
+    /// A long road with many harmonics samples the PSD densely: the time-domain RMS of its
+    /// steady response then approaches the integral of the response PSD.
+    #[test]
+    fn long_simulation_rms_agrees_with_the_response_psd() {
+        let mut p = Parameters::default();
+        p.road.length = 4000.0;
+        p.road.harmonics = 2000;
+        let model = HalfCarModel::new(&p.vehicle);
+        let statics = StaticEquilibrium::new(&p.vehicle);
+        let road = Road::from_parameters(&p.road, None).unwrap();
+        let Road::Harmonic(h) = &road else {
+            unreachable!()
+        };
+        let (speed, wheelbase) = (p.road.speed, p.vehicle.wheelbase());
+        let band = (h.band.0 * speed, h.band.1 * speed);
+        let spectral = spectral_metrics(&model, &statics, &h.psd, speed, wheelbase, band);
+        let line = line_spectrum_rms(&model, &h.wavenumbers, &h.amplitudes, speed, wheelbase);
+        for s in [
+            Signal::BodyBounce,
+            Signal::BodyBounceAcceleration,
+            Signal::FrontSuspensionTravel,
+            Signal::FrontTireForce,
+            Signal::RearTireForce,
+        ] {
+            let (f, l) = (spectral.rms_of(s), line[s.index()]);
+            assert!(
+                (f - l).abs() < 0.01 * f,
+                "{}: spectral {f} vs harmonics {l}",
+                s.key()
+            );
+        }
+        // One whole road period (200 s) from the steady state: the time RMS is then the
+        // realisation's exact RMS, up to the hold's interpolation error.
+        let dt = 1e-3;
+        let run = simulate(
+            &model,
+            &road,
+            speed,
+            wheelbase,
+            dt,
+            p.road.length / speed - dt,
+            InitialState::SteadyState,
+        )
+        .unwrap();
+        let time = time_metrics(&run, &statics);
+        for s in [
+            Signal::BodyBounceAcceleration,
+            Signal::FrontSuspensionTravel,
+            Signal::FrontTireForce,
+        ] {
+            let (f, t) = (spectral.rms_of(s), time.rms_of(s));
+            assert!(
+                (f - t).abs() < 0.01 * f,
+                "{}: spectral {f} vs time {t}",
+                s.key()
+            );
+        }
+        let (f, t) = (
+            spectral.weighted_acceleration_rms,
+            time.weighted_acceleration_rms,
+        );
+        assert!(
+            (f - t).abs() < 0.01 * f,
+            "weighted: spectral {f} vs time {t}"
+        );
+    }
+
+    #[test]
+    fn spectral_quadrature_has_converged() {
+        let p = Parameters::default();
+        let model = HalfCarModel::new(&p.vehicle);
+        let statics = StaticEquilibrium::new(&p.vehicle);
+        let psd = RoadPsd::Iso8608 { class: IsoClass::C };
+        let a = spectral_metrics(&model, &statics, &psd, 25.0, 2.84, (0.3, 25.0));
+        // An independent, much finer trapezoid sum on a linear grid.
+        let excitation = Excitation::Road { delay: 2.84 / 25.0 };
+        let n = 400_000;
+        let df = (25.0 - 0.3) / f64::from(n);
+        let mut sum = 0.0;
+        for i in 0..=n {
+            let f = 0.3 + df * f64::from(i);
+            let w = if i == 0 || i == n { 0.5 } else { 1.0 };
+            sum += w
+                * response_at(&model, excitation, f)[Signal::BodyBounceAcceleration.index()]
+                    .norm_sqr()
+                * psd.density(f / 25.0)
+                / 25.0;
+        }
+        let reference = (sum * df).sqrt();
+        let got = a.rms_of(Signal::BodyBounceAcceleration);
+        assert!(
+            (got - reference).abs() < 1e-6 * reference,
+            "{got} vs {reference}"
+        );
+    }
+
+    #[test]
+    fn gaussian_lift_off_is_half_erfc() {
+        assert!((gaussian_lift_off(1.0, 1.0) - 0.158_655_253_931_457).abs() < 1e-12);
+        assert_eq!(gaussian_lift_off(1.0, 0.0), 0.0);
+    }
+}

@@ -1,0 +1,414 @@
+//! The planar half car as matrices: M·q̈ + C·q̇ + K·q = K_u·u, and the first-order form
+//! ẋ = A·x + B·u, y = C_y·x + D_y·u for every signal of MODEL.md.
+//!
+//! q = [y_v, θ, y_rd, y_rt] (from static equilibrium, positive up, θ nose-up),
+//! u = [y_pd, y_pt] (road under the front and rear tyre), x = [q, q̇].
+
+use nalgebra::{SMatrix, SVector};
+
+use crate::params::Vehicle;
+
+/// Number of generalised coordinates.
+pub const DOF: usize = 4;
+/// Number of states (coordinates and their velocities).
+pub const STATES: usize = 8;
+/// Number of road inputs (front, rear).
+pub const INPUTS: usize = 2;
+/// Number of output signals.
+pub const SIGNALS: usize = 16;
+
+/// 4×4 second-order matrix.
+pub type Matrix4 = SMatrix<f64, DOF, DOF>;
+/// State matrix A.
+pub type StateMatrix = SMatrix<f64, STATES, STATES>;
+/// Input matrix B.
+pub type InputMatrix = SMatrix<f64, STATES, INPUTS>;
+/// State vector x.
+pub type State = SVector<f64, STATES>;
+/// Road input vector u = [front, rear], m.
+pub type Input = SVector<f64, INPUTS>;
+/// Output matrix C_y.
+pub type OutputMatrix = SMatrix<f64, SIGNALS, STATES>;
+/// Feedthrough matrix D_y.
+pub type FeedthroughMatrix = SMatrix<f64, SIGNALS, INPUTS>;
+
+/// An output signal of the model (MODEL.md, signal table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Signal {
+    /// Body vertical displacement y_v at C, m.
+    BodyBounce,
+    /// Body pitch θ, rad, positive nose-up.
+    BodyPitch,
+    /// Front wheel vertical displacement y_rd, m.
+    FrontWheelDisplacement,
+    /// Rear wheel vertical displacement y_rt, m.
+    RearWheelDisplacement,
+    /// ẏ_v, m/s.
+    BodyBounceVelocity,
+    /// θ̇, rad/s.
+    BodyPitchRate,
+    /// ẏ_rd, m/s.
+    FrontWheelVelocity,
+    /// ẏ_rt, m/s.
+    RearWheelVelocity,
+    /// ÿ_v, m/s².
+    BodyBounceAcceleration,
+    /// θ̈, rad/s².
+    BodyPitchAcceleration,
+    /// y_sd − y_rd, m, positive = extension.
+    FrontSuspensionTravel,
+    /// y_st − y_rt, m, positive = extension.
+    RearSuspensionTravel,
+    /// −k_d·(y_rd − y_pd), N, positive = more compression.
+    FrontTireForce,
+    /// −k_t·(y_rt − y_pt), N, positive = more compression.
+    RearTireForce,
+    /// Road under the front tyre y_pd, m.
+    FrontRoadElevation,
+    /// Road under the rear tyre y_pt, m.
+    RearRoadElevation,
+}
+
+impl Signal {
+    /// Every signal, in the order of the signal table (and of every output row).
+    pub const ALL: [Signal; SIGNALS] = [
+        Signal::BodyBounce,
+        Signal::BodyPitch,
+        Signal::FrontWheelDisplacement,
+        Signal::RearWheelDisplacement,
+        Signal::BodyBounceVelocity,
+        Signal::BodyPitchRate,
+        Signal::FrontWheelVelocity,
+        Signal::RearWheelVelocity,
+        Signal::BodyBounceAcceleration,
+        Signal::BodyPitchAcceleration,
+        Signal::FrontSuspensionTravel,
+        Signal::RearSuspensionTravel,
+        Signal::FrontTireForce,
+        Signal::RearTireForce,
+        Signal::FrontRoadElevation,
+        Signal::RearRoadElevation,
+    ];
+
+    /// Row of this signal in C_y, D_y and every output array.
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The signal's key, e.g. `body.bounce`.
+    pub fn key(self) -> &'static str {
+        self.info().0
+    }
+
+    /// SI unit (`m`, `rad`, `m/s2`, `N`, …).
+    pub fn unit(self) -> &'static str {
+        self.info().1
+    }
+
+    /// One-line meaning with the sign convention.
+    pub fn description(self) -> &'static str {
+        self.info().2
+    }
+
+    /// The signal with this key.
+    pub fn from_key(key: &str) -> Option<Signal> {
+        Signal::ALL.into_iter().find(|s| s.key() == key)
+    }
+
+    fn info(self) -> (&'static str, &'static str, &'static str) {
+        match self {
+            Signal::BodyBounce => (
+                "body.bounce",
+                "m",
+                "body vertical displacement at C, positive up",
+            ),
+            Signal::BodyPitch => ("body.pitch", "rad", "body pitch, positive nose-up"),
+            Signal::FrontWheelDisplacement => (
+                "front.wheelDisplacement",
+                "m",
+                "front wheel vertical displacement, positive up",
+            ),
+            Signal::RearWheelDisplacement => (
+                "rear.wheelDisplacement",
+                "m",
+                "rear wheel vertical displacement, positive up",
+            ),
+            Signal::BodyBounceVelocity => {
+                ("body.bounceVelocity", "m/s", "body vertical velocity at C")
+            }
+            Signal::BodyPitchRate => (
+                "body.pitchRate",
+                "rad/s",
+                "body pitch rate, positive nose-up",
+            ),
+            Signal::FrontWheelVelocity => (
+                "front.wheelVelocity",
+                "m/s",
+                "front wheel vertical velocity",
+            ),
+            Signal::RearWheelVelocity => {
+                ("rear.wheelVelocity", "m/s", "rear wheel vertical velocity")
+            }
+            Signal::BodyBounceAcceleration => (
+                "body.bounceAcceleration",
+                "m/s2",
+                "body vertical acceleration at C",
+            ),
+            Signal::BodyPitchAcceleration => (
+                "body.pitchAcceleration",
+                "rad/s2",
+                "body pitch acceleration",
+            ),
+            Signal::FrontSuspensionTravel => (
+                "front.suspensionTravel",
+                "m",
+                "front suspension deflection y_sd - y_rd, positive = extension",
+            ),
+            Signal::RearSuspensionTravel => (
+                "rear.suspensionTravel",
+                "m",
+                "rear suspension deflection y_st - y_rt, positive = extension",
+            ),
+            Signal::FrontTireForce => (
+                "front.tireForce",
+                "N",
+                "dynamic front tyre load, positive = more compression",
+            ),
+            Signal::RearTireForce => (
+                "rear.tireForce",
+                "N",
+                "dynamic rear tyre load, positive = more compression",
+            ),
+            Signal::FrontRoadElevation => (
+                "front.roadElevation",
+                "m",
+                "road elevation under the front tyre",
+            ),
+            Signal::RearRoadElevation => (
+                "rear.roadElevation",
+                "m",
+                "road elevation under the rear tyre",
+            ),
+        }
+    }
+}
+
+/// The linear model of one vehicle, in second-order and state-space form.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HalfCarModel {
+    /// Mass matrix M (diagonal: m_v, J_v, m_d, m_t).
+    pub mass: Matrix4,
+    /// Damping matrix C.
+    pub damping: Matrix4,
+    /// Stiffness matrix K.
+    pub stiffness: Matrix4,
+    /// Road input matrix K_u (4×2): tyre stiffness on each wheel row.
+    pub road_stiffness: SMatrix<f64, DOF, INPUTS>,
+    /// State matrix A.
+    pub a: StateMatrix,
+    /// Input matrix B.
+    pub b: InputMatrix,
+    /// Output matrix C_y, one row per [`Signal`].
+    pub c: OutputMatrix,
+    /// Feedthrough D_y, one row per [`Signal`].
+    pub d: FeedthroughMatrix,
+}
+
+/// How each element of the car deflects for a given q: a row g with deflection = g·q.
+/// Springs and dampers share these rows, so K = Σ k·gᵀg and C = Σ c·gᵀg.
+struct Connections {
+    front_suspension: SVector<f64, DOF>,
+    rear_suspension: SVector<f64, DOF>,
+    front_tire: SVector<f64, DOF>,
+    rear_tire: SVector<f64, DOF>,
+}
+
+impl Connections {
+    fn new(vehicle: &Vehicle) -> Self {
+        Self {
+            // y_sd − y_rd with y_sd = y_v + l_d·θ.
+            front_suspension: SVector::from([1.0, vehicle.front_distance, -1.0, 0.0]),
+            // y_st − y_rt with y_st = y_v − l_t·θ.
+            rear_suspension: SVector::from([1.0, -vehicle.rear_distance, 0.0, -1.0]),
+            front_tire: SVector::from([0.0, 0.0, 1.0, 0.0]),
+            rear_tire: SVector::from([0.0, 0.0, 0.0, 1.0]),
+        }
+    }
+}
+
+impl HalfCarModel {
+    /// Builds every matrix of the model for `vehicle` (assumed valid).
+    pub fn new(vehicle: &Vehicle) -> Self {
+        let g = Connections::new(vehicle);
+        let mass = Matrix4::from_diagonal(&SVector::from([
+            vehicle.body_mass,
+            vehicle.pitch_inertia,
+            vehicle.front_unsprung_mass,
+            vehicle.rear_unsprung_mass,
+        ]));
+        let outer = |v: &SVector<f64, DOF>| v * v.transpose();
+        let stiffness = outer(&g.front_suspension) * vehicle.front_spring_stiffness
+            + outer(&g.rear_suspension) * vehicle.rear_spring_stiffness
+            + outer(&g.front_tire) * vehicle.front_tire_stiffness
+            + outer(&g.rear_tire) * vehicle.rear_tire_stiffness;
+        let damping = outer(&g.front_suspension) * vehicle.front_damping
+            + outer(&g.rear_suspension) * vehicle.rear_damping;
+        let mut road_stiffness = SMatrix::<f64, DOF, INPUTS>::zeros();
+        road_stiffness[(2, 0)] = vehicle.front_tire_stiffness;
+        road_stiffness[(3, 1)] = vehicle.rear_tire_stiffness;
+
+        let inverse_mass = Matrix4::from_diagonal(&mass.diagonal().map(|m| 1.0 / m));
+        let mut a = StateMatrix::zeros();
+        a.fixed_view_mut::<DOF, DOF>(0, DOF)
+            .copy_from(&Matrix4::identity());
+        a.fixed_view_mut::<DOF, DOF>(DOF, 0)
+            .copy_from(&(-inverse_mass * stiffness));
+        a.fixed_view_mut::<DOF, DOF>(DOF, DOF)
+            .copy_from(&(-inverse_mass * damping));
+        let mut b = InputMatrix::zeros();
+        b.fixed_view_mut::<DOF, INPUTS>(DOF, 0)
+            .copy_from(&(inverse_mass * road_stiffness));
+
+        let mut c = OutputMatrix::zeros();
+        let mut d = FeedthroughMatrix::zeros();
+        for i in 0..STATES {
+            c[(i, i)] = 1.0;
+        }
+        let accelerations = Signal::BodyBounceAcceleration.index();
+        c.fixed_view_mut::<2, STATES>(accelerations, 0)
+            .copy_from(&a.fixed_view::<2, STATES>(DOF, 0));
+        d.fixed_view_mut::<2, INPUTS>(accelerations, 0)
+            .copy_from(&b.fixed_view::<2, INPUTS>(DOF, 0));
+        for (signal, row) in [
+            (Signal::FrontSuspensionTravel, &g.front_suspension),
+            (Signal::RearSuspensionTravel, &g.rear_suspension),
+        ] {
+            c.fixed_view_mut::<1, DOF>(signal.index(), 0)
+                .copy_from(&row.transpose());
+        }
+        let front_force = Signal::FrontTireForce.index();
+        c[(front_force, 2)] = -vehicle.front_tire_stiffness;
+        d[(front_force, 0)] = vehicle.front_tire_stiffness;
+        let rear_force = Signal::RearTireForce.index();
+        c[(rear_force, 3)] = -vehicle.rear_tire_stiffness;
+        d[(rear_force, 1)] = vehicle.rear_tire_stiffness;
+        d[(Signal::FrontRoadElevation.index(), 0)] = 1.0;
+        d[(Signal::RearRoadElevation.index(), 1)] = 1.0;
+
+        Self {
+            mass,
+            damping,
+            stiffness,
+            road_stiffness,
+            a,
+            b,
+            c,
+            d,
+        }
+    }
+
+    /// Every output for state `x` and road input `u`.
+    pub fn outputs(&self, x: &State, u: &Input) -> SVector<f64, SIGNALS> {
+        self.c * x + self.d * u
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The equations of motion exactly as MODEL.md §2 writes them, term by term.
+    fn accelerations_from_the_written_equations(v: &Vehicle, x: &State, u: &Input) -> [f64; 4] {
+        let (yv, th, yrd, yrt) = (x[0], x[1], x[2], x[3]);
+        let (dyv, dth, dyrd, dyrt) = (x[4], x[5], x[6], x[7]);
+        let (ypd, ypt) = (u[0], u[1]);
+        let (ld, lt) = (v.front_distance, v.rear_distance);
+        let ysd = yv + ld * th;
+        let yst = yv - lt * th;
+        let dysd = dyv + ld * dth;
+        let dyst = dyv - lt * dth;
+        let (ksd, kst, csd, cst) = (
+            v.front_spring_stiffness,
+            v.rear_spring_stiffness,
+            v.front_damping,
+            v.rear_damping,
+        );
+        let body =
+            (-kst * (yst - yrt) - cst * (dyst - dyrt) - ksd * (ysd - yrd) - csd * (dysd - dyrd))
+                / v.body_mass;
+        let pitch = (lt * kst * (yst - yrt) + lt * cst * (dyst - dyrt)
+            - ld * ksd * (ysd - yrd)
+            - ld * csd * (dysd - dyrd))
+            / v.pitch_inertia;
+        let front =
+            (-v.front_tire_stiffness * (yrd - ypd) + ksd * (ysd - yrd) + csd * (dysd - dyrd))
+                / v.front_unsprung_mass;
+        let rear = (-v.rear_tire_stiffness * (yrt - ypt) + kst * (yst - yrt) + cst * (dyst - dyrt))
+            / v.rear_unsprung_mass;
+        [body, pitch, front, rear]
+    }
+
+    fn asymmetric_vehicle() -> Vehicle {
+        Vehicle {
+            body_mass: 1320.0,
+            pitch_inertia: 1910.0,
+            front_distance: 1.05,
+            rear_distance: 1.55,
+            front_unsprung_mass: 85.0,
+            rear_unsprung_mass: 70.0,
+            front_tire_stiffness: 210_000.0,
+            rear_tire_stiffness: 180_000.0,
+            front_spring_stiffness: 24_000.0,
+            rear_spring_stiffness: 19_000.0,
+            front_damping: 1_400.0,
+            rear_damping: 1_100.0,
+        }
+    }
+
+    #[test]
+    fn state_space_matches_the_written_equations_of_motion() {
+        for vehicle in [Vehicle::default(), asymmetric_vehicle()] {
+            let model = HalfCarModel::new(&vehicle);
+            for trial in 0..5 {
+                let s = f64::from(trial);
+                let x = State::from_fn(|i, _| ((i as f64 + 1.0) * (0.37 + s)).sin() * 0.01);
+                let u = Input::from([0.004 * (s + 1.0), -0.003 * s]);
+                let xdot = model.a * x + model.b * u;
+                let expected = accelerations_from_the_written_equations(&vehicle, &x, &u);
+                for i in 0..DOF {
+                    assert_eq!(xdot[i], x[DOF + i]);
+                    let scale = expected[i].abs().max(1e-3);
+                    assert!(
+                        (xdot[DOF + i] - expected[i]).abs() <= 1e-12 * scale,
+                        "row {i}: {} vs {}",
+                        xdot[DOF + i],
+                        expected[i]
+                    );
+                }
+                let y = model.outputs(&x, &u);
+                let acc = Signal::BodyBounceAcceleration.index();
+                assert!((y[acc] - expected[0]).abs() <= 1e-12 * expected[0].abs().max(1e-3));
+                let travel = x[0] + vehicle.front_distance * x[1] - x[2];
+                assert!((y[Signal::FrontSuspensionTravel.index()] - travel).abs() < 1e-15);
+                let force = -vehicle.rear_tire_stiffness * (x[3] - u[1]);
+                assert!((y[Signal::RearTireForce.index()] - force).abs() < 1e-9);
+                assert_eq!(y[Signal::RearRoadElevation.index()], u[1]);
+            }
+        }
+    }
+
+    #[test]
+    fn stiffness_and_damping_are_symmetric() {
+        let model = HalfCarModel::new(&asymmetric_vehicle());
+        assert_eq!(model.stiffness, model.stiffness.transpose());
+        assert_eq!(model.damping, model.damping.transpose());
+    }
+
+    #[test]
+    fn signal_keys_are_unique_and_indexed_in_order() {
+        for (i, s) in Signal::ALL.iter().enumerate() {
+            assert_eq!(s.index(), i);
+            assert_eq!(Signal::from_key(s.key()), Some(*s));
+        }
+    }
+}

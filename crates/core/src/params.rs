@@ -1,0 +1,865 @@
+//! The parameter vocabulary of MODEL.md §3: one table of keys shared by TOML files,
+//! `--set KEY=VALUE`, FMI variable names and UI labels.
+//!
+//! Every value enters through [`Parameters::set`], which validates before it assigns, so a
+//! rejected value never replaces the last good one. Values are SI.
+
+mod toml_file;
+
+use std::fmt;
+
+pub use toml_file::TomlError;
+
+/// Standard gravity used for every static quantity, m/s².
+pub const GRAVITY: f64 = 9.81;
+
+/// The vehicle data of the half car (Margolis and Shim 2001 by default).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vehicle {
+    /// Sprung mass m_v, kg.
+    pub body_mass: f64,
+    /// Pitch moment of inertia J_v about the centre of gravity C, kg·m².
+    pub pitch_inertia: f64,
+    /// Horizontal distance l_d from C to the front axle, m.
+    pub front_distance: f64,
+    /// Horizontal distance l_t from C to the rear axle, m.
+    pub rear_distance: f64,
+    /// Front unsprung mass m_d, kg.
+    pub front_unsprung_mass: f64,
+    /// Rear unsprung mass m_t, kg.
+    pub rear_unsprung_mass: f64,
+    /// Front tyre vertical stiffness k_d, N/m.
+    pub front_tire_stiffness: f64,
+    /// Rear tyre vertical stiffness k_t, N/m.
+    pub rear_tire_stiffness: f64,
+    /// Front suspension spring stiffness k_sd, N/m.
+    pub front_spring_stiffness: f64,
+    /// Rear suspension spring stiffness k_st, N/m.
+    pub rear_spring_stiffness: f64,
+    /// Front damper coefficient c_sd, N·s/m.
+    pub front_damping: f64,
+    /// Rear damper coefficient c_st, N·s/m.
+    pub rear_damping: f64,
+}
+
+impl Vehicle {
+    /// Wheelbase l_d + l_t, m.
+    pub fn wheelbase(&self) -> f64 {
+        self.front_distance + self.rear_distance
+    }
+}
+
+impl Default for Vehicle {
+    fn default() -> Self {
+        Self {
+            body_mass: 1500.0,
+            pitch_inertia: 2400.0,
+            front_distance: 1.16,
+            rear_distance: 1.68,
+            front_unsprung_mass: 100.0,
+            rear_unsprung_mass: 100.0,
+            front_tire_stiffness: 300_000.0,
+            rear_tire_stiffness: 300_000.0,
+            front_spring_stiffness: 30_000.0,
+            rear_spring_stiffness: 30_000.0,
+            front_damping: 500.0,
+            rear_damping: 500.0,
+        }
+    }
+}
+
+/// Where the road elevation under the tyres comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RoadSource {
+    /// Random road from the Gillespie PSD (road.G0, road.nu0).
+    Gillespie,
+    /// Random road from an ISO 8608 class (road.isoClass).
+    Iso8608,
+    /// Samples (x, z) from a file (road.profileFile); the front end loads it.
+    Profile,
+    /// A single bump (road.event*).
+    Bump,
+    /// A single pothole (road.event*).
+    Pothole,
+    /// A step up or down (road.event*).
+    Step,
+    /// Elevations supplied from outside (FMU inputs); flat for the core's own runs.
+    External,
+}
+
+impl RoadSource {
+    /// Every source, in the order the UI offers them.
+    pub const ALL: [RoadSource; 7] = [
+        RoadSource::Gillespie,
+        RoadSource::Iso8608,
+        RoadSource::Profile,
+        RoadSource::Bump,
+        RoadSource::Pothole,
+        RoadSource::Step,
+        RoadSource::External,
+    ];
+
+    /// The key used in files and on the command line.
+    pub fn key(self) -> &'static str {
+        match self {
+            RoadSource::Gillespie => "gillespie",
+            RoadSource::Iso8608 => "iso8608",
+            RoadSource::Profile => "profile",
+            RoadSource::Bump => "bump",
+            RoadSource::Pothole => "pothole",
+            RoadSource::Step => "step",
+            RoadSource::External => "external",
+        }
+    }
+
+    /// Whether the road is a stationary random process with a known PSD.
+    pub fn is_random(self) -> bool {
+        matches!(self, RoadSource::Gillespie | RoadSource::Iso8608)
+    }
+}
+
+/// ISO 8608 road class, A (best) to H (worst).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum IsoClass {
+    /// G_d(n_0) = 16e-6 m³
+    A,
+    /// G_d(n_0) = 64e-6 m³
+    B,
+    /// G_d(n_0) = 256e-6 m³
+    C,
+    /// G_d(n_0) = 1024e-6 m³
+    D,
+    /// G_d(n_0) = 4096e-6 m³
+    E,
+    /// G_d(n_0) = 16384e-6 m³
+    F,
+    /// G_d(n_0) = 65536e-6 m³
+    G,
+    /// G_d(n_0) = 262144e-6 m³
+    H,
+}
+
+impl IsoClass {
+    /// Every class, best first.
+    pub const ALL: [IsoClass; 8] = [
+        IsoClass::A,
+        IsoClass::B,
+        IsoClass::C,
+        IsoClass::D,
+        IsoClass::E,
+        IsoClass::F,
+        IsoClass::G,
+        IsoClass::H,
+    ];
+
+    /// The class letter.
+    pub fn key(self) -> &'static str {
+        ["A", "B", "C", "D", "E", "F", "G", "H"][self as usize]
+    }
+
+    /// Geometric mean displacement PSD of the class at n_0 = 0.1 cycles/m, m³.
+    pub fn mean_psd_at_reference(self) -> f64 {
+        // Each class is four times the one before, starting at 16e-6 m³ for A.
+        16e-6 * 4f64.powi(self as i32)
+    }
+}
+
+/// Shape of a bump or pothole profile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventShape {
+    /// h·sin(π·s), s ∈ [0, 1]: a sharp-edged hump.
+    HalfSine,
+    /// h·(1 − cos(2π·s))/2: smooth at both ends.
+    Cosine,
+}
+
+impl EventShape {
+    /// Every shape.
+    pub const ALL: [EventShape; 2] = [EventShape::HalfSine, EventShape::Cosine];
+
+    /// The key used in files and on the command line.
+    pub fn key(self) -> &'static str {
+        match self {
+            EventShape::HalfSine => "halfSine",
+            EventShape::Cosine => "cosine",
+        }
+    }
+}
+
+/// Road description and forward speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadParameters {
+    /// Where the elevation comes from.
+    pub source: RoadSource,
+    /// Gillespie roughness magnitude G_0.
+    pub roughness_magnitude: f64,
+    /// Gillespie cutoff wavenumber ν_0, cycles/m.
+    pub cutoff_wavenumber: f64,
+    /// Length L_r of the generated road, m; the random road repeats with this period.
+    pub length: f64,
+    /// Number N of harmonic components of the random road.
+    pub harmonics: u32,
+    /// Seed of the random phases.
+    pub seed: u64,
+    /// Constant forward speed V, m/s.
+    pub speed: f64,
+    /// ISO 8608 class used with [`RoadSource::Iso8608`].
+    pub iso_class: IsoClass,
+    /// File of (x, z) samples used with [`RoadSource::Profile`]; the core never reads it.
+    pub profile_file: String,
+    /// Height of a bump, depth of a pothole, rise of a step (negative: a step down), m.
+    pub event_height: f64,
+    /// Length of a bump or pothole, length of the rise of a step, m.
+    pub event_length: f64,
+    /// Distance from the start of the road to the start of the event, m.
+    pub event_position: f64,
+    /// Profile shape of a bump or pothole.
+    pub event_shape: EventShape,
+}
+
+impl Default for RoadParameters {
+    fn default() -> Self {
+        Self {
+            source: RoadSource::Gillespie,
+            roughness_magnitude: 3.8e-6,
+            cutoff_wavenumber: 0.164,
+            length: 100.0,
+            harmonics: 50,
+            seed: 1,
+            speed: 20.0,
+            iso_class: IsoClass::B,
+            profile_file: String::new(),
+            event_height: 0.05,
+            event_length: 0.5,
+            event_position: 5.0,
+            event_shape: EventShape::Cosine,
+        }
+    }
+}
+
+/// A complete parameter set: vehicle, road and speed.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Parameters {
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// The road and the speed.
+    pub road: RoadParameters,
+}
+
+/// A parameter value as it arrives from a file, a command line or an FMI call.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// A real number (SI units).
+    Real(f64),
+    /// A whole number.
+    Integer(i64),
+    /// A word: an enumeration key or a file name.
+    Text(String),
+}
+
+impl fmt::Display for Value {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Value::Real(v) => write!(f, "{v}"),
+            Value::Integer(v) => write!(f, "{v}"),
+            Value::Text(v) => write!(f, "\"{v}\""),
+        }
+    }
+}
+
+/// What values a parameter accepts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rule {
+    /// A finite real number > 0.
+    Positive,
+    /// A finite real number ≥ 0.
+    NonNegative,
+    /// Any finite real number.
+    Finite,
+    /// A whole number in `min..=max`.
+    IntegerRange {
+        /// Smallest allowed value.
+        min: i64,
+        /// Largest allowed value.
+        max: i64,
+    },
+    /// One of the listed words.
+    OneOf(&'static [&'static str]),
+    /// Any text (a file name).
+    AnyText,
+}
+
+impl fmt::Display for Rule {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Rule::Positive => write!(f, "must be a finite number greater than 0"),
+            Rule::NonNegative => write!(f, "must be a finite number greater than or equal to 0"),
+            Rule::Finite => write!(f, "must be a finite number"),
+            Rule::IntegerRange { min, max } => {
+                write!(f, "must be a whole number from {min} to {max}")
+            }
+            Rule::OneOf(words) => write!(f, "must be one of {}", words.join(", ")),
+            Rule::AnyText => write!(f, "must be text"),
+        }
+    }
+}
+
+/// One entry of the vocabulary.
+#[derive(Debug, Clone, Copy)]
+pub struct ParameterSpec {
+    /// Dotted key, e.g. `front.springStiffness`.
+    pub key: &'static str,
+    /// The paper's symbol, e.g. `k_sd`.
+    pub symbol: &'static str,
+    /// SI unit as written in MODEL.md (`N/m`, `kg.m2`, `-` for none).
+    pub unit: &'static str,
+    /// One-line meaning.
+    pub description: &'static str,
+    /// What is accepted.
+    pub rule: Rule,
+    get: fn(&Parameters) -> Value,
+    put: fn(&mut Parameters, &Value),
+}
+
+impl ParameterSpec {
+    /// The current value of this parameter in `params`.
+    pub fn get(&self, params: &Parameters) -> Value {
+        (self.get)(params)
+    }
+
+    /// Whether the parameter belongs to the vehicle (as opposed to the road).
+    pub fn is_vehicle(&self) -> bool {
+        !self.key.starts_with("road.")
+    }
+
+    /// Checks `value` against the rule and converts it to the stored form.
+    pub fn check(&self, value: &Value) -> Result<Value, ParameterError> {
+        let reject = || ParameterError::Invalid {
+            key: self.key.to_string(),
+            value: value.to_string(),
+            rule: self.rule,
+        };
+        let real = |v: &Value| match v {
+            Value::Real(x) => Some(*x),
+            Value::Integer(i) => Some(*i as f64),
+            Value::Text(_) => None,
+        };
+        match self.rule {
+            Rule::Positive => match real(value) {
+                Some(x) if x.is_finite() && x > 0.0 => Ok(Value::Real(x)),
+                _ => Err(reject()),
+            },
+            Rule::NonNegative => match real(value) {
+                Some(x) if x.is_finite() && x >= 0.0 => Ok(Value::Real(x)),
+                _ => Err(reject()),
+            },
+            Rule::Finite => match real(value) {
+                Some(x) if x.is_finite() => Ok(Value::Real(x)),
+                _ => Err(reject()),
+            },
+            Rule::IntegerRange { min, max } => {
+                let whole = match value {
+                    Value::Integer(i) => Some(*i),
+                    // A real that is exactly whole (as FMI or a UI may send) is accepted.
+                    Value::Real(x) if x.fract() == 0.0 && x.abs() < 9.0e15 => Some(*x as i64),
+                    _ => None,
+                };
+                match whole {
+                    Some(i) if (min..=max).contains(&i) => Ok(Value::Integer(i)),
+                    _ => Err(reject()),
+                }
+            }
+            Rule::OneOf(words) => match value {
+                Value::Text(t) => words
+                    .iter()
+                    .find(|w| w.eq_ignore_ascii_case(t))
+                    .map(|w| Value::Text((*w).to_string()))
+                    .ok_or_else(reject),
+                _ => Err(reject()),
+            },
+            Rule::AnyText => match value {
+                Value::Text(t) => Ok(Value::Text(t.clone())),
+                _ => Err(reject()),
+            },
+        }
+    }
+}
+
+/// Why a parameter was not accepted.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParameterError {
+    /// No parameter has this key.
+    UnknownKey(String),
+    /// A `KEY=VALUE` assignment without `=`.
+    NotAnAssignment(String),
+    /// The value breaks the parameter's rule.
+    Invalid {
+        /// The key.
+        key: String,
+        /// The value as given.
+        value: String,
+        /// The rule it breaks.
+        rule: Rule,
+    },
+}
+
+impl fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParameterError::UnknownKey(key) => {
+                let suggestion = closest_key(key)
+                    .map(|k| format!(" (did you mean {k}?)"))
+                    .unwrap_or_default();
+                write!(
+                    f,
+                    "unknown parameter `{key}`{suggestion}; known parameters: {}",
+                    PARAMETERS
+                        .iter()
+                        .map(|p| p.key)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
+            ParameterError::NotAnAssignment(text) => {
+                write!(
+                    f,
+                    "`{text}` is not an assignment: write KEY=VALUE, e.g. body.mass=1500"
+                )
+            }
+            ParameterError::Invalid { key, value, rule } => {
+                write!(f, "invalid value {value} for `{key}`: {rule}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParameterError {}
+
+fn closest_key(key: &str) -> Option<&'static str> {
+    let lower = key.to_ascii_lowercase();
+    PARAMETERS
+        .iter()
+        .map(|p| p.key)
+        .find(|k| k.to_ascii_lowercase() == lower || k.ends_with(&format!(".{key}")))
+}
+
+fn real(value: &Value) -> f64 {
+    match value {
+        Value::Real(x) => *x,
+        Value::Integer(i) => *i as f64,
+        Value::Text(_) => unreachable!("checked values of real parameters are real"),
+    }
+}
+
+fn integer(value: &Value) -> i64 {
+    match value {
+        Value::Integer(i) => *i,
+        _ => unreachable!("checked values of integer parameters are integers"),
+    }
+}
+
+fn text(value: &Value) -> &str {
+    match value {
+        Value::Text(t) => t,
+        _ => unreachable!("checked values of text parameters are text"),
+    }
+}
+
+const SOURCE_KEYS: &[&str] = &[
+    "gillespie",
+    "iso8608",
+    "profile",
+    "bump",
+    "pothole",
+    "step",
+    "external",
+];
+const CLASS_KEYS: &[&str] = &["A", "B", "C", "D", "E", "F", "G", "H"];
+const SHAPE_KEYS: &[&str] = &["halfSine", "cosine"];
+
+macro_rules! real_parameter {
+    ($key:literal, $symbol:literal, $unit:literal, $rule:expr, $description:literal, $($field:ident).+) => {
+        ParameterSpec {
+            key: $key,
+            symbol: $symbol,
+            unit: $unit,
+            description: $description,
+            rule: $rule,
+            get: |p| Value::Real(p.$($field).+),
+            put: |p, v| p.$($field).+ = real(v),
+        }
+    };
+}
+
+/// Every parameter, in the order of MODEL.md §3 (vehicle first, then road).
+pub static PARAMETERS: &[ParameterSpec] = &[
+    real_parameter!(
+        "body.mass",
+        "m_v",
+        "kg",
+        Rule::Positive,
+        "sprung mass",
+        vehicle.body_mass
+    ),
+    real_parameter!(
+        "body.pitchInertia",
+        "J_v",
+        "kg.m2",
+        Rule::Positive,
+        "pitch moment of inertia about the centre of gravity C",
+        vehicle.pitch_inertia
+    ),
+    real_parameter!(
+        "body.frontDistance",
+        "l_d",
+        "m",
+        Rule::Positive,
+        "horizontal distance from C to the front axle",
+        vehicle.front_distance
+    ),
+    real_parameter!(
+        "body.rearDistance",
+        "l_t",
+        "m",
+        Rule::Positive,
+        "horizontal distance from C to the rear axle",
+        vehicle.rear_distance
+    ),
+    real_parameter!(
+        "front.unsprungMass",
+        "m_d",
+        "kg",
+        Rule::Positive,
+        "front axle unsprung mass",
+        vehicle.front_unsprung_mass
+    ),
+    real_parameter!(
+        "rear.unsprungMass",
+        "m_t",
+        "kg",
+        Rule::Positive,
+        "rear axle unsprung mass",
+        vehicle.rear_unsprung_mass
+    ),
+    real_parameter!(
+        "front.tireStiffness",
+        "k_d",
+        "N/m",
+        Rule::Positive,
+        "front tyre vertical stiffness",
+        vehicle.front_tire_stiffness
+    ),
+    real_parameter!(
+        "rear.tireStiffness",
+        "k_t",
+        "N/m",
+        Rule::Positive,
+        "rear tyre vertical stiffness",
+        vehicle.rear_tire_stiffness
+    ),
+    real_parameter!(
+        "front.springStiffness",
+        "k_sd",
+        "N/m",
+        Rule::Positive,
+        "front suspension spring stiffness",
+        vehicle.front_spring_stiffness
+    ),
+    real_parameter!(
+        "rear.springStiffness",
+        "k_st",
+        "N/m",
+        Rule::Positive,
+        "rear suspension spring stiffness",
+        vehicle.rear_spring_stiffness
+    ),
+    real_parameter!(
+        "front.damping",
+        "c_sd",
+        "N.s/m",
+        Rule::NonNegative,
+        "front damper coefficient",
+        vehicle.front_damping
+    ),
+    real_parameter!(
+        "rear.damping",
+        "c_st",
+        "N.s/m",
+        Rule::NonNegative,
+        "rear damper coefficient",
+        vehicle.rear_damping
+    ),
+    real_parameter!(
+        "road.G0",
+        "G_0",
+        "m/cycle",
+        Rule::Positive,
+        "roughness magnitude of the Gillespie PSD",
+        road.roughness_magnitude
+    ),
+    real_parameter!(
+        "road.nu0",
+        "nu_0",
+        "1/m",
+        Rule::Positive,
+        "cutoff wavenumber of the Gillespie PSD, cycles/m",
+        road.cutoff_wavenumber
+    ),
+    real_parameter!(
+        "road.length",
+        "L_r",
+        "m",
+        Rule::Positive,
+        "length of the generated road (its period)",
+        road.length
+    ),
+    ParameterSpec {
+        key: "road.harmonics",
+        symbol: "N",
+        unit: "-",
+        description: "number of harmonic components of the random road",
+        rule: Rule::IntegerRange {
+            min: 1,
+            max: 100_000,
+        },
+        get: |p| Value::Integer(i64::from(p.road.harmonics)),
+        put: |p, v| p.road.harmonics = u32::try_from(integer(v)).expect("range checked"),
+    },
+    ParameterSpec {
+        key: "road.seed",
+        symbol: "-",
+        unit: "-",
+        description: "seed of the random phases",
+        rule: Rule::IntegerRange {
+            min: 0,
+            max: i64::MAX,
+        },
+        get: |p| Value::Integer(i64::try_from(p.road.seed).unwrap_or(i64::MAX)),
+        put: |p, v| p.road.seed = u64::try_from(integer(v)).expect("range checked"),
+    },
+    real_parameter!(
+        "road.speed",
+        "V",
+        "m/s",
+        Rule::Positive,
+        "constant forward speed",
+        road.speed
+    ),
+    ParameterSpec {
+        key: "road.source",
+        symbol: "-",
+        unit: "-",
+        description: "where the road comes from",
+        rule: Rule::OneOf(SOURCE_KEYS),
+        get: |p| Value::Text(p.road.source.key().to_string()),
+        put: |p, v| {
+            p.road.source = *RoadSource::ALL
+                .iter()
+                .find(|s| s.key() == text(v))
+                .expect("checked against the list");
+        },
+    },
+    ParameterSpec {
+        key: "road.isoClass",
+        symbol: "-",
+        unit: "-",
+        description: "ISO 8608 road class A (smooth) to H (very rough)",
+        rule: Rule::OneOf(CLASS_KEYS),
+        get: |p| Value::Text(p.road.iso_class.key().to_string()),
+        put: |p, v| {
+            p.road.iso_class = *IsoClass::ALL
+                .iter()
+                .find(|c| c.key() == text(v))
+                .expect("checked against the list");
+        },
+    },
+    ParameterSpec {
+        key: "road.profileFile",
+        symbol: "-",
+        unit: "-",
+        description: "CSV file of x_m,elevation_m samples (road.source = profile)",
+        rule: Rule::AnyText,
+        get: |p| Value::Text(p.road.profile_file.clone()),
+        put: |p, v| p.road.profile_file = text(v).to_string(),
+    },
+    real_parameter!(
+        "road.eventHeight",
+        "h",
+        "m",
+        Rule::Finite,
+        "bump height, pothole depth or step rise (negative: step down)",
+        road.event_height
+    ),
+    real_parameter!(
+        "road.eventLength",
+        "l_e",
+        "m",
+        Rule::Positive,
+        "length of a bump or pothole, or of the rise of a step",
+        road.event_length
+    ),
+    real_parameter!(
+        "road.eventPosition",
+        "x_e",
+        "m",
+        Rule::NonNegative,
+        "distance from the start of the road to the start of the event",
+        road.event_position
+    ),
+    ParameterSpec {
+        key: "road.eventShape",
+        symbol: "-",
+        unit: "-",
+        description: "shape of a bump or pothole: halfSine or cosine",
+        rule: Rule::OneOf(SHAPE_KEYS),
+        get: |p| Value::Text(p.road.event_shape.key().to_string()),
+        put: |p, v| {
+            p.road.event_shape = *EventShape::ALL
+                .iter()
+                .find(|s| s.key() == text(v))
+                .expect("checked against the list");
+        },
+    },
+];
+
+/// The vocabulary entry for `key`.
+pub fn spec(key: &str) -> Result<&'static ParameterSpec, ParameterError> {
+    PARAMETERS
+        .iter()
+        .find(|p| p.key == key)
+        .ok_or_else(|| ParameterError::UnknownKey(key.to_string()))
+}
+
+impl Parameters {
+    /// The value of the parameter `key`.
+    pub fn get(&self, key: &str) -> Result<Value, ParameterError> {
+        Ok(spec(key)?.get(self))
+    }
+
+    /// Sets `key` to `value` after checking it; on error nothing changes.
+    pub fn set(&mut self, key: &str, value: &Value) -> Result<(), ParameterError> {
+        let spec = spec(key)?;
+        let checked = spec.check(value)?;
+        (spec.put)(self, &checked);
+        Ok(())
+    }
+
+    /// Sets `key` from text as typed on a command line or in a form: a number, or a word.
+    pub fn set_from_text(&mut self, key: &str, text: &str) -> Result<(), ParameterError> {
+        let spec = spec(key)?;
+        let text = text.trim();
+        let value = match spec.rule {
+            Rule::OneOf(_) | Rule::AnyText => Value::Text(text.to_string()),
+            Rule::IntegerRange { .. } => text
+                .parse::<i64>()
+                .map_or_else(|_| Value::Text(text.to_string()), Value::Integer),
+            _ => text
+                .parse::<f64>()
+                .map_or_else(|_| Value::Text(text.to_string()), Value::Real),
+        };
+        self.set(key, &value)
+    }
+
+    /// Applies a `KEY=VALUE` assignment.
+    pub fn apply_assignment(&mut self, assignment: &str) -> Result<(), ParameterError> {
+        let Some((key, value)) = assignment.split_once('=') else {
+            return Err(ParameterError::NotAnAssignment(assignment.to_string()));
+        };
+        self.set_from_text(key.trim(), value)
+    }
+
+    /// Checks every value against its rule (useful after building a set field by field).
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        for spec in PARAMETERS {
+            spec.check(&spec.get(self))?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_match_the_model_reference() {
+        let p = Parameters::default();
+        p.validate().unwrap();
+        assert_eq!(p.get("body.mass").unwrap(), Value::Real(1500.0));
+        assert_eq!(
+            p.get("front.tireStiffness").unwrap(),
+            Value::Real(300_000.0)
+        );
+        assert_eq!(p.get("road.harmonics").unwrap(), Value::Integer(50));
+        assert_eq!(
+            p.get("road.source").unwrap(),
+            Value::Text("gillespie".into())
+        );
+        assert_eq!(p.get("road.isoClass").unwrap(), Value::Text("B".into()));
+    }
+
+    #[test]
+    fn every_key_is_unique_and_round_trips_through_set() {
+        let mut seen = std::collections::HashSet::new();
+        for spec in PARAMETERS {
+            assert!(seen.insert(spec.key), "duplicate key {}", spec.key);
+            let mut p = Parameters::default();
+            let value = spec.get(&p);
+            p.set(spec.key, &value).unwrap();
+            assert_eq!(p, Parameters::default(), "{}", spec.key);
+        }
+    }
+
+    #[test]
+    fn invalid_values_are_rejected_and_leave_the_last_good_value() {
+        let mut p = Parameters::default();
+        for (key, text) in [
+            ("body.mass", "-1"),
+            ("body.mass", "0"),
+            ("body.mass", "NaN"),
+            ("body.mass", "inf"),
+            ("front.damping", "-0.1"),
+            ("road.harmonics", "0"),
+            ("road.harmonics", "100001"),
+            ("road.harmonics", "2.5"),
+            ("road.source", "gravel"),
+            ("road.isoClass", "Z"),
+        ] {
+            let err = p.set_from_text(key, text).unwrap_err();
+            let message = err.to_string();
+            assert!(message.contains(key), "{message}");
+            assert!(message.contains(text.trim()), "{message}");
+            assert!(message.contains("must"), "{message}");
+        }
+        assert_eq!(p, Parameters::default());
+    }
+
+    #[test]
+    fn damping_may_be_zero_and_words_are_case_insensitive() {
+        let mut p = Parameters::default();
+        p.set_from_text("front.damping", "0").unwrap();
+        p.set_from_text("road.source", "ISO8608").unwrap();
+        p.set_from_text("road.isoClass", "d").unwrap();
+        assert_eq!(p.vehicle.front_damping, 0.0);
+        assert_eq!(p.road.source, RoadSource::Iso8608);
+        assert_eq!(p.road.iso_class, IsoClass::D);
+    }
+
+    #[test]
+    fn unknown_keys_name_the_key_and_suggest_a_fix() {
+        let mut p = Parameters::default();
+        let message = p.apply_assignment("mass=3").unwrap_err().to_string();
+        assert!(message.contains("unknown parameter `mass`"), "{message}");
+        assert!(message.contains("did you mean body.mass"), "{message}");
+    }
+
+    #[test]
+    fn iso_class_means_follow_the_standard() {
+        let expected = [
+            16.0, 64.0, 256.0, 1024.0, 4096.0, 16384.0, 65536.0, 262_144.0,
+        ];
+        for (class, mean) in IsoClass::ALL.iter().zip(expected) {
+            assert!((class.mean_psd_at_reference() - mean * 1e-6).abs() < 1e-18);
+        }
+    }
+}

@@ -1,0 +1,140 @@
+//! A measured or user-supplied profile: samples (x, z) joined by straight lines.
+
+use super::RoadError;
+
+/// Samples of a road profile, x strictly increasing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProfileRoad {
+    x: Vec<f64>,
+    z: Vec<f64>,
+}
+
+impl ProfileRoad {
+    /// A profile from distances `x` (m, strictly increasing) and elevations `z` (m).
+    pub fn new(x: Vec<f64>, z: Vec<f64>) -> Result<Self, RoadError> {
+        if x.len() != z.len() {
+            return Err(RoadError(format!(
+                "a profile needs as many elevations as distances ({} vs {})",
+                z.len(),
+                x.len()
+            )));
+        }
+        if x.len() < 2 {
+            return Err(RoadError("a profile needs at least 2 samples".into()));
+        }
+        for (i, (xi, zi)) in x.iter().zip(&z).enumerate() {
+            if !xi.is_finite() || !zi.is_finite() {
+                return Err(RoadError(format!(
+                    "sample {} is not a finite number",
+                    i + 1
+                )));
+            }
+        }
+        if let Some(i) = x.windows(2).position(|w| w[1] <= w[0]) {
+            return Err(RoadError(format!(
+                "distances must increase: sample {} (x = {}) does not come after x = {}",
+                i + 2,
+                x[i + 1],
+                x[i]
+            )));
+        }
+        Ok(Self { x, z })
+    }
+
+    /// Parses CSV text with columns `x_m,elevation_m` (a header line is optional; blank
+    /// lines and lines starting with `#` are skipped). Errors name the line.
+    pub fn from_csv_str(text: &str) -> Result<Self, RoadError> {
+        let (mut x, mut z) = (Vec::new(), Vec::new());
+        for (number, line) in text.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() || line.starts_with('#') {
+                continue;
+            }
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            let parsed: Option<(f64, f64)> = match fields.as_slice() {
+                [a, b, ..] => a.parse().ok().zip(b.parse().ok()),
+                _ => None,
+            };
+            match parsed {
+                Some((a, b)) => {
+                    x.push(a);
+                    z.push(b);
+                }
+                // The first non-numeric line is the header.
+                None if x.is_empty() && !fields.is_empty() && fields[0].parse::<f64>().is_err() => {
+                }
+                None => {
+                    return Err(RoadError(format!(
+                        "line {}: expected two numbers `x_m,elevation_m`, found `{line}`",
+                        number + 1
+                    )));
+                }
+            }
+        }
+        Self::new(x, z)
+    }
+
+    /// First distance, m.
+    pub fn start(&self) -> f64 {
+        self.x[0]
+    }
+
+    /// Last distance, m.
+    pub fn end(&self) -> f64 {
+        self.x[self.x.len() - 1]
+    }
+
+    /// The samples.
+    pub fn samples(&self) -> (&[f64], &[f64]) {
+        (&self.x, &self.z)
+    }
+
+    /// The smallest distance between two samples, m.
+    pub fn finest_spacing(&self) -> f64 {
+        self.x
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Elevation at `x` by linear interpolation; held at the first and last sample
+    /// outside the profile.
+    pub fn elevation(&self, x: f64) -> f64 {
+        if x <= self.x[0] {
+            return self.z[0];
+        }
+        let last = self.x.len() - 1;
+        if x >= self.x[last] {
+            return self.z[last];
+        }
+        let i = self.x.partition_point(|&xi| xi <= x) - 1;
+        let s = (x - self.x[i]) / (self.x[i + 1] - self.x[i]);
+        self.z[i] + s * (self.z[i + 1] - self.z[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_with_header_and_comments_parses_and_interpolates() {
+        let p = ProfileRoad::from_csv_str("# measured\nx_m,elevation_m\n0,0\n1,0.01\n\n3,-0.01\n")
+            .unwrap();
+        assert_eq!(p.elevation(0.5), 0.005);
+        assert!((p.elevation(2.0) - 0.0).abs() < 1e-15);
+        assert_eq!(p.elevation(-4.0), 0.0);
+        assert_eq!(p.elevation(9.0), -0.01);
+        assert_eq!(p.finest_spacing(), 1.0);
+    }
+
+    #[test]
+    fn bad_csv_names_the_line() {
+        let err = ProfileRoad::from_csv_str("x_m,elevation_m\n0,0\n1,abc\n").unwrap_err();
+        assert!(err.0.contains("line 3"), "{err}");
+        let err = ProfileRoad::from_csv_str("0,0\n2,0\n1,0\n").unwrap_err();
+        assert!(err.0.contains("must increase"), "{err}");
+        let err = ProfileRoad::from_csv_str("0,0\n").unwrap_err();
+        assert!(err.0.contains("at least 2"), "{err}");
+    }
+}

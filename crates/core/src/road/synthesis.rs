@@ -1,0 +1,263 @@
+//! Random road synthesis (the paper's method): z(x) = Σ A_i·cos(2π·ν_i·x + φ_i).
+//!
+//! Harmonic i (1…N) sits at ν_i = i/L so the road repeats exactly with its length L, and
+//! stands for the band [(i − ½)/L, (i + ½)/L]. Its amplitude is A_i = √(2·∫ G dν) over that
+//! band: the mid-point value G(ν_i)·Δν would miss much of the variance where G falls like
+//! ν⁻⁴. Phases are uniform on [0, 2π) from ChaCha20 seeded with the road seed, whose output
+//! is fixed by its specification, so a seed gives the same road on every platform.
+
+use std::f64::consts::TAU;
+
+use rand_chacha::ChaCha20Rng;
+use rand_chacha::rand_core::{Rng, SeedableRng};
+
+use super::psd::RoadPsd;
+use crate::model::Input;
+
+/// A synthesised random road.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicRoad {
+    /// The spectrum it was drawn from.
+    pub psd: RoadPsd,
+    /// Period and nominal length L, m.
+    pub length: f64,
+    /// ν_i, cycles/m.
+    pub wavenumbers: Vec<f64>,
+    /// A_i, m.
+    pub amplitudes: Vec<f64>,
+    /// φ_i, rad.
+    pub phases: Vec<f64>,
+    /// The wavenumber band the harmonics cover together, cycles/m (clipped to the PSD's
+    /// support).
+    pub band: (f64, f64),
+}
+
+/// A uniform number on [0, 1) from the top 53 bits of one 64-bit draw: written out here so
+/// that it can never change with a library's sampling code.
+fn unit_interval(rng: &mut ChaCha20Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+impl HarmonicRoad {
+    /// Draws a road of `harmonics` components over `length` from `psd`.
+    pub fn synthesize(psd: RoadPsd, length: f64, harmonics: usize, seed: u64) -> Self {
+        let mut rng = ChaCha20Rng::seed_from_u64(seed);
+        let spacing = 1.0 / length;
+        let wavenumbers: Vec<f64> = (1..=harmonics).map(|i| i as f64 * spacing).collect();
+        let amplitudes = wavenumbers
+            .iter()
+            .map(|nu| (2.0 * psd.band_integral(nu - spacing / 2.0, nu + spacing / 2.0)).sqrt())
+            .collect();
+        let phases = (0..harmonics)
+            .map(|_| TAU * unit_interval(&mut rng))
+            .collect();
+        let (lo, hi) = psd.support();
+        let band = (
+            (0.5 * spacing).max(lo),
+            ((harmonics as f64 + 0.5) * spacing).min(hi),
+        );
+        Self {
+            psd,
+            length,
+            wavenumbers,
+            amplitudes,
+            phases,
+            band,
+        }
+    }
+
+    /// Elevation at distance `x`, m; periodic with [`HarmonicRoad::length`].
+    pub fn elevation(&self, x: f64) -> f64 {
+        // Reduce x to one period first, then each harmonic's cycles, so that far down the
+        // road the cosine arguments stay small and keep their digits.
+        let s = (x / self.length).rem_euclid(1.0);
+        self.amplitudes
+            .iter()
+            .zip(&self.phases)
+            .enumerate()
+            .map(|(i, (a, phi))| a * (TAU * ((i + 1) as f64 * s).fract() + phi).cos())
+            .sum()
+    }
+
+    /// The variance of the profile over one period, Σ A_i²/2, m².
+    pub fn variance(&self) -> f64 {
+        self.amplitudes.iter().map(|a| a * a / 2.0).sum()
+    }
+
+    /// The variance the PSD puts in the covered band, ∫ G dν, m².
+    pub fn expected_variance(&self) -> f64 {
+        self.psd.band_integral(self.band.0, self.band.1)
+    }
+
+    /// Front and rear elevations at x_k = start + k·dx (rear at x_k − `wheelbase`),
+    /// k = 0..n. Each harmonic is advanced by a complex rotation per sample, refreshed
+    /// from an exact cosine every [`REFRESH`] samples so that rounding cannot build up.
+    pub fn sample_pair(&self, start: f64, dx: f64, n: usize, wheelbase: f64) -> Vec<Input> {
+        let m = self.amplitudes.len();
+        let rotation_cos: Vec<f64> = self
+            .wavenumbers
+            .iter()
+            .map(|nu| (TAU * nu * dx).cos())
+            .collect();
+        let rotation_sin: Vec<f64> = self
+            .wavenumbers
+            .iter()
+            .map(|nu| (TAU * nu * dx).sin())
+            .collect();
+        // Re(A·c·e^(−jα)) = A·cos α·Re c + A·sin α·Im c with α = 2π·ν·wheelbase.
+        let rear_cos: Vec<f64> = (0..m)
+            .map(|i| self.amplitudes[i] * (TAU * self.wavenumbers[i] * wheelbase).cos())
+            .collect();
+        let rear_sin: Vec<f64> = (0..m)
+            .map(|i| self.amplitudes[i] * (TAU * self.wavenumbers[i] * wheelbase).sin())
+            .collect();
+        let mut re = vec![0.0; m];
+        let mut im = vec![0.0; m];
+        let mut out = Vec::with_capacity(n);
+        for k in 0..n {
+            if k % REFRESH == 0 {
+                let s = ((start + dx * k as f64) / self.length).rem_euclid(1.0);
+                for i in 0..m {
+                    let angle = TAU * ((i + 1) as f64 * s).fract() + self.phases[i];
+                    (im[i], re[i]) = angle.sin_cos();
+                }
+            } else {
+                for i in 0..m {
+                    let (r, j) = (re[i], im[i]);
+                    re[i] = r * rotation_cos[i] - j * rotation_sin[i];
+                    im[i] = r * rotation_sin[i] + j * rotation_cos[i];
+                }
+            }
+            out.push(Input::from([
+                lane_dot(&self.amplitudes, &re),
+                lane_dot(&rear_cos, &re) + lane_dot(&rear_sin, &im),
+            ]));
+        }
+        out
+    }
+}
+
+/// Samples between exact refreshes of the rotating phasors.
+pub const REFRESH: usize = 256;
+
+/// Σ a_i·b_i with four independent partial sums, which the compiler turns into SIMD.
+fn lane_dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut lanes = [0.0; 4];
+    let chunks = a.len() / 4 * 4;
+    for (ca, cb) in a[..chunks].chunks_exact(4).zip(b[..chunks].chunks_exact(4)) {
+        for l in 0..4 {
+            lanes[l] += ca[l] * cb[l];
+        }
+    }
+    let tail: f64 = a[chunks..]
+        .iter()
+        .zip(&b[chunks..])
+        .map(|(x, y)| x * y)
+        .sum();
+    lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::IsoClass;
+
+    fn gillespie() -> RoadPsd {
+        RoadPsd::Gillespie {
+            roughness_magnitude: 3.8e-6,
+            cutoff_wavenumber: 0.164,
+        }
+    }
+
+    #[test]
+    fn same_seed_same_road_other_seed_other_road() {
+        let a = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1);
+        let b = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1);
+        let c = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 2);
+        assert_eq!(a, b);
+        assert_ne!(a.phases, c.phases);
+        assert!(a.phases.iter().all(|p| (0.0..TAU).contains(p)));
+    }
+
+    /// The phases of seed 1 are fixed by the ChaCha20 specification and our 53-bit mapping;
+    /// a change here means every saved result would change.
+    #[test]
+    fn seed_one_phases_are_stable() {
+        let mut rng = ChaCha20Rng::seed_from_u64(1);
+        let first = rng.next_u64();
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 3, 1);
+        assert_eq!(
+            road.phases[0],
+            TAU * ((first >> 11) as f64 / (1u64 << 53) as f64)
+        );
+    }
+
+    #[test]
+    fn sample_variance_over_a_period_equals_the_psd_band_integral() {
+        for (psd, length, n) in [
+            (gillespie(), 100.0, 50),
+            (gillespie(), 250.0, 2000),
+            (RoadPsd::Iso8608 { class: IsoClass::D }, 400.0, 1000),
+        ] {
+            let road = HarmonicRoad::synthesize(psd, length, n, 7);
+            let samples = 8 * n;
+            let z: Vec<f64> = (0..samples)
+                .map(|k| road.elevation(length * k as f64 / samples as f64))
+                .collect();
+            let mean = z.iter().sum::<f64>() / samples as f64;
+            let var = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / samples as f64;
+            let expected = road.expected_variance();
+            assert!(
+                (var - expected).abs() < 1e-9 * expected,
+                "{var} vs {expected}"
+            );
+            assert!((road.variance() - expected).abs() < 1e-12 * expected);
+        }
+    }
+
+    /// Why band integrals: at the lowest wavenumbers the mid-point rule G(ν_i)·Δν is far off.
+    #[test]
+    fn midpoint_rule_would_miss_variance_at_low_wavenumbers() {
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1);
+        let dnu = 0.01;
+        let midpoint = gillespie().density(road.wavenumbers[0]) * dnu;
+        let band = road.amplitudes[0].powi(2) / 2.0;
+        assert!(band > 1.5 * midpoint, "{band} vs {midpoint}");
+    }
+
+    #[test]
+    fn iso_band_is_clipped_and_outside_harmonics_are_silent() {
+        let iso = RoadPsd::Iso8608 { class: IsoClass::B };
+        let road = HarmonicRoad::synthesize(iso, 100.0, 400, 3);
+        assert_eq!(road.band, (0.011, 2.83));
+        // Harmonic 300 (2.995..3.005 cycles/m) lies above the ISO band.
+        assert_eq!(road.amplitudes[299], 0.0);
+        // At L = 200 m harmonic 1 covers 0.0025..0.0075 (outside), harmonic 2 covers
+        // 0.0075..0.0125, of which 0.011..0.0125 is inside.
+        let road = HarmonicRoad::synthesize(iso, 200.0, 10, 3);
+        assert_eq!(road.amplitudes[0], 0.0);
+        let inside = iso.band_integral(0.011, 0.0125);
+        assert!((road.amplitudes[1] - (2.0 * inside).sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn rotating_phasors_equal_direct_evaluation() {
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 11);
+        let (dx, wheelbase) = (0.02, 2.84);
+        let pairs = road.sample_pair(3.0, dx, 3000, wheelbase);
+        for (k, pair) in pairs.iter().enumerate() {
+            let x = 3.0 + dx * k as f64;
+            assert!((pair[0] - road.elevation(x)).abs() < 1e-13);
+            assert!((pair[1] - road.elevation(x - wheelbase)).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn profile_repeats_with_its_length() {
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 5);
+        for x in [0.0, 13.7, 99.9] {
+            assert!((road.elevation(x) - road.elevation(x + 1000.0)).abs() < 1e-14);
+            assert!((road.elevation(x) - road.elevation(x - 100.0)).abs() < 1e-14);
+        }
+    }
+}
