@@ -9,12 +9,16 @@ use std::env;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+const USAGE: &str =
+    "usage: cargo xtask <task>\n\ntasks:\n  test    formatting, lints and every test";
+
 fn main() -> ExitCode {
     let task = env::args().nth(1);
     let result = match task.as_deref() {
         Some("test") => test(),
-        _ => {
-            eprintln!("usage: cargo xtask <task>\n\ntasks:\n  test    formatting, lints and every test");
+        Some(other) => Err(format!("unknown task `{other}`\n\n{USAGE}")),
+        None => {
+            eprintln!("{USAGE}");
             return ExitCode::from(2);
         }
     };
@@ -61,7 +65,14 @@ fn test() -> Result<(), String> {
     )?;
     run(
         "cargo clippy --all-targets -- -D warnings",
-        cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
+        cargo().args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]),
     )?;
     // Release: the numeric tests step hundreds of thousands of exact updates, and the
     // release build is shared with the FMU packaging.

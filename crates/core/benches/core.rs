@@ -1,1 +1,85 @@
-fn main() {}
+//! Speed of the core, measured (never asserted in tests). Figures to read:
+//! - `step/*`: one simulation step, defaults, dt = 1 ms, 100 m at 20 m/s (5001 samples),
+//!   road evaluation and all 16 outputs included; the throughput line gives steps/s.
+//!   `step/state_update_only` is the in-run baseline: the bare Φ·x + Γ·u update.
+//! - `analysis/whole_default`: modes + statics + 400-point FRF + 5 s simulation + metrics.
+//! - `road/synthesis_1km_1cm_1000_harmonics`: synthesis and 100 001 samples.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use halfcar_core::model::{Input, State};
+use halfcar_core::road::{HarmonicRoad, Road, RoadPsd};
+use halfcar_core::simulation::{InitialState, simulate};
+use halfcar_core::{Analysis, AnalysisOptions, HalfCarModel, Parameters};
+
+fn step(c: &mut Criterion) {
+    let p = Parameters::default();
+    let model = HalfCarModel::new(&p.vehicle);
+    let road = Road::from_parameters(&p.road, None).unwrap();
+    let (speed, wheelbase, dt) = (p.road.speed, p.vehicle.wheelbase(), 1e-3);
+    let duration = p.road.length / speed;
+    let samples = (duration / dt).round() as u64 + 1;
+    let mut group = c.benchmark_group("step");
+    group.throughput(Throughput::Elements(samples));
+    group.bench_function("simulate_default_road", |b| {
+        b.iter(|| {
+            simulate(
+                &model,
+                black_box(&road),
+                speed,
+                wheelbase,
+                dt,
+                duration,
+                InitialState::Rest,
+            )
+            .unwrap()
+        });
+    });
+    let step = model.discretize(dt).unwrap();
+    let inputs = road.tyre_inputs(speed, wheelbase, dt, samples as usize);
+    group.bench_function("state_update_only", |b| {
+        b.iter(|| {
+            let mut x = State::zeros();
+            for w in black_box(&inputs).windows(2) {
+                x = step.advance(&x, &w[0], &w[1]);
+            }
+            x
+        });
+    });
+    group.bench_function("road_by_direct_cosines", |b| {
+        b.iter(|| {
+            (0..samples)
+                .map(|k| {
+                    let x = speed * dt * k as f64;
+                    Input::from([road.elevation(x), road.elevation(x - wheelbase)])
+                })
+                .fold(0.0, |acc, u| acc + u[0])
+        });
+    });
+    group.finish();
+}
+
+fn analysis(c: &mut Criterion) {
+    let p = Parameters::default();
+    let options = AnalysisOptions::default();
+    c.bench_function("analysis/whole_default", |b| {
+        b.iter(|| Analysis::run(black_box(&p), None, &options).unwrap());
+    });
+}
+
+fn road(c: &mut Criterion) {
+    let psd = RoadPsd::Gillespie {
+        roughness_magnitude: 3.8e-6,
+        cutoff_wavenumber: 0.164,
+    };
+    c.bench_function("road/synthesis_1km_1cm_1000_harmonics", |b| {
+        b.iter(|| {
+            let road = HarmonicRoad::synthesize(psd, 1000.0, 1000, black_box(1));
+            road.sample(0.0, 0.01, 100_001)
+        });
+    });
+}
+
+criterion_group!(benches, step, analysis, road);
+criterion_main!(benches);

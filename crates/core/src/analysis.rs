@@ -126,19 +126,15 @@ impl RoadSummary {
         let count = ((length / road.natural_spacing()).ceil() as usize).max(2);
         let spacing = length / count as f64;
         let samples: Vec<(f64, f64)> = (0..=count)
-            .map(|k| {
-                let x = start + spacing * k as f64;
-                (x, road.elevation(x))
-            })
+            .map(|k| start + spacing * k as f64)
+            .zip(sample(road, start, spacing, count + 1))
             .collect();
         // The last sample repeats the first of the next period: leave it out of the variance.
         let z: Vec<f64> = samples[..count].iter().map(|s| s.1).collect();
         let mean = z.iter().sum::<f64>() / z.len() as f64;
         let sample_variance = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
         let iri_count = (length / IRI_SPACING).round() as usize;
-        let iri_profile: Vec<f64> = (0..=iri_count)
-            .map(|k| road.elevation(start + IRI_SPACING * k as f64))
-            .collect();
+        let iri_profile = sample(road, start, IRI_SPACING, iri_count + 1);
         let (band, expected_variance) = match road {
             Road::Harmonic(h) => (Some(h.band), Some(h.expected_variance())),
             _ => (None, None),
@@ -152,6 +148,16 @@ impl RoadSummary {
             spacing,
             samples,
         }
+    }
+}
+
+/// `n` elevations of `road` from `start` every `dx` metres.
+fn sample(road: &Road, start: f64, dx: f64, n: usize) -> Vec<f64> {
+    match road {
+        Road::Harmonic(h) => h.sample(start, dx, n),
+        _ => (0..n)
+            .map(|k| road.elevation(start + dx * k as f64))
+            .collect(),
     }
 }
 

@@ -90,50 +90,90 @@ impl HarmonicRoad {
     }
 
     /// Front and rear elevations at x_k = start + k·dx (rear at x_k − `wheelbase`),
-    /// k = 0..n. Each harmonic is advanced by a complex rotation per sample, refreshed
-    /// from an exact cosine every [`REFRESH`] samples so that rounding cannot build up.
+    /// k = 0..n.
     pub fn sample_pair(&self, start: f64, dx: f64, n: usize, wheelbase: f64) -> Vec<Input> {
-        let m = self.amplitudes.len();
-        let rotation_cos: Vec<f64> = self
-            .wavenumbers
-            .iter()
-            .map(|nu| (TAU * nu * dx).cos())
-            .collect();
-        let rotation_sin: Vec<f64> = self
-            .wavenumbers
-            .iter()
-            .map(|nu| (TAU * nu * dx).sin())
-            .collect();
         // Re(A·c·e^(−jα)) = A·cos α·Re c + A·sin α·Im c with α = 2π·ν·wheelbase.
+        let angle = |i: usize| TAU * self.wavenumbers[i] * wheelbase;
+        let m = self.amplitudes.len();
         let rear_cos: Vec<f64> = (0..m)
-            .map(|i| self.amplitudes[i] * (TAU * self.wavenumbers[i] * wheelbase).cos())
+            .map(|i| self.amplitudes[i] * angle(i).cos())
             .collect();
         let rear_sin: Vec<f64> = (0..m)
-            .map(|i| self.amplitudes[i] * (TAU * self.wavenumbers[i] * wheelbase).sin())
+            .map(|i| self.amplitudes[i] * angle(i).sin())
             .collect();
-        let mut re = vec![0.0; m];
-        let mut im = vec![0.0; m];
-        let mut out = Vec::with_capacity(n);
-        for k in 0..n {
-            if k % REFRESH == 0 {
-                let s = ((start + dx * k as f64) / self.length).rem_euclid(1.0);
-                for i in 0..m {
-                    let angle = TAU * ((i + 1) as f64 * s).fract() + self.phases[i];
-                    (im[i], re[i]) = angle.sin_cos();
-                }
-            } else {
-                for i in 0..m {
-                    let (r, j) = (re[i], im[i]);
-                    re[i] = r * rotation_cos[i] - j * rotation_sin[i];
-                    im[i] = r * rotation_sin[i] + j * rotation_cos[i];
-                }
-            }
-            out.push(Input::from([
-                lane_dot(&self.amplitudes, &re),
-                lane_dot(&rear_cos, &re) + lane_dot(&rear_sin, &im),
-            ]));
+        let mut bank = PhasorBank::new(self, start, dx);
+        (0..n)
+            .map(|k| {
+                bank.move_to(self, k);
+                Input::from([
+                    lane_dot(&self.amplitudes, &bank.re),
+                    lane_dot(&rear_cos, &bank.re) + lane_dot(&rear_sin, &bank.im),
+                ])
+            })
+            .collect()
+    }
+
+    /// Elevations at x_k = start + k·dx, k = 0..n: the same as [`HarmonicRoad::elevation`]
+    /// to rounding, at a fraction of the cost.
+    pub fn sample(&self, start: f64, dx: f64, n: usize) -> Vec<f64> {
+        let mut bank = PhasorBank::new(self, start, dx);
+        (0..n)
+            .map(|k| {
+                bank.move_to(self, k);
+                lane_dot(&self.amplitudes, &bank.re)
+            })
+            .collect()
+    }
+}
+
+/// The phasors e^(j(2π·ν_i·x_k + φ_i)) of every harmonic along an evenly spaced walk. Each
+/// sample rotates them by e^(j2π·ν_i·dx); every [`REFRESH`] samples they are recomputed
+/// exactly so that rounding cannot build up.
+struct PhasorBank {
+    start: f64,
+    dx: f64,
+    rotation_cos: Vec<f64>,
+    rotation_sin: Vec<f64>,
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl PhasorBank {
+    fn new(road: &HarmonicRoad, start: f64, dx: f64) -> Self {
+        let m = road.amplitudes.len();
+        Self {
+            start,
+            dx,
+            rotation_cos: road
+                .wavenumbers
+                .iter()
+                .map(|nu| (TAU * nu * dx).cos())
+                .collect(),
+            rotation_sin: road
+                .wavenumbers
+                .iter()
+                .map(|nu| (TAU * nu * dx).sin())
+                .collect(),
+            re: vec![0.0; m],
+            im: vec![0.0; m],
         }
-        out
+    }
+
+    /// Moves to sample `k`, which must be the previous sample plus one (or 0).
+    fn move_to(&mut self, road: &HarmonicRoad, k: usize) {
+        if k.is_multiple_of(REFRESH) {
+            let s = ((self.start + self.dx * k as f64) / road.length).rem_euclid(1.0);
+            for (i, (re, im)) in self.re.iter_mut().zip(&mut self.im).enumerate() {
+                let angle = TAU * ((i + 1) as f64 * s).fract() + road.phases[i];
+                (*im, *re) = angle.sin_cos();
+            }
+        } else {
+            for i in 0..self.re.len() {
+                let (r, j) = (self.re[i], self.im[i]);
+                self.re[i] = r * self.rotation_cos[i] - j * self.rotation_sin[i];
+                self.im[i] = r * self.rotation_sin[i] + j * self.rotation_cos[i];
+            }
+        }
     }
 }
 
@@ -249,6 +289,16 @@ mod tests {
             let x = 3.0 + dx * k as f64;
             assert!((pair[0] - road.elevation(x)).abs() < 1e-13);
             assert!((pair[1] - road.elevation(x - wheelbase)).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn single_track_sampling_equals_direct_evaluation() {
+        let road = HarmonicRoad::synthesize(gillespie(), 1000.0, 1000, 4);
+        let z = road.sample(-5.0, 0.01, 2000);
+        for (k, v) in z.iter().enumerate().step_by(7) {
+            let x = -5.0 + 0.01 * k as f64;
+            assert!((v - road.elevation(x)).abs() < 1e-13, "x = {x}");
         }
     }
 

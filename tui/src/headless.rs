@@ -1,0 +1,566 @@
+//! The headless subcommands: each turns a parameter set into one JSON or CSV document.
+//!
+//! Output shapes are a contract with scripts (README, "Command line"): add fields, never
+//! rename or remove them.
+
+use std::fmt::Write as _;
+
+use halfcar_core::analysis::RoadSummary;
+use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
+use halfcar_core::metrics::{RideMetrics, spectral_metrics, time_metrics};
+use halfcar_core::modes::{COORDINATE_KEYS, Mode, modes};
+use halfcar_core::params::{PARAMETERS, Rule, Value};
+use halfcar_core::road::Road;
+use halfcar_core::simulation::{InitialState, TimeResponse, simulate};
+use halfcar_core::statics::StaticEquilibrium;
+use halfcar_core::{HalfCarModel, Parameters, Signal};
+use serde_json::{Map, Value as Json, json};
+
+use crate::cli::{Format, InputChoice, StartChoice};
+
+/// Everything a subcommand needs besides its own options.
+pub struct Context {
+    /// The parameter set.
+    pub params: Parameters,
+    /// The profile samples, for a profile road.
+    pub profile: Option<halfcar_core::road::ProfileRoad>,
+}
+
+impl Context {
+    fn model(&self) -> HalfCarModel {
+        HalfCarModel::new(&self.params.vehicle)
+    }
+
+    fn road(&self) -> Result<Road, String> {
+        Road::from_parameters(&self.params.road, self.profile.clone()).map_err(|e| e.to_string())
+    }
+
+    fn speed(&self) -> f64 {
+        self.params.road.speed
+    }
+
+    fn wheelbase(&self) -> f64 {
+        self.params.vehicle.wheelbase()
+    }
+}
+
+fn pretty(value: &Json) -> String {
+    let mut text = serde_json::to_string_pretty(value).expect("JSON values serialise");
+    text.push('\n');
+    text
+}
+
+/// `halfcar modes`
+pub fn modes_command(ctx: &Context, format: Format) -> Result<String, String> {
+    let modes = modes(&ctx.model()).map_err(|e| e.to_string())?;
+    match format {
+        Format::Json => Ok(pretty(
+            &json!({ "modes": modes.iter().map(mode_json).collect::<Vec<_>>() }),
+        )),
+        Format::Csv => {
+            let mut out = String::from("label,frequency_hz,damped_frequency_hz,damping_ratio");
+            for key in COORDINATE_KEYS {
+                let _ = write!(out, ",{key}.magnitude,{key}.phase_deg");
+            }
+            out.push('\n');
+            for m in &modes {
+                let _ = write!(
+                    out,
+                    "{},{},{},{}",
+                    m.label.key(),
+                    m.frequency_hz,
+                    m.damped_frequency_hz,
+                    m.damping_ratio
+                );
+                for c in m.shape {
+                    let _ = write!(out, ",{},{}", c.norm(), c.arg().to_degrees());
+                }
+                out.push('\n');
+            }
+            Ok(out)
+        }
+    }
+}
+
+fn mode_json(m: &Mode) -> Json {
+    let mut shape = Map::new();
+    let mut energy = Map::new();
+    for (i, key) in COORDINATE_KEYS.iter().enumerate() {
+        shape.insert(
+            (*key).to_string(),
+            json!({ "magnitude": m.shape[i].norm(), "phase_deg": m.shape[i].arg().to_degrees() }),
+        );
+        energy.insert((*key).to_string(), json!(m.energy_fraction[i]));
+    }
+    json!({
+        "label": m.label.key(),
+        "frequency_hz": m.frequency_hz,
+        "damped_frequency_hz": m.damped_frequency_hz,
+        "damping_ratio": m.damping_ratio,
+        "eigenvalue": { "re": m.eigenvalue.re, "im": m.eigenvalue.im },
+        "shape": shape,
+        "energy_fraction": energy,
+    })
+}
+
+/// `halfcar static`
+pub fn static_command(ctx: &Context, format: Format) -> String {
+    let s = StaticEquilibrium::new(&ctx.params.vehicle);
+    let fields = [
+        ("front_axle_load_n", s.front_axle_load),
+        ("rear_axle_load_n", s.rear_axle_load),
+        ("front_tire_load_n", s.front_tire_load),
+        ("rear_tire_load_n", s.rear_tire_load),
+        ("front_spring_deflection_m", s.front_spring_deflection),
+        ("rear_spring_deflection_m", s.rear_spring_deflection),
+        ("front_tire_deflection_m", s.front_tire_deflection),
+        ("rear_tire_deflection_m", s.rear_tire_deflection),
+        ("body_bounce_m", s.body_bounce),
+        ("body_pitch_rad", s.body_pitch),
+        ("front_wheel_displacement_m", s.front_wheel_displacement),
+        ("rear_wheel_displacement_m", s.rear_wheel_displacement),
+    ];
+    match format {
+        Format::Json => pretty(&Json::Object(
+            fields
+                .iter()
+                .map(|(k, v)| ((*k).to_string(), json!(v)))
+                .collect(),
+        )),
+        Format::Csv => {
+            let header: Vec<&str> = fields.iter().map(|f| f.0).collect();
+            let values: Vec<String> = fields.iter().map(|f| f.1.to_string()).collect();
+            format!("{}\n{}\n", header.join(","), values.join(","))
+        }
+    }
+}
+
+/// Options of `halfcar frf`.
+pub struct FrfOptions {
+    /// Lowest frequency, Hz.
+    pub fmin: f64,
+    /// Highest frequency, Hz.
+    pub fmax: f64,
+    /// Number of points.
+    pub points: usize,
+    /// Which input.
+    pub input: InputChoice,
+}
+
+/// `halfcar frf`
+pub fn frf_command(ctx: &Context, options: &FrfOptions, format: Format) -> Result<String, String> {
+    if !(options.fmin.is_finite() && options.fmin > 0.0) {
+        return Err(format!(
+            "--fmin {}: must be a finite frequency in Hz greater than 0",
+            options.fmin
+        ));
+    }
+    if !(options.fmax.is_finite() && options.fmax > options.fmin) {
+        return Err(format!(
+            "--fmax {}: must be finite and greater than --fmin {}",
+            options.fmax, options.fmin
+        ));
+    }
+    if !(1..=1_000_000).contains(&options.points) {
+        return Err(format!(
+            "--points {}: must be from 1 to 1000000",
+            options.points
+        ));
+    }
+    let delay = ctx.wheelbase() / ctx.speed();
+    let excitation = match options.input {
+        InputChoice::Road => Excitation::Road { delay },
+        InputChoice::Front => Excitation::FrontOnly,
+        InputChoice::Rear => Excitation::RearOnly,
+    };
+    let grid = log_grid(options.fmin, options.fmax, options.points);
+    let frf = FrequencyResponse::compute(&ctx.model(), excitation, &grid);
+    Ok(match format {
+        Format::Json => {
+            let responses: Map<String, Json> = frf
+                .responses
+                .iter()
+                .map(|r| {
+                    (
+                        r.signal.key().to_string(),
+                        json!({
+                            "unit": format!("{}/m", r.signal.unit()),
+                            "magnitude": r.magnitude,
+                            "phase_deg": r.phase_deg,
+                        }),
+                    )
+                })
+                .collect();
+            pretty(&json!({
+                "input": input_name(options.input),
+                "speed_m_per_s": ctx.speed(),
+                "wheelbase_delay_s": delay,
+                "frequency_hz": frf.frequency_hz,
+                "responses": responses,
+            }))
+        }
+        Format::Csv => {
+            let mut out = String::from("frequency_hz");
+            for r in &frf.responses {
+                let key = r.signal.key();
+                let _ = write!(out, ",{key}.magnitude,{key}.phase_deg");
+            }
+            out.push('\n');
+            for (i, f) in frf.frequency_hz.iter().enumerate() {
+                let _ = write!(out, "{f}");
+                for r in &frf.responses {
+                    let _ = write!(out, ",{},{}", r.magnitude[i], r.phase_deg[i]);
+                }
+                out.push('\n');
+            }
+            out
+        }
+    })
+}
+
+fn input_name(input: InputChoice) -> &'static str {
+    match input {
+        InputChoice::Road => "road",
+        InputChoice::Front => "front",
+        InputChoice::Rear => "rear",
+    }
+}
+
+/// `halfcar road`
+pub fn road_command(ctx: &Context, format: Format) -> Result<String, String> {
+    let road = ctx.road()?;
+    let summary = RoadSummary::of(&road);
+    Ok(match format {
+        Format::Csv => {
+            let mut out = String::from("x_m,elevation_m\n");
+            for (x, z) in &summary.samples {
+                let _ = writeln!(out, "{x},{z}");
+            }
+            out
+        }
+        Format::Json => {
+            let speed = ctx.speed();
+            pretty(&json!({
+                "source": ctx.params.road.source.key(),
+                "length_m": summary.length,
+                "spacing_m": summary.spacing,
+                "samples": summary.samples.len(),
+                "harmonics": match &road { Road::Harmonic(h) => json!(h.wavenumbers.len()), _ => Json::Null },
+                "nu_min": summary.band.map(|b| b.0),
+                "nu_max": summary.band.map(|b| b.1),
+                "temporal_band_hz": summary.band.map(|b| [b.0 * speed, b.1 * speed]),
+                "expected_variance_m2": summary.expected_variance,
+                "sample_variance_m2": summary.sample_variance,
+                "rms_m": summary.sample_variance.sqrt(),
+                "iri_m_per_km": summary.iri,
+            }))
+        }
+    })
+}
+
+/// Options of `halfcar simulate`.
+pub struct SimulateOptions {
+    /// Time step, s.
+    pub dt: f64,
+    /// Duration, s; default road length / speed.
+    pub duration: Option<f64>,
+    /// Initial state.
+    pub start: StartChoice,
+}
+
+fn run_simulation(
+    ctx: &Context,
+    dt: f64,
+    duration: Option<f64>,
+    start: InitialState,
+) -> Result<(Road, TimeResponse), String> {
+    let road = ctx.road()?;
+    let duration = duration.unwrap_or(road.length() / ctx.speed());
+    let response = simulate(
+        &ctx.model(),
+        &road,
+        ctx.speed(),
+        ctx.wheelbase(),
+        dt,
+        duration,
+        start,
+    )
+    .map_err(|e| e.to_string())?;
+    Ok((road, response))
+}
+
+/// `halfcar simulate`
+pub fn simulate_command(
+    ctx: &Context,
+    options: &SimulateOptions,
+    format: Format,
+) -> Result<String, String> {
+    let start = match options.start {
+        StartChoice::Rest => InitialState::Rest,
+        StartChoice::SteadyState => InitialState::SteadyState,
+    };
+    let (_, response) = run_simulation(ctx, options.dt, options.duration, start)?;
+    Ok(match format {
+        Format::Csv => {
+            let mut out = String::from("time");
+            for s in Signal::ALL {
+                let _ = write!(out, ",{}", s.key());
+            }
+            out.push('\n');
+            for (t, values) in response.time.iter().zip(&response.values) {
+                let _ = write!(out, "{t}");
+                for v in values {
+                    let _ = write!(out, ",{v}");
+                }
+                out.push('\n');
+            }
+            out
+        }
+        Format::Json => {
+            let signals: Map<String, Json> = Signal::ALL
+                .iter()
+                .map(|s| (s.key().to_string(), json!(response.column(*s))))
+                .collect();
+            pretty(&json!({ "time": response.time, "signals": signals }))
+        }
+    })
+}
+
+fn metrics_json(m: &RideMetrics) -> Json {
+    let rms: Map<String, Json> = Signal::ALL
+        .iter()
+        .map(|s| (s.key().to_string(), json!(m.rms_of(*s))))
+        .collect();
+    json!({
+        "body_acceleration_rms_m_s2": m.rms_of(Signal::BodyBounceAcceleration),
+        "weighted_acceleration_rms_m_s2": m.weighted_acceleration_rms,
+        "comfort": m.comfort,
+        "front_suspension_travel_rms_m": m.rms_of(Signal::FrontSuspensionTravel),
+        "rear_suspension_travel_rms_m": m.rms_of(Signal::RearSuspensionTravel),
+        "front_tire_force_rms_n": m.rms_of(Signal::FrontTireForce),
+        "rear_tire_force_rms_n": m.rms_of(Signal::RearTireForce),
+        "front_relative_tire_load": m.front_relative_tire_load,
+        "rear_relative_tire_load": m.rear_relative_tire_load,
+        "front_lift_off": m.front_lift_off,
+        "rear_lift_off": m.rear_lift_off,
+        "front_first_lift_off_s": m.front_first_lift_off,
+        "rear_first_lift_off_s": m.rear_first_lift_off,
+        "rms": rms,
+    })
+}
+
+/// The metrics of both domains, as the `metrics` subcommand and the summary use them.
+pub struct MetricsReport {
+    /// From the response PSD (random roads).
+    pub spectral: Option<RideMetrics>,
+    /// From the time response.
+    pub time: RideMetrics,
+    /// The static tyre loads the relative loads refer to.
+    pub statics: StaticEquilibrium,
+    /// How the time response started.
+    pub start: InitialState,
+    /// Its duration, s.
+    pub duration: f64,
+}
+
+/// Computes both kinds of metrics; a random road starts on its steady state.
+pub fn metrics_report(
+    ctx: &Context,
+    dt: f64,
+    duration: Option<f64>,
+) -> Result<MetricsReport, String> {
+    let road = ctx.road()?;
+    let start = if matches!(road, Road::Harmonic(_)) {
+        InitialState::SteadyState
+    } else {
+        InitialState::Rest
+    };
+    let (road, response) = run_simulation(ctx, dt, duration, start)?;
+    let model = ctx.model();
+    let statics = StaticEquilibrium::new(&ctx.params.vehicle);
+    let spectral = match &road {
+        Road::Harmonic(h) => Some(spectral_metrics(
+            &model,
+            &statics,
+            &h.psd,
+            ctx.speed(),
+            ctx.wheelbase(),
+            (h.band.0 * ctx.speed(), h.band.1 * ctx.speed()),
+        )),
+        _ => None,
+    };
+    Ok(MetricsReport {
+        spectral,
+        time: time_metrics(&response, &statics),
+        statics,
+        start,
+        duration: response.time.last().copied().unwrap_or(0.0),
+    })
+}
+
+/// `halfcar metrics`
+pub fn metrics_command(
+    ctx: &Context,
+    dt: f64,
+    duration: Option<f64>,
+    format: Format,
+) -> Result<String, String> {
+    let report = metrics_report(ctx, dt, duration)?;
+    match format {
+        Format::Json => Ok(pretty(&json!({
+            "static_tire_load_n": { "front": report.statics.front_tire_load, "rear": report.statics.rear_tire_load },
+            "frequency_domain": report.spectral.as_ref().map(metrics_json),
+            "time_domain": metrics_json(&report.time),
+            "time_domain_run": {
+                "start": match report.start { InitialState::Rest => "rest", InitialState::SteadyState => "steady-state" },
+                "duration_s": report.duration,
+                "time_step_s": dt,
+            },
+        }))),
+        Format::Csv => {
+            let mut out = String::from("domain,signal,rms\n");
+            let mut rows = |domain: &str, m: &RideMetrics| {
+                for s in Signal::ALL {
+                    let _ = writeln!(out, "{domain},{},{}", s.key(), m.rms_of(s));
+                }
+                let _ = writeln!(
+                    out,
+                    "{domain},body.weightedAcceleration,{}",
+                    m.weighted_acceleration_rms
+                );
+            };
+            if let Some(m) = &report.spectral {
+                rows("frequency", m);
+            }
+            rows("time", &report.time);
+            Ok(out)
+        }
+    }
+}
+
+/// `halfcar params`
+pub fn params_command(ctx: &Context, json_output: bool) -> String {
+    if !json_output {
+        return ctx.params.to_toml_string();
+    }
+    let list: Vec<Json> = PARAMETERS
+        .iter()
+        .map(|p| {
+            let value = match p.get(&ctx.params) {
+                Value::Real(x) => json!(x),
+                Value::Integer(i) => json!(i),
+                Value::Text(t) => json!(t),
+            };
+            let allowed = match p.rule {
+                Rule::OneOf(words) => json!(words),
+                _ => Json::Null,
+            };
+            json!({
+                "key": p.key,
+                "symbol": p.symbol,
+                "unit": p.unit,
+                "description": p.description,
+                "rule": p.rule.to_string(),
+                "allowed": allowed,
+                "value": value,
+            })
+        })
+        .collect();
+    pretty(&json!({ "parameters": list }))
+}
+
+/// The analysis summary of the parameter set, as plain text for a terminal.
+pub fn summary(ctx: &Context) -> Result<String, String> {
+    let p = &ctx.params;
+    let modes = modes(&ctx.model()).map_err(|e| e.to_string())?;
+    let s = StaticEquilibrium::new(&p.vehicle);
+    let report = metrics_report(ctx, 1e-3, None)?;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "HalfCar: m_v = {} kg, J_v = {} kg·m², l_d = {} m, l_t = {} m; road {} at {} m/s over {} m\n",
+        p.vehicle.body_mass,
+        p.vehicle.pitch_inertia,
+        p.vehicle.front_distance,
+        p.vehicle.rear_distance,
+        p.road.source.key(),
+        p.road.speed,
+        p.road.length
+    );
+    let _ = writeln!(out, "Modes                 f (Hz)   f_d (Hz)   zeta (%)");
+    for m in &modes {
+        let _ = writeln!(
+            out,
+            "  {:<18} {:>7.3}   {:>8.3}   {:>8.2}",
+            m.label.key(),
+            m.frequency_hz,
+            m.damped_frequency_hz,
+            100.0 * m.damping_ratio
+        );
+    }
+    let _ = writeln!(out, "\nStatic equilibrium              front      rear");
+    let _ = writeln!(
+        out,
+        "  axle load (N)            {:>9.1} {:>9.1}",
+        s.front_axle_load, s.rear_axle_load
+    );
+    let _ = writeln!(
+        out,
+        "  spring deflection (mm)   {:>9.2} {:>9.2}",
+        1e3 * s.front_spring_deflection,
+        1e3 * s.rear_spring_deflection
+    );
+    let _ = writeln!(
+        out,
+        "  tyre deflection (mm)     {:>9.2} {:>9.2}",
+        1e3 * s.front_tire_deflection,
+        1e3 * s.rear_tire_deflection
+    );
+    let _ = writeln!(
+        out,
+        "  body settles {:.2} mm at C, pitch {:.3} deg",
+        -1e3 * s.body_bounce,
+        s.body_pitch.to_degrees()
+    );
+    let _ = writeln!(
+        out,
+        "\nRide ({}, {:.1} s)          spectral      time",
+        if report.start == InitialState::SteadyState {
+            "steady state"
+        } else {
+            "from rest"
+        },
+        report.duration
+    );
+    let row = |name: &str, f: &dyn Fn(&RideMetrics) -> f64| {
+        let spectral = report
+            .spectral
+            .as_ref()
+            .map_or("-".to_string(), |m| format!("{:.4}", f(m)));
+        format!("  {name:<27}{spectral:>10} {:>9.4}\n", f(&report.time))
+    };
+    out.push_str(&row("body acceleration (m/s²)", &|m| {
+        m.rms_of(Signal::BodyBounceAcceleration)
+    }));
+    out.push_str(&row("Wk-weighted a_w (m/s²)", &|m| {
+        m.weighted_acceleration_rms
+    }));
+    out.push_str(&row("front travel RMS (mm)", &|m| {
+        1e3 * m.rms_of(Signal::FrontSuspensionTravel)
+    }));
+    out.push_str(&row("rear travel RMS (mm)", &|m| {
+        1e3 * m.rms_of(Signal::RearSuspensionTravel)
+    }));
+    out.push_str(&row("front tyre load RMS / static", &|m| {
+        m.front_relative_tire_load
+    }));
+    out.push_str(&row("rear tyre load RMS / static", &|m| {
+        m.rear_relative_tire_load
+    }));
+    let comfort = report
+        .spectral
+        .as_ref()
+        .map_or(&report.time.comfort, |m| &m.comfort);
+    let _ = writeln!(out, "  comfort (ISO 2631-1): {comfort}");
+    Ok(out)
+}
