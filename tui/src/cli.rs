@@ -130,7 +130,12 @@ pub enum Command {
         /// Initial state.
         #[arg(long, value_enum, default_value_t = StartChoice::Rest)]
         start: StartChoice,
+        /// Also report on stderr how long the core took (simulation only, no formatting).
+        #[arg(long)]
+        timing: bool,
     },
+    /// The linear model as matrices: ẋ = A·x + B·u, y = C·x + D·u (JSON).
+    Statespace,
     /// Ride metrics: comfort, suspension working space, road holding.
     Metrics {
         #[command(flatten)]

@@ -8,6 +8,7 @@ use std::fmt::Write as _;
 use halfcar_core::analysis::RoadSummary;
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
 use halfcar_core::metrics::{RideMetrics, spectral_metrics, time_metrics};
+use halfcar_core::model::{INPUTS, SIGNALS, STATES};
 use halfcar_core::modes::{COORDINATE_KEYS, Mode, modes};
 use halfcar_core::params::{PARAMETERS, Rule, Value};
 use halfcar_core::road::Road;
@@ -266,6 +267,8 @@ pub struct SimulateOptions {
     pub duration: Option<f64>,
     /// Initial state.
     pub start: StartChoice,
+    /// Report the core's time on stderr.
+    pub timing: bool,
 }
 
 fn run_simulation(
@@ -299,7 +302,18 @@ pub fn simulate_command(
         StartChoice::Rest => InitialState::Rest,
         StartChoice::SteadyState => InitialState::SteadyState,
     };
+    let started = std::time::Instant::now();
     let (_, response) = run_simulation(ctx, options.dt, options.duration, start)?;
+    if options.timing {
+        let elapsed = started.elapsed().as_secs_f64();
+        let steps = response.time.len().saturating_sub(1).max(1);
+        eprintln!(
+            "halfcar: core simulation of {} samples took {:.6} s ({:.1} ns per step)",
+            response.time.len(),
+            elapsed,
+            elapsed * 1e9 / steps as f64
+        );
+    }
     Ok(match format {
         Format::Csv => {
             let mut out = String::from("time");
@@ -436,6 +450,29 @@ pub fn metrics_command(
             Ok(out)
         }
     }
+}
+
+/// `halfcar statespace`
+pub fn statespace_command(ctx: &Context) -> String {
+    let m = ctx.model();
+    let rows = |matrix: &dyn Fn(usize, usize) -> f64, r: usize, c: usize| -> Json {
+        json!(
+            (0..r)
+                .map(|i| (0..c).map(|j| matrix(i, j)).collect::<Vec<f64>>())
+                .collect::<Vec<_>>()
+        )
+    };
+    let states: Vec<&str> = Signal::ALL[..STATES].iter().map(|s| s.key()).collect();
+    pretty(&json!({
+        "states": states,
+        "inputs": ["front.roadElevation", "rear.roadElevation"],
+        "outputs": Signal::ALL.iter().map(|s| s.key()).collect::<Vec<_>>(),
+        "wheelbase_delay_s": ctx.wheelbase() / ctx.speed(),
+        "A": rows(&|i, j| m.a[(i, j)], STATES, STATES),
+        "B": rows(&|i, j| m.b[(i, j)], STATES, INPUTS),
+        "C": rows(&|i, j| m.c[(i, j)], SIGNALS, STATES),
+        "D": rows(&|i, j| m.d[(i, j)], SIGNALS, INPUTS),
+    }))
 }
 
 /// `halfcar params`

@@ -72,12 +72,14 @@ fn run(cli: &Cli) -> Result<String, String> {
             dt,
             duration,
             start,
+            timing,
         }) => headless::simulate_command(
             &ctx,
             &SimulateOptions {
                 dt: *dt,
                 duration: *duration,
                 start: *start,
+                timing: *timing,
             },
             format.or(Format::Csv),
         ),
@@ -86,6 +88,7 @@ fn run(cli: &Cli) -> Result<String, String> {
             dt,
             duration,
         }) => headless::metrics_command(&ctx, *dt, *duration, format.or(Format::Json)),
+        Some(Command::Statespace) => Ok(headless::statespace_command(&ctx)),
         Some(Command::Params { json }) => Ok(headless::params_command(&ctx, *json)),
     }
 }

@@ -23,6 +23,20 @@ pub fn wk(frequency_hz: f64) -> Complex<f64> {
     high_pass * low_pass * transition * step
 }
 
+/// |W_k(f)|², from the same factors in real arithmetic (each |H(jω)|² is a ratio of
+/// polynomials in ω²); what the RMS integrals need, without complex divisions.
+pub fn wk_squared(frequency_hz: f64) -> f64 {
+    let w = TAU * frequency_hz;
+    let r = |f: f64| w / (TAU * f);
+    // Second-order section 1 + s/(Q·ω_c) + (s/ω_c)² at s = jω: (1 − x²)² + (x/Q)².
+    let section = |x: f64, q: f64| (1.0 - x * x).powi(2) + (x / q).powi(2);
+    let high_pass = 1.0 / (1.0 + r(0.4).powi(-4));
+    let low_pass = 1.0 / (1.0 + r(100.0).powi(4));
+    let transition = (1.0 + r(12.5).powi(2)) / section(r(12.5), 0.63);
+    let step = (2.37f64 / 3.35).powi(4) * section(r(2.37), 0.91) / section(r(3.35), 0.91);
+    high_pass * low_pass * transition * step
+}
+
 /// The comfort reactions of ISO 2631-1 annex C that a weighted RMS acceleration falls in
 /// (the ranges overlap, so a value may fall in two).
 pub fn comfort_bands(weighted_rms: f64) -> Vec<&'static str> {
@@ -69,6 +83,18 @@ mod tests {
             assert!(
                 (got - expected).abs() < 0.002,
                 "{f} Hz: {got} vs {expected}"
+            );
+        }
+    }
+
+    #[test]
+    fn real_squared_magnitude_equals_the_complex_cascade() {
+        for i in 0..400 {
+            let f = 10f64.powf(-1.5 + 4.0 * f64::from(i) / 400.0);
+            let (exact, fast) = (wk(f).norm_sqr(), wk_squared(f));
+            assert!(
+                (exact - fast).abs() <= 1e-12 * exact,
+                "{f} Hz: {exact} vs {fast}"
             );
         }
     }

@@ -70,7 +70,11 @@ pub fn response_at(
 ) -> SVector<Complex<f64>, SIGNALS> {
     let x = state_response(model, excitation, frequency_hz);
     let u = excitation.input(std::f64::consts::TAU * frequency_hz);
-    model.c.map(Complex::from) * x + model.d.map(Complex::from) * u
+    // Real matrices times complex vectors, as two real products each: a quarter of the
+    // multiplications of promoting C and D to complex.
+    let re = model.c * x.map(|v| v.re) + model.d * u.map(|v| v.re);
+    let im = model.c * x.map(|v| v.im) + model.d * u.map(|v| v.im);
+    re.zip_map(&im, Complex::new)
 }
 
 /// `points` frequencies spaced evenly in log10 from `fmin` to `fmax` (both included), Hz.

@@ -7,7 +7,9 @@ use std::f64::consts::SQRT_2;
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex as FftComplex;
 
-use crate::comfort::{comfort_label, wk};
+#[cfg(test)]
+use crate::comfort::wk;
+use crate::comfort::{comfort_label, wk_squared};
 use crate::frequency::{Excitation, response_at};
 use crate::model::{HalfCarModel, SIGNALS, Signal};
 use crate::road::psd::RoadPsd;
@@ -95,7 +97,7 @@ pub fn spectral_metrics(
         for (v, r) in variance.iter_mut().zip(response.iter()) {
             *v += r.norm_sqr() * road;
         }
-        weighted += wk(f).norm_sqr() * response[acceleration].norm_sqr() * road;
+        weighted += wk_squared(f) * response[acceleration].norm_sqr() * road;
     }
     let scale = h / 3.0;
     let rms = variance.map(|v| (v * scale).sqrt());
@@ -148,7 +150,7 @@ pub fn weighted_rms(samples: &[f64], dt: f64) -> f64 {
         .skip(1)
         .map(|(k, x)| {
             let f = bin * k.min(n - k) as f64;
-            wk(f).norm_sqr() * x.norm_sqr()
+            wk_squared(f) * x.norm_sqr()
         })
         .sum();
     (total / (n as f64 * n as f64)).sqrt()

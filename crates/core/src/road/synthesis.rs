@@ -10,6 +10,8 @@ use std::f64::consts::TAU;
 
 use rand_chacha::ChaCha20Rng;
 use rand_chacha::rand_core::{Rng, SeedableRng};
+use rustfft::FftPlanner;
+use rustfft::num_complex::Complex;
 
 use super::psd::RoadPsd;
 use crate::model::Input;
@@ -92,6 +94,13 @@ impl HarmonicRoad {
     /// Front and rear elevations at x_k = start + k·dx (rear at x_k − `wheelbase`),
     /// k = 0..n.
     pub fn sample_pair(&self, start: f64, dx: f64, n: usize, wheelbase: f64) -> Vec<Input> {
+        if let Some(period) = self.samples_per_period(dx) {
+            let front = self.one_period(start, period);
+            let rear = self.one_period(start - wheelbase, period);
+            return (0..n)
+                .map(|k| Input::from([front[k % period], rear[k % period]]))
+                .collect();
+        }
         // Re(A·c·e^(−jα)) = A·cos α·Re c + A·sin α·Im c with α = 2π·ν·wheelbase.
         let angle = |i: usize| TAU * self.wavenumbers[i] * wheelbase;
         let m = self.amplitudes.len();
@@ -116,6 +125,10 @@ impl HarmonicRoad {
     /// Elevations at x_k = start + k·dx, k = 0..n: the same as [`HarmonicRoad::elevation`]
     /// to rounding, at a fraction of the cost.
     pub fn sample(&self, start: f64, dx: f64, n: usize) -> Vec<f64> {
+        if let Some(period) = self.samples_per_period(dx) {
+            let one = self.one_period(start, period);
+            return (0..n).map(|k| one[k % period]).collect();
+        }
         let mut bank = PhasorBank::new(self, start, dx);
         (0..n)
             .map(|k| {
@@ -124,7 +137,37 @@ impl HarmonicRoad {
             })
             .collect()
     }
+
+    /// M when `dx` splits the road length into a whole number M of samples (the walk then
+    /// repeats every M samples). The tolerance, 1e-12 relative, keeps the periodic grid
+    /// within rounding of x_k = start + k·dx.
+    fn samples_per_period(&self, dx: f64) -> Option<usize> {
+        let m = self.length / dx;
+        let whole = m.round();
+        (whole >= 2.0 && whole <= MAX_FFT_PERIOD as f64 && (m - whole).abs() <= 1e-12 * whole)
+            .then_some(whole as usize)
+    }
+
+    /// One period of M samples from `start` by one inverse FFT: with ν_i = i/L and
+    /// dx = L/M, z_k = Re Σ A_i·e^(j(2π·i·start/L + φ_i))·e^(j2π·i·k/M), and harmonics
+    /// above M fold onto bin i mod M exactly as the samples alias them.
+    fn one_period(&self, start: f64, period: usize) -> Vec<f64> {
+        let s = (start / self.length).rem_euclid(1.0);
+        let mut spectrum = vec![Complex::new(0.0, 0.0); period];
+        for (i, (a, phi)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
+            let harmonic = i + 1;
+            let phase = TAU * (harmonic as f64 * s).fract() + phi;
+            spectrum[harmonic % period] += Complex::from_polar(*a, phase);
+        }
+        FftPlanner::new()
+            .plan_fft_inverse(period)
+            .process(&mut spectrum);
+        spectrum.into_iter().map(|c| c.re).collect()
+    }
 }
+
+/// Longest period sampled by FFT (2²⁴ samples, 256 MiB of complex numbers at most).
+const MAX_FFT_PERIOD: usize = 1 << 24;
 
 /// The phasors e^(j(2π·ν_i·x_k + φ_i)) of every harmonic along an evenly spaced walk. Each
 /// sample rotates them by e^(j2π·ν_i·dx); every [`REFRESH`] samples they are recomputed
@@ -281,9 +324,31 @@ mod tests {
     }
 
     #[test]
+    fn fft_periods_equal_direct_evaluation() {
+        // 100 m / 0.02 m = 5000 samples a period; 3 periods and a bit; harmonics above
+        // half the period (here up to 6000 > 2500) alias exactly as the samples do.
+        for harmonics in [50, 6000] {
+            let road = HarmonicRoad::synthesize(gillespie(), 100.0, harmonics, 11);
+            let (dx, wheelbase) = (0.02, 2.84);
+            assert_eq!(road.samples_per_period(dx), Some(5000));
+            let pairs = road.sample_pair(3.0, dx, 16_000, wheelbase);
+            for (k, pair) in pairs.iter().enumerate().step_by(13) {
+                let x = 3.0 + dx * k as f64;
+                assert!((pair[0] - road.elevation(x)).abs() < 1e-13, "front at {x}");
+                assert!(
+                    (pair[1] - road.elevation(x - wheelbase)).abs() < 1e-13,
+                    "rear at {x}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn rotating_phasors_equal_direct_evaluation() {
         let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 11);
-        let (dx, wheelbase) = (0.02, 2.84);
+        // 100 m / 0.0213 m is not whole: the phasor path.
+        let (dx, wheelbase) = (0.0213, 2.84);
+        assert_eq!(road.samples_per_period(dx), None);
         let pairs = road.sample_pair(3.0, dx, 3000, wheelbase);
         for (k, pair) in pairs.iter().enumerate() {
             let x = 3.0 + dx * k as f64;
@@ -296,6 +361,10 @@ mod tests {
     fn single_track_sampling_equals_direct_evaluation() {
         let road = HarmonicRoad::synthesize(gillespie(), 1000.0, 1000, 4);
         let z = road.sample(-5.0, 0.01, 2000);
+        let z_phasor = road.sample(-5.0, 0.010_000_1, 2000);
+        for (k, v) in z_phasor.iter().enumerate().step_by(11) {
+            assert!((v - road.elevation(-5.0 + 0.010_000_1 * k as f64)).abs() < 1e-13);
+        }
         for (k, v) in z.iter().enumerate().step_by(7) {
             let x = -5.0 + 0.01 * k as f64;
             assert!((v - road.elevation(x)).abs() < 1e-13, "x = {x}");
