@@ -134,6 +134,21 @@ pub enum Command {
         #[arg(long)]
         timing: bool,
     },
+    /// Response PSD S_y = |H|²·S_z of every signal over a random road, and the RMS from it.
+    Psd {
+        /// Lowest frequency, Hz [default: the road's temporal band].
+        #[arg(long)]
+        fmin: Option<f64>,
+        /// Highest frequency, Hz [default: the road's temporal band].
+        #[arg(long)]
+        fmax: Option<f64>,
+        /// Number of log-spaced frequencies.
+        #[arg(long, default_value_t = 400)]
+        points: usize,
+        /// Write CSV instead of JSON.
+        #[arg(long)]
+        csv: bool,
+    },
     /// The linear model as matrices: ẋ = A·x + B·u, y = C·x + D·u (JSON).
     Statespace,
     /// Ride metrics: comfort, suspension working space, road holding.

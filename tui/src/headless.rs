@@ -7,10 +7,12 @@ use std::fmt::Write as _;
 
 use halfcar_core::analysis::RoadSummary;
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
-use halfcar_core::metrics::{RideMetrics, spectral_metrics, time_metrics};
+use halfcar_core::metrics::{
+    RideMetrics, response_psd, road_psd_in_time, spectral_metrics, time_metrics,
+};
 use halfcar_core::model::{INPUTS, SIGNALS, STATES};
 use halfcar_core::modes::{COORDINATE_KEYS, Mode, modes};
-use halfcar_core::params::{PARAMETERS, Rule, Value};
+use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value};
 use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, TimeResponse, simulate};
 use halfcar_core::statics::StaticEquilibrium;
@@ -271,6 +273,28 @@ pub struct SimulateOptions {
     pub timing: bool,
 }
 
+/// Tells on stderr when a run will not show what the user may think it shows.
+fn warn_about(ctx: &Context, road: &Road, dt: f64) {
+    if ctx.params.road.source == RoadSource::External {
+        eprintln!(
+            "halfcar: warning: road.source = external takes the road from FMU inputs; \
+             the command line drives the car on a flat road"
+        );
+    }
+    if let Road::Harmonic(h) = road {
+        let highest = h.band.1 * ctx.speed();
+        let nyquist = 0.5 / dt;
+        if highest > nyquist {
+            eprintln!(
+                "halfcar: warning: the road has waves up to {highest:.4} Hz at this speed, above \
+                 the {nyquist:.4} Hz that a step of {dt} s can follow; they alias. Use --dt {:.3e} \
+                 or less.",
+                0.5 / highest
+            );
+        }
+    }
+}
+
 fn run_simulation(
     ctx: &Context,
     dt: f64,
@@ -278,6 +302,7 @@ fn run_simulation(
     start: InitialState,
 ) -> Result<(Road, TimeResponse), String> {
     let road = ctx.road()?;
+    warn_about(ctx, &road, dt);
     let duration = duration.unwrap_or(road.length() / ctx.speed());
     let response = simulate(
         &ctx.model(),
@@ -450,6 +475,93 @@ pub fn metrics_command(
             Ok(out)
         }
     }
+}
+
+/// Options of `halfcar psd`.
+pub struct PsdOptions {
+    /// Lowest frequency, Hz (default: the road's band).
+    pub fmin: Option<f64>,
+    /// Highest frequency, Hz (default: the road's band).
+    pub fmax: Option<f64>,
+    /// Number of points.
+    pub points: usize,
+}
+
+/// `halfcar psd`
+pub fn psd_command(ctx: &Context, options: &PsdOptions, format: Format) -> Result<String, String> {
+    let road = ctx.road()?;
+    let Road::Harmonic(h) = &road else {
+        return Err(format!(
+            "a response PSD needs a random road (road.source = gillespie or iso8608), not {}",
+            ctx.params.road.source.key()
+        ));
+    };
+    let speed = ctx.speed();
+    let band = (h.band.0 * speed, h.band.1 * speed);
+    let fmin = options.fmin.unwrap_or(band.0);
+    let fmax = options.fmax.unwrap_or(band.1);
+    if !(fmin.is_finite() && fmin > 0.0 && fmax.is_finite() && fmax > fmin) {
+        return Err(format!(
+            "--fmin {fmin} and --fmax {fmax}: need 0 < fmin < fmax, both finite"
+        ));
+    }
+    if !(1..=1_000_000).contains(&options.points) {
+        return Err(format!(
+            "--points {}: must be from 1 to 1000000",
+            options.points
+        ));
+    }
+    let model = ctx.model();
+    let grid = log_grid(fmin, fmax, options.points);
+    let densities: Vec<[f64; SIGNALS]> = grid
+        .iter()
+        .map(|&f| response_psd(&model, &h.psd, speed, ctx.wheelbase(), f))
+        .collect();
+    let road_psd: Vec<f64> = grid
+        .iter()
+        .map(|&f| road_psd_in_time(&h.psd, speed, f))
+        .collect();
+    Ok(match format {
+        Format::Json => {
+            let statics = StaticEquilibrium::new(&ctx.params.vehicle);
+            let metrics = spectral_metrics(&model, &statics, &h.psd, speed, ctx.wheelbase(), band);
+            let responses: Map<String, Json> = Signal::ALL
+                .iter()
+                .map(|s| {
+                    let unit = s.unit();
+                    (
+                        s.key().to_string(),
+                        json!({
+                            "unit": format!("({unit})^2/Hz"),
+                            "psd": densities.iter().map(|d| d[s.index()]).collect::<Vec<_>>(),
+                            "rms_over_road_band": metrics.rms_of(*s),
+                        }),
+                    )
+                })
+                .collect();
+            pretty(&json!({
+                "frequency_hz": grid,
+                "road_band_hz": [band.0, band.1],
+                "road_psd_m2_per_hz": road_psd,
+                "responses": responses,
+            }))
+        }
+        Format::Csv => {
+            let mut out = String::from("frequency_hz,road_psd_m2_per_hz");
+            for s in Signal::ALL {
+                let _ = write!(out, ",{}", s.key());
+            }
+            out.push('\n');
+            for ((f, road), d) in grid.iter().zip(&road_psd).zip(&densities) {
+                let _ = write!(out, "{f},{road}");
+                for v in d {
+                    let _ = write!(out, ",{v}");
+                }
+                out.push('\n');
+            }
+            out
+        }
+    })
 }
 
 /// `halfcar statespace`

@@ -88,6 +88,20 @@ fn run(cli: &Cli) -> Result<String, String> {
             dt,
             duration,
         }) => headless::metrics_command(&ctx, *dt, *duration, format.or(Format::Json)),
+        Some(Command::Psd {
+            fmin,
+            fmax,
+            points,
+            csv,
+        }) => headless::psd_command(
+            &ctx,
+            &headless::PsdOptions {
+                fmin: *fmin,
+                fmax: *fmax,
+                points: *points,
+            },
+            if *csv { Format::Csv } else { Format::Json },
+        ),
         Some(Command::Statespace) => Ok(headless::statespace_command(&ctx)),
         Some(Command::Params { json }) => Ok(headless::params_command(&ctx, *json)),
     }

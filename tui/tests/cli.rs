@@ -331,3 +331,68 @@ fn no_subcommand_prints_the_summary() {
         assert!(text.contains(needle), "missing {needle}:\n{text}");
     }
 }
+
+#[test]
+fn response_psd_integrates_to_the_reported_rms() {
+    let v = json(&["psd", "--points", "4000"]);
+    let f: Vec<f64> = v["frequency_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let band = v["road_band_hz"].as_array().unwrap();
+    assert!((f[0] - band[0].as_f64().unwrap()).abs() < 1e-12);
+    // Trapezoid over the 4000-point log grid: an independent, coarser quadrature.
+    let r = &v["responses"]["body.bounceAcceleration"];
+    let s: Vec<f64> = r["psd"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let variance: f64 = f
+        .windows(2)
+        .zip(s.windows(2))
+        .map(|(fw, sw)| (fw[1] - fw[0]) * (sw[0] + sw[1]) / 2.0)
+        .sum();
+    let rms = r["rms_over_road_band"].as_f64().unwrap();
+    assert!(
+        (variance.sqrt() - rms).abs() < 1e-3 * rms,
+        "{} vs {rms}",
+        variance.sqrt()
+    );
+    let err = failure(&["psd", "--set", "road.source=bump"]);
+    assert!(err.contains("needs a random road"), "{err}");
+}
+
+#[test]
+fn aliasing_and_external_roads_are_warned_about() {
+    let out = halfcar()
+        .args([
+            "simulate",
+            "--duration",
+            "0.01",
+            "--set",
+            "road.harmonics=3000",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .clone();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("warning") && err.contains("alias"), "{err}");
+    let out = halfcar()
+        .args([
+            "simulate",
+            "--duration",
+            "0.01",
+            "--set",
+            "road.source=external",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .clone();
+    assert!(String::from_utf8(out.stderr).unwrap().contains("flat road"));
+}

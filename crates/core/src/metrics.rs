@@ -55,6 +55,31 @@ fn gaussian_lift_off(static_load: f64, sigma: f64) -> f64 {
     0.5 * libm::erfc(static_load / (sigma * SQRT_2))
 }
 
+/// The road PSD in time at `frequency_hz` when driven at `speed`: S_z(f) = G(f/V)/V, m²/Hz.
+pub fn road_psd_in_time(psd: &RoadPsd, speed: f64, frequency_hz: f64) -> f64 {
+    psd.density(frequency_hz / speed) / speed
+}
+
+/// The one-sided response PSD of every signal, S_y(f) = |H(f)|²·S_z(f), in signal unit²/Hz,
+/// with H the response to one road under both tyres (the wheelbase delay included).
+pub fn response_psd(
+    model: &HalfCarModel,
+    psd: &RoadPsd,
+    speed: f64,
+    wheelbase: f64,
+    frequency_hz: f64,
+) -> [f64; SIGNALS] {
+    let road = road_psd_in_time(psd, speed, frequency_hz);
+    let response = response_at(
+        model,
+        Excitation::Road {
+            delay: wheelbase / speed,
+        },
+        frequency_hz,
+    );
+    std::array::from_fn(|i| response[i].norm_sqr() * road)
+}
+
 /// Points per interval pair of the spectral quadrature: fine enough that a lightly damped
 /// resonance (ζ = 1 %, half-power width 2ζf) holds more than ten of them.
 pub const SPECTRAL_POINTS: usize = 1200;
@@ -73,9 +98,6 @@ pub fn spectral_metrics(
     wheelbase: f64,
     band_hz: (f64, f64),
 ) -> RideMetrics {
-    let excitation = Excitation::Road {
-        delay: wheelbase / speed,
-    };
     let intervals = SPECTRAL_POINTS * 2;
     let (la, lb) = (band_hz.0.ln(), band_hz.1.ln());
     let h = (lb - la) / intervals as f64;
@@ -92,12 +114,11 @@ pub fn spectral_metrics(
         };
         let f = (la + h * i as f64).exp();
         // df = f·d(ln f)
-        let road = psd.density(f / speed) / speed * f * weight;
-        let response = response_at(model, excitation, f);
-        for (v, r) in variance.iter_mut().zip(response.iter()) {
-            *v += r.norm_sqr() * road;
+        let density = response_psd(model, psd, speed, wheelbase, f);
+        for (v, s) in variance.iter_mut().zip(density) {
+            *v += s * f * weight;
         }
-        weighted += wk_squared(f) * response[acceleration].norm_sqr() * road;
+        weighted += wk_squared(f) * density[acceleration] * f * weight;
     }
     let scale = h / 3.0;
     let rms = variance.map(|v| (v * scale).sqrt());
