@@ -7,16 +7,14 @@ use std::fmt::Write as _;
 
 use halfcar_core::analysis::RoadSummary;
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
-use halfcar_core::metrics::{
-    RideMetrics, response_psd, road_psd_in_time, spectral_metrics, time_metrics,
-};
+use halfcar_core::metrics::{RideMetrics, response_psd, road_psd_in_time, spectral_metrics};
 use halfcar_core::model::{INPUTS, SIGNALS, STATES};
 use halfcar_core::modes::{COORDINATE_KEYS, Mode, modes};
 use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value};
 use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, TimeResponse, simulate};
 use halfcar_core::statics::StaticEquilibrium;
-use halfcar_core::{HalfCarModel, Parameters, Signal};
+use halfcar_core::{Analysis, AnalysisOptions, HalfCarModel, Parameters, Signal};
 use serde_json::{Map, Value as Json, json};
 
 use crate::cli::{Format, InputChoice, StartChoice};
@@ -402,39 +400,38 @@ pub struct MetricsReport {
     pub duration: f64,
 }
 
+/// Runs the core's whole analysis with the command line's time options.
+fn analysis(ctx: &Context, dt: f64, duration: Option<f64>) -> Result<Analysis, String> {
+    let options = AnalysisOptions {
+        time_step: dt,
+        duration,
+        ..AnalysisOptions::default()
+    };
+    let analysis =
+        Analysis::run(&ctx.params, ctx.profile.clone(), &options).map_err(|e| e.to_string())?;
+    warn_about(ctx, &analysis.road, dt);
+    Ok(analysis)
+}
+
 /// Computes both kinds of metrics; a random road starts on its steady state.
 pub fn metrics_report(
     ctx: &Context,
     dt: f64,
     duration: Option<f64>,
 ) -> Result<MetricsReport, String> {
-    let road = ctx.road()?;
-    let start = if matches!(road, Road::Harmonic(_)) {
-        InitialState::SteadyState
-    } else {
-        InitialState::Rest
-    };
-    let (road, response) = run_simulation(ctx, dt, duration, start)?;
-    let model = ctx.model();
-    let statics = StaticEquilibrium::new(&ctx.params.vehicle);
-    let spectral = match &road {
-        Road::Harmonic(h) => Some(spectral_metrics(
-            &model,
-            &statics,
-            &h.psd,
-            ctx.speed(),
-            ctx.wheelbase(),
-            (h.band.0 * ctx.speed(), h.band.1 * ctx.speed()),
-        )),
-        _ => None,
-    };
-    Ok(MetricsReport {
-        spectral,
-        time: time_metrics(&response, &statics),
-        statics,
-        start,
-        duration: response.time.last().copied().unwrap_or(0.0),
-    })
+    Ok(MetricsReport::from(analysis(ctx, dt, duration)?))
+}
+
+impl From<Analysis> for MetricsReport {
+    fn from(a: Analysis) -> Self {
+        Self {
+            duration: a.time_response.time.last().copied().unwrap_or(0.0),
+            spectral: a.spectral_metrics,
+            time: a.time_metrics,
+            statics: a.statics,
+            start: a.initial,
+        }
+    }
 }
 
 /// `halfcar metrics`
@@ -621,9 +618,10 @@ pub fn params_command(ctx: &Context, json_output: bool) -> String {
 /// The analysis summary of the parameter set, as plain text for a terminal.
 pub fn summary(ctx: &Context) -> Result<String, String> {
     let p = &ctx.params;
-    let modes = modes(&ctx.model()).map_err(|e| e.to_string())?;
-    let s = StaticEquilibrium::new(&p.vehicle);
-    let report = metrics_report(ctx, 1e-3, None)?;
+    let analysis = analysis(ctx, 1e-3, None)?;
+    let modes = analysis.modes.clone();
+    let s = analysis.statics;
+    let report = MetricsReport::from(analysis);
     let mut out = String::new();
     let _ = writeln!(
         out,

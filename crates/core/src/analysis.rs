@@ -176,6 +176,8 @@ pub struct Analysis {
     pub frequency_response: FrequencyResponse,
     /// The road.
     pub road: Road,
+    /// How the time response started.
+    pub initial: InitialState,
     /// The time response over the road.
     pub time_response: TimeResponse,
     /// Ride metrics of the time response.
@@ -249,6 +251,7 @@ impl Analysis {
             modes,
             frequency_response,
             road,
+            initial,
             time_response,
             time_metrics,
             spectral_metrics,
