@@ -158,7 +158,7 @@ pub enum Command {
         /// Time step of the simulation, s.
         #[arg(long, default_value_t = 0.001)]
         dt: f64,
-        /// Simulated time, s [default: road length / speed].
+        /// Simulated time, s [default: one road period, L/V less one step].
         #[arg(long)]
         duration: Option<f64>,
     },

@@ -669,9 +669,8 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
         -1e3 * s.body_bounce,
         s.body_pitch.to_degrees()
     );
-    let _ = writeln!(
-        out,
-        "\nRide ({}, {:.1} s)          spectral      time",
+    let title = format!(
+        "Ride ({}, {:.1} s)",
         if report.start == InitialState::SteadyState {
             "steady state"
         } else {
@@ -679,6 +678,7 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
         },
         report.duration
     );
+    let _ = writeln!(out, "\n{title:<29}{:>10} {:>9}", "spectral", "time");
     let row = |name: &str, f: &dyn Fn(&RideMetrics) -> f64| {
         let spectral = report
             .spectral

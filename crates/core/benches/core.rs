@@ -8,9 +8,13 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
+use halfcar_core::metrics::{spectral_metrics, time_metrics};
 use halfcar_core::model::{Input, State};
+use halfcar_core::modes::modes;
 use halfcar_core::road::{HarmonicRoad, Road, RoadPsd};
 use halfcar_core::simulation::{InitialState, simulate};
+use halfcar_core::statics::StaticEquilibrium;
 use halfcar_core::{Analysis, AnalysisOptions, HalfCarModel, Parameters};
 
 fn step(c: &mut Criterion) {
@@ -65,6 +69,47 @@ fn analysis(c: &mut Criterion) {
     let options = AnalysisOptions::default();
     c.bench_function("analysis/whole_default", |b| {
         b.iter(|| Analysis::run(black_box(&p), None, &options).unwrap());
+    });
+    // Its parts, to see where the time goes.
+    let model = HalfCarModel::new(&p.vehicle);
+    let statics = StaticEquilibrium::new(&p.vehicle);
+    let wheelbase = p.vehicle.wheelbase();
+    let excitation = Excitation::Road {
+        delay: wheelbase / p.road.speed,
+    };
+    let grid = log_grid(0.1, 25.0, 400);
+    c.bench_function("analysis/modes", |b| b.iter(|| modes(black_box(&model))));
+    c.bench_function("analysis/frf_400_points", |b| {
+        b.iter(|| FrequencyResponse::compute(black_box(&model), excitation, &grid));
+    });
+    let Road::Harmonic(road) = Road::from_parameters(&p.road, None).unwrap() else {
+        unreachable!("the default road is random")
+    };
+    let band = (road.band.0 * p.road.speed, road.band.1 * p.road.speed);
+    c.bench_function("analysis/spectral_metrics", |b| {
+        b.iter(|| {
+            spectral_metrics(
+                black_box(&model),
+                &statics,
+                &road.psd,
+                p.road.speed,
+                wheelbase,
+                band,
+            )
+        });
+    });
+    let run = simulate(
+        &model,
+        &Road::Harmonic(road.clone()),
+        p.road.speed,
+        wheelbase,
+        1e-3,
+        5.0,
+        InitialState::SteadyState,
+    )
+    .unwrap();
+    c.bench_function("analysis/time_metrics_5s", |b| {
+        b.iter(|| time_metrics(black_box(&run), &statics));
     });
 }
 

@@ -23,7 +23,8 @@ pub struct AnalysisOptions {
     pub frequency_points: usize,
     /// Time step of the simulation, s.
     pub time_step: f64,
-    /// Simulated time, s; `None`: the road length over the speed.
+    /// Simulated time, s; `None`: one pass over the road, L/V less one step, so that the
+    /// samples cover one period of a random road exactly once.
     pub duration: Option<f64>,
     /// Start of the simulation; `None`: steady state on random roads, rest otherwise.
     pub initial: Option<InitialState>,
@@ -221,7 +222,12 @@ impl Analysis {
             } else {
                 InitialState::Rest
             });
-        let duration = options.duration.unwrap_or(road.length() / speed);
+        // One road period counted once: the last sample would repeat the first, and a whole
+        // period keeps the DFT weighting of the metrics exact.
+        let duration = options.duration.unwrap_or_else(|| {
+            let samples = (road.length() / speed / options.time_step).round().max(1.0);
+            (samples - 1.0) * options.time_step
+        });
         let time_response = simulate(
             &model,
             &road,

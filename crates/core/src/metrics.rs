@@ -80,16 +80,16 @@ pub fn response_psd(
     std::array::from_fn(|i| response[i].norm_sqr() * road)
 }
 
-/// Points per interval pair of the spectral quadrature: fine enough that a lightly damped
-/// resonance (ζ = 1 %, half-power width 2ζf) holds more than ten of them.
-pub const SPECTRAL_POINTS: usize = 1200;
+/// Relative accuracy of every spectral RMS (on the variance).
+pub const SPECTRAL_TOLERANCE: f64 = 1e-7;
 
 /// Metrics from the response PSD over a random road of spectrum `psd` driven at `speed`,
 /// over the temporal band `band_hz`. The road PSD in time is S_z(f) = G(f/V)/V; the
-/// integrals use Simpson's rule on a log-spaced grid.
+/// variances ∫ S_y df are integrated in ln f by adaptive Simpson, which refines around the
+/// resonances until every one is within [`SPECTRAL_TOLERANCE`].
 ///
-/// Undamped modes inside the band make the variance infinite; the result then holds
-/// infinities, which is the right answer.
+/// Undamped modes inside the band make the variance infinite; the refinement then stops at
+/// its depth limit and the result is large but finite, so check the damping first.
 pub fn spectral_metrics(
     model: &HalfCarModel,
     statics: &StaticEquilibrium,
@@ -98,31 +98,27 @@ pub fn spectral_metrics(
     wheelbase: f64,
     band_hz: (f64, f64),
 ) -> RideMetrics {
-    let intervals = SPECTRAL_POINTS * 2;
-    let (la, lb) = (band_hz.0.ln(), band_hz.1.ln());
-    let h = (lb - la) / intervals as f64;
-    let mut variance = [0.0; SIGNALS];
-    let mut weighted = 0.0;
     let acceleration = Signal::BodyBounceAcceleration.index();
-    for i in 0..=intervals {
-        let weight = if i == 0 || i == intervals {
-            1.0
-        } else if i % 2 == 1 {
-            4.0
-        } else {
-            2.0
-        };
-        let f = (la + h * i as f64).exp();
-        // df = f·d(ln f)
+    // In ln f: ∫ S(f) df = ∫ S(e^u)·e^u du. Component SIGNALS is the W_k-weighted acceleration.
+    let integrand = |u: f64| -> [f64; SIGNALS + 1] {
+        let f = u.exp();
         let density = response_psd(model, psd, speed, wheelbase, f);
-        for (v, s) in variance.iter_mut().zip(density) {
-            *v += s * f * weight;
-        }
-        weighted += wk_squared(f) * density[acceleration] * f * weight;
-    }
-    let scale = h / 3.0;
-    let rms = variance.map(|v| (v * scale).sqrt());
-    let weighted_acceleration_rms = (weighted * scale).sqrt();
+        std::array::from_fn(|i| {
+            if i < SIGNALS {
+                density[i] * f
+            } else {
+                wk_squared(f) * density[acceleration] * f
+            }
+        })
+    };
+    let variance = adaptive_simpson(
+        integrand,
+        band_hz.0.ln(),
+        band_hz.1.ln(),
+        SPECTRAL_TOLERANCE,
+    );
+    let rms: [f64; SIGNALS] = std::array::from_fn(|i| variance[i].max(0.0).sqrt());
+    let weighted_acceleration_rms = variance[SIGNALS].max(0.0).sqrt();
     finish(
         rms,
         weighted_acceleration_rms,
@@ -131,6 +127,99 @@ pub fn spectral_metrics(
         gaussian_lift_off(statics.rear_tire_load, rms[Signal::RearTireForce.index()]),
         (None, None),
     )
+}
+
+/// ∫ₐᵇ g(u) du for every component of g, by adaptive Simpson: a panel is split until its
+/// two halves agree with it to `tolerance` of each component's total (estimated on a
+/// first pass of 64 panels). Deep, narrow resonances get points; flat stretches do not.
+/// Panels of the first pass of [`adaptive_simpson`].
+const FIRST_PANELS: usize = 64;
+/// Halvings of a first-pass panel at most (2⁻⁴⁰ of it: far below any resonance width).
+const MAX_DEPTH: u32 = 40;
+
+fn adaptive_simpson<const K: usize>(
+    g: impl Fn(f64) -> [f64; K],
+    a: f64,
+    b: f64,
+    tolerance: f64,
+) -> [f64; K] {
+    struct Panel<const K: usize> {
+        a: f64,
+        b: f64,
+        fa: [f64; K],
+        fm: [f64; K],
+        fb: [f64; K],
+        whole: [f64; K],
+        depth: u32,
+    }
+    let simpson = |h: f64, fa: &[f64; K], fm: &[f64; K], fb: &[f64; K]| -> [f64; K] {
+        std::array::from_fn(|i| h / 6.0 * (fa[i] + 4.0 * fm[i] + fb[i]))
+    };
+    let width = (b - a) / FIRST_PANELS as f64;
+    let edges: Vec<[f64; K]> = (0..=FIRST_PANELS)
+        .map(|i| g(a + width * i as f64))
+        .collect();
+    let mut stack: Vec<Panel<K>> = (0..FIRST_PANELS)
+        .map(|i| {
+            let (pa, pb) = (a + width * i as f64, a + width * (i + 1) as f64);
+            let fm = g(f64::midpoint(pa, pb));
+            let whole = simpson(pb - pa, &edges[i], &fm, &edges[i + 1]);
+            Panel {
+                a: pa,
+                b: pb,
+                fa: edges[i],
+                fm,
+                fb: edges[i + 1],
+                whole,
+                depth: 0,
+            }
+        })
+        .collect();
+    let mut scale = [0.0; K];
+    for panel in &stack {
+        for (s, w) in scale.iter_mut().zip(&panel.whole) {
+            *s += w.abs();
+        }
+    }
+    let mut total = [0.0; K];
+    while let Some(p) = stack.pop() {
+        let m = f64::midpoint(p.a, p.b);
+        let (fl, fr) = (g(f64::midpoint(p.a, m)), g(f64::midpoint(m, p.b)));
+        let left = simpson(m - p.a, &p.fa, &fl, &p.fm);
+        let right = simpson(p.b - m, &p.fm, &fr, &p.fb);
+        // The panel's share of the tolerance shrinks with its width.
+        let share = tolerance * (p.b - p.a) / (b - a);
+        let converged = (0..K).all(|i| {
+            (left[i] + right[i] - p.whole[i]).abs()
+                <= 15.0 * share * scale[i].max(f64::MIN_POSITIVE)
+        });
+        if converged || p.depth >= MAX_DEPTH {
+            for i in 0..K {
+                // Richardson: the combined estimate is one order better.
+                total[i] += left[i] + right[i] + (left[i] + right[i] - p.whole[i]) / 15.0;
+            }
+        } else {
+            stack.push(Panel {
+                a: p.a,
+                b: m,
+                fa: p.fa,
+                fm: fl,
+                fb: p.fm,
+                whole: left,
+                depth: p.depth + 1,
+            });
+            stack.push(Panel {
+                a: m,
+                b: p.b,
+                fa: p.fm,
+                fm: fr,
+                fb: p.fb,
+                whole: right,
+                depth: p.depth + 1,
+            });
+        }
+    }
+    total
 }
 
 fn finish(
@@ -395,6 +484,36 @@ mod tests {
         assert!(
             (got - reference).abs() < 1e-6 * reference,
             "{got} vs {reference}"
+        );
+    }
+
+    /// ζ ≈ 0.3 %: resonances 0.005 Hz wide, which a fixed grid would step over.
+    #[test]
+    fn lightly_damped_spectral_rms_has_converged() {
+        let mut p = Parameters::default();
+        p.vehicle.front_damping = 30.0;
+        p.vehicle.rear_damping = 30.0;
+        let model = HalfCarModel::new(&p.vehicle);
+        let statics = StaticEquilibrium::new(&p.vehicle);
+        let psd = RoadPsd::Iso8608 { class: IsoClass::C };
+        let got = spectral_metrics(&model, &statics, &psd, 20.0, 2.84, (0.3, 25.0));
+        let excitation = Excitation::Road { delay: 2.84 / 20.0 };
+        let n = 2_000_000;
+        let df = (25.0 - 0.3) / f64::from(n);
+        let mut sum = 0.0;
+        for i in 0..=n {
+            let f = 0.3 + df * f64::from(i);
+            let w = if i == 0 || i == n { 0.5 } else { 1.0 };
+            sum += w
+                * response_at(&model, excitation, f)[Signal::FrontTireForce.index()].norm_sqr()
+                * psd.density(f / 20.0)
+                / 20.0;
+        }
+        let reference = (sum * df).sqrt();
+        let rms = got.rms_of(Signal::FrontTireForce);
+        assert!(
+            (rms - reference).abs() < 1e-6 * reference,
+            "{rms} vs {reference}"
         );
     }
 
