@@ -12,9 +12,28 @@ pub struct Cli {
     /// The parameter set (used when no subcommand is given).
     #[command(flatten)]
     pub parameters: ParameterArgs,
-    /// What to compute; without one, prints the analysis summary of the parameter set.
+    /// How the terminal UI draws (used when no subcommand is given).
+    #[command(flatten)]
+    pub display: DisplayArgs,
+    /// What to compute; without one, opens the terminal UI (or, when the output is not a
+    /// terminal, prints the analysis summary of the parameter set).
     #[command(subcommand)]
     pub command: Option<Command>,
+}
+
+/// Options of the terminal UI.
+#[derive(Debug, Args, Clone, Copy, Default)]
+pub struct DisplayArgs {
+    /// Draw without colours (as the NO_COLOR environment variable does).
+    #[arg(long)]
+    pub no_color: bool,
+    /// Draw charts with plain ASCII characters instead of Braille dots.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Let the UI take the mouse (click tabs, scroll lists); off by default so that the
+    /// terminal's own text selection keeps working.
+    #[arg(long)]
+    pub mouse: bool,
 }
 
 /// Where the parameters come from: the defaults, a TOML file, then `--set` assignments.
@@ -85,6 +104,8 @@ pub enum StartChoice {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// The analysis summary as plain text: modes, statics and ride metrics.
+    Summary,
     /// Natural frequencies, damping ratios and mode shapes, sorted by frequency.
     Modes {
         #[command(flatten)]

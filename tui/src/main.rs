@@ -4,20 +4,20 @@
 //! subcommands write one JSON or CSV document each for scripts. All computing is done by
 //! `halfcar-core`; this crate only reads files, parses arguments and formats results.
 
-mod cli;
-mod headless;
-mod load;
-
-use std::io::Write as _;
+use std::io::{IsTerminal as _, Write as _};
 use std::process::ExitCode;
 
 use clap::Parser as _;
 
-use cli::{Cli, Command, Format};
-use headless::{Context, FrfOptions, SimulateOptions};
+use halfcar::cli::{Cli, Command, Format};
+use halfcar::headless::{self, Context, FrfOptions, SimulateOptions};
+use halfcar::{load, ui};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if cli.command.is_none() && std::io::stdout().is_terminal() {
+        return interactive(&cli);
+    }
     match run(&cli) {
         Ok(output) => {
             let mut stdout = std::io::stdout().lock();
@@ -45,7 +45,7 @@ fn run(cli: &Cli) -> Result<String, String> {
     let profile = load::profile(&params)?;
     let ctx = Context { params, profile };
     match &cli.command {
-        None => headless::summary(&ctx),
+        None | Some(Command::Summary) => headless::summary(&ctx),
         Some(Command::Modes { format }) => headless::modes_command(&ctx, format.or(Format::Json)),
         Some(Command::Static { format }) => {
             Ok(headless::static_command(&ctx, format.or(Format::Json)))
@@ -87,5 +87,38 @@ fn run(cli: &Cli) -> Result<String, String> {
             duration,
         }) => headless::metrics_command(&ctx, *dt, *duration, format.or(Format::Json)),
         Some(Command::Params { json }) => Ok(headless::params_command(&ctx, *json)),
+    }
+}
+
+/// Opens the terminal UI; the terminal is restored on every way out, a panic included.
+fn interactive(cli: &Cli) -> ExitCode {
+    let loaded = load::parameters(&cli.parameters).and_then(|params| {
+        let profile = load::profile(&params)?;
+        Ok((params, profile))
+    });
+    let (params, profile) = match loaded {
+        Ok(loaded) => loaded,
+        Err(message) => {
+            eprintln!("halfcar: error: {message}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let no_color =
+        cli.display.no_color || std::env::var_os("NO_COLOR").is_some_and(|value| !value.is_empty());
+    let options = ui::Options {
+        color: !no_color,
+        ascii: cli.display.ascii,
+        mouse: cli.display.mouse,
+    };
+    let mut app = ui::App::new(params, profile, options);
+    if let Some(path) = &cli.parameters.params {
+        app.set_parameter_file(path.clone());
+    }
+    match ui::run(&mut app) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("halfcar: error: {e}");
+            ExitCode::FAILURE
+        }
     }
 }

@@ -1,0 +1,34 @@
+//! The single-line field editor: every keystroke is parsed and validated by the core; a
+//! bad value shows its reason and is never applied, Esc goes back to the last good value.
+
+use halfcar_core::Parameters;
+
+use super::fields::{Field, candidate};
+
+/// A field being edited.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Editor {
+    /// The field.
+    pub field: Field,
+    /// The text typed so far, in the field's display unit.
+    pub buffer: String,
+    /// Why the text is not acceptable (None: it would be applied as is).
+    pub error: Option<String>,
+}
+
+impl Editor {
+    /// Starts editing `field` from its current value.
+    pub fn new(field: Field, params: &Parameters) -> Self {
+        let buffer = field.display_value(params);
+        Self {
+            field,
+            buffer,
+            error: None,
+        }
+    }
+
+    /// Re-validates the buffer against `params`.
+    pub fn validate(&mut self, params: &Parameters) {
+        self.error = candidate(params, &self.field, &self.buffer).err();
+    }
+}

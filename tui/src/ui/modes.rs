@@ -1,0 +1,234 @@
+//! Screen 5, Modes: natural frequencies and damping ratios, the selected mode's shape drawn
+//! as the body and wheels displaced (animated with `a`), and the static displacements.
+
+use std::fmt::Write as _;
+
+use halfcar_core::modes::COORDINATE_KEYS;
+use ratatui::Frame;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph};
+
+use super::plot::{Axis, Plot, PlotWidget, Series};
+use super::{App, Effect};
+
+/// Steps of one animated period.
+pub const ANIMATION_STEPS: u32 = 24;
+
+/// Draws the screen.
+pub fn render(app: &App, frame: &mut Frame, area: Rect) {
+    let theme = app.theme();
+    let [top, shape] = Layout::vertical([Constraint::Length(7), Constraint::Min(0)]).areas(area);
+    let [table, statics] =
+        Layout::horizontal([Constraint::Min(42), Constraint::Length(34)]).areas(top);
+    let modes = &app.results.analysis.modes;
+    let mut lines = vec![Line::styled(
+        "   mode            f (Hz) f_d (Hz)  ζ (%)",
+        theme.dim(),
+    )];
+    for (i, m) in modes.iter().enumerate() {
+        let line = Line::raw(format!(
+            " {} {:<15} {:>6.3} {:>8.3} {:>6.2}",
+            i + 1,
+            m.label.key(),
+            m.frequency_hz,
+            m.damped_frequency_hz,
+            100.0 * m.damping_ratio
+        ));
+        lines.push(if i == app.mode_cursor {
+            line.style(theme.selected())
+        } else {
+            line
+        });
+    }
+    frame.render_widget(
+        Paragraph::new(lines).block(
+            Block::bordered()
+                .border_style(theme.dim())
+                .title(Span::styled(" Modes ", theme.title())),
+        ),
+        table,
+    );
+    let s = &app.results.analysis.statics;
+    let rows = vec![
+        Line::styled("                 front     rear", theme.dim()),
+        Line::raw(format!(
+            " axle load N {:>9.1} {:>8.1}",
+            s.front_axle_load, s.rear_axle_load
+        )),
+        Line::raw(format!(
+            " spring mm   {:>9.2} {:>8.2}",
+            1e3 * s.front_spring_deflection,
+            1e3 * s.rear_spring_deflection
+        )),
+        Line::raw(format!(
+            " tyre mm     {:>9.2} {:>8.2}",
+            1e3 * s.front_tire_deflection,
+            1e3 * s.rear_tire_deflection
+        )),
+        Line::raw(format!(
+            " body {:.2} mm, pitch {:.3}°",
+            1e3 * s.body_bounce,
+            s.body_pitch.to_degrees()
+        )),
+    ];
+    frame.render_widget(
+        Paragraph::new(rows).block(
+            Block::bordered()
+                .border_style(theme.dim())
+                .title(Span::styled(" Static deflection ", theme.title())),
+        ),
+        statics,
+    );
+    frame.render_widget(
+        PlotWidget {
+            plot: &shape_plot(app),
+            theme,
+            ascii: app.options.ascii,
+        },
+        shape,
+    );
+}
+
+/// The selected mode's shape: body and wheels displaced from rest, scaled to be seen.
+pub fn shape_plot(app: &App) -> Plot {
+    let v = &app.params.vehicle;
+    let modes = &app.results.analysis.modes;
+    let m = &modes[app.mode_cursor.min(modes.len() - 1)];
+    let phase = app.animation.map_or(0.0, |step| {
+        std::f64::consts::TAU * f64::from(step) / f64::from(ANIMATION_STEPS)
+    });
+    let rotation = nalgebra::Complex::from_polar(1.0, phase);
+    let (rear_x, front_x) = (-v.rear_distance, v.front_distance);
+    // Complex displacements of the body ends and the wheels, m (or m per unit shape).
+    let body_rear = m.shape[0] + m.shape[1] * rear_x;
+    let body_front = m.shape[0] + m.shape[1] * front_x;
+    let largest = [body_rear, body_front, m.shape[2], m.shape[3]]
+        .iter()
+        .map(|c| c.norm())
+        .fold(0.0, f64::max);
+    let scale = if largest > 0.0 { 0.4 / largest } else { 0.0 };
+    let now = |c: nalgebra::Complex<f64>| (c * rotation).re * scale;
+    let (br, bf, wf, wr) = (
+        now(body_rear),
+        now(body_front),
+        now(m.shape[2]),
+        now(m.shape[3]),
+    );
+    let wheel = 1.0;
+    let half = 0.2;
+    let nan = (f64::NAN, f64::NAN);
+    let rest = vec![
+        (rear_x, 0.0),
+        (front_x, 0.0),
+        nan,
+        (rear_x - half, -wheel),
+        (rear_x + half, -wheel),
+        nan,
+        (front_x - half, -wheel),
+        (front_x + half, -wheel),
+    ];
+    let body = vec![(rear_x, br), (front_x, bf)];
+    let wheels = vec![
+        (rear_x - half, wr - wheel),
+        (rear_x + half, wr - wheel),
+        nan,
+        (front_x - half, wf - wheel),
+        (front_x + half, wf - wheel),
+        nan,
+        (rear_x, br),
+        (rear_x, wr - wheel),
+        nan,
+        (front_x, bf),
+        (front_x, wf - wheel),
+    ];
+    let energy: Vec<String> = ["y_v", "θ", "y_rd", "y_rt"]
+        .iter()
+        .zip(m.energy_fraction)
+        .map(|(k, e)| format!("{k} {:.0}%", 100.0 * e))
+        .collect();
+    Plot {
+        title: format!(
+            "Mode {} {} {:.3} Hz, energy {}",
+            app.mode_cursor + 1,
+            m.label.key(),
+            m.frequency_hz,
+            energy.join(" ")
+        ),
+        x: Axis::linear("x from C (m), front →", (rear_x - 0.4, front_x + 0.4), 6),
+        y: Axis {
+            title: "shape (scaled)".into(),
+            bounds: (-1.6, 0.6),
+            ticks: Vec::new(),
+            log: false,
+        },
+        series: vec![
+            Series {
+                name: "at rest".into(),
+                points: rest,
+            },
+            Series {
+                name: "body".into(),
+                points: body,
+            },
+            Series {
+                name: "wheels, struts".into(),
+                points: wheels,
+            },
+        ],
+        vertical: Vec::new(),
+        horizontal: Vec::new(),
+    }
+}
+
+/// The modes table as CSV.
+pub fn csv(app: &App) -> String {
+    let mut out = String::from("mode,label,frequency_hz,damped_frequency_hz,damping_ratio");
+    for key in COORDINATE_KEYS {
+        let _ = write!(
+            out,
+            ",{key}.magnitude,{key}.phase_deg,{key}.energy_fraction"
+        );
+    }
+    out.push('\n');
+    for (i, m) in app.results.analysis.modes.iter().enumerate() {
+        let _ = write!(
+            out,
+            "{},{},{},{},{}",
+            i + 1,
+            m.label.key(),
+            m.frequency_hz,
+            m.damped_frequency_hz,
+            m.damping_ratio
+        );
+        for (c, e) in m.shape.iter().zip(m.energy_fraction) {
+            let _ = write!(out, ",{},{},{}", c.norm(), c.arg().to_degrees(), e);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Footer keys.
+pub fn hints() -> Vec<(&'static str, &'static str)> {
+    vec![("jk", "mode"), ("a", "animate"), ("Tab/1-6", "screen")]
+}
+
+/// Keys of the screen.
+pub fn key(app: &mut App, key: KeyEvent) -> Option<Effect> {
+    let n = app.results.analysis.modes.len();
+    match key.code {
+        KeyCode::Down | KeyCode::Char('j') => app.mode_cursor = (app.mode_cursor + 1) % n,
+        KeyCode::Up | KeyCode::Char('k') => app.mode_cursor = (app.mode_cursor + n - 1) % n,
+        KeyCode::Char('a') => {
+            app.animation = match app.animation {
+                Some(_) => None,
+                None => Some(0),
+            };
+            return Some(Effect::Animate(app.animation.is_some()));
+        }
+        _ => {}
+    }
+    None
+}

@@ -1,0 +1,154 @@
+//! Screen 2, Road: the source and its parameters, the speed and the seed; the profile
+//! (distance against elevation) and its PSD on log-log axes with the band the synthesis uses.
+
+use halfcar_core::road::psd_of;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::Line;
+
+use super::App;
+use super::fields::{render_form, road_fields};
+use super::plot::{Axis, Mark, Plot, PlotWidget, Series, range_or};
+
+/// Draws the screen.
+pub fn render(app: &App, frame: &mut Frame, area: Rect) {
+    let form_width = if area.width >= 110 { 52 } else { 44 };
+    let [form, charts] =
+        Layout::horizontal([Constraint::Length(form_width), Constraint::Min(0)]).areas(area);
+    let fields = road_fields(&app.params);
+    let cursor = app.road_cursor.min(fields.len() - 1);
+    render_form(app, frame, form, "Road", &fields, cursor, stats(app));
+    let plots = plots(app);
+    let rows =
+        Layout::vertical(vec![Constraint::Ratio(1, plots.len() as u32); plots.len()]).split(charts);
+    for ((_, plot), rect) in plots.iter().zip(rows.iter()) {
+        frame.render_widget(
+            PlotWidget {
+                plot,
+                theme: app.theme(),
+                ascii: app.options.ascii,
+            },
+            *rect,
+        );
+    }
+}
+
+/// The statistics under the form.
+fn stats(app: &App) -> Vec<Line<'static>> {
+    let theme = app.theme();
+    let r = &app.results.road;
+    let speed = app.params.road.speed;
+    let mut lines = vec![
+        Line::raw(""),
+        Line::styled(
+            format!(" {} samples every {:.3} m", r.samples.len(), r.spacing),
+            theme.dim(),
+        ),
+        Line::raw(format!(
+            " RMS elevation   {:.2} mm",
+            1e3 * r.sample_variance.sqrt()
+        )),
+    ];
+    if let Some(expected) = r.expected_variance {
+        lines.push(Line::raw(format!(
+            " RMS from PSD    {:.2} mm",
+            1e3 * expected.sqrt()
+        )));
+    }
+    lines.push(Line::raw(match r.iri {
+        Some(iri) => format!(" IRI             {iri:.2} m/km"),
+        None => " IRI             road too short".to_string(),
+    }));
+    if let Some((lo, hi)) = r.band {
+        lines.push(Line::raw(format!(" band {lo:.4}–{hi:.3} cycles/m")));
+        lines.push(Line::raw(format!(
+            "      {:.2}–{:.1} Hz at {speed} m/s",
+            lo * speed,
+            hi * speed
+        )));
+    }
+    lines
+}
+
+/// The profile and PSD charts.
+pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
+    let r = &app.results.road;
+    let points: Vec<(f64, f64)> = r.samples.iter().map(|&(x, z)| (x, 1e3 * z)).collect();
+    let x_range = range_or(points.iter().map(|p| p.0), (0.0, 1.0));
+    let z_range = range_or(points.iter().map(|p| p.1), (-1.0, 1.0));
+    let profile = Plot {
+        title: "Profile".into(),
+        x: Axis::linear("x (m)", x_range, 8),
+        y: Axis::linear("z (mm)", z_range, 4),
+        series: vec![Series {
+            name: "elevation".into(),
+            points,
+        }],
+        vertical: Vec::new(),
+        horizontal: Vec::new(),
+    };
+    let mut series = Vec::new();
+    let mut wavenumbers: Vec<f64> = Vec::new();
+    if let Some(spectrum) = &app.results.road_spectrum {
+        wavenumbers.extend(&spectrum.wavenumber);
+        series.push(Series {
+            name: "Welch estimate".into(),
+            points: spectrum
+                .wavenumber
+                .iter()
+                .zip(&spectrum.density)
+                .map(|(n, g)| (n.log10(), g.log10()))
+                .collect(),
+        });
+    }
+    let band = r.band;
+    if let Some((lo, hi)) = band {
+        wavenumbers.extend([lo, hi]);
+    }
+    let (lo, hi) = range_or(
+        wavenumbers.iter().copied().filter(|n| *n > 0.0),
+        (0.01, 10.0),
+    );
+    if let Some(psd) = psd_of(&app.params.road) {
+        let count = 200;
+        series.push(Series {
+            name: "model G(ν)".into(),
+            points: (0..count)
+                .map(|i| {
+                    let l = lo.log10()
+                        + (hi.log10() - lo.log10()) * f64::from(i) / f64::from(count - 1);
+                    (l, psd.density(10f64.powf(l)).log10())
+                })
+                .collect(),
+        });
+    }
+    let y = Axis::log_fit(
+        "G (m³)",
+        series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| 10f64.powf(p.1))),
+        6,
+    );
+    let psd = Plot {
+        title: "PSD".into(),
+        x: Axis::log("ν (cycles/m)", lo, hi, 8),
+        y,
+        series,
+        vertical: band
+            .map(|(a, b)| {
+                vec![
+                    Mark {
+                        at: a.log10(),
+                        label: "band".into(),
+                    },
+                    Mark {
+                        at: b.log10(),
+                        label: "band".into(),
+                    },
+                ]
+            })
+            .unwrap_or_default(),
+        horizontal: Vec::new(),
+    };
+    vec![("profile", profile), ("psd", psd)]
+}

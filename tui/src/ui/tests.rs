@@ -1,0 +1,382 @@
+//! Snapshot and key-script tests of the UI, drawn into ratatui's TestBackend without colour
+//! (as under NO_COLOR), so that the snapshots are plain text and deterministic.
+
+use halfcar_core::Parameters;
+use halfcar_core::params::RoadSource;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+use super::*;
+
+fn plain() -> Options {
+    Options {
+        color: false,
+        ascii: false,
+        mouse: false,
+    }
+}
+
+fn app() -> App {
+    App::new(Parameters::default(), None, plain())
+}
+
+/// The screen as text, one line per row.
+pub fn screen(app: &App, width: u16, height: u16) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).expect("test backend");
+    terminal.draw(|frame| app.render(frame)).expect("draw");
+    let buffer = terminal.backend().buffer();
+    let mut out = String::new();
+    for y in 0..height {
+        let mut line = String::new();
+        for x in 0..width {
+            line.push_str(buffer[(x, y)].symbol());
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// Feeds a key script: plain characters, and `<Enter>`, `<Esc>`, `<Tab>`, `<BackTab>`,
+/// `<Down>`, `<Up>`, `<Left>`, `<Right>`, `<Bksp>`, `<C-u>`, `<C-c>`. Effects that touch
+/// files are carried out for real, as the event loop would.
+fn keys(app: &mut App, script: &str) -> Vec<Effect> {
+    let mut effects = Vec::new();
+    let mut rest = script;
+    while !rest.is_empty() {
+        let (key, len) = if rest.starts_with('<') {
+            let end = rest.find('>').expect("closed key name") + 1;
+            let key = match &rest[1..end - 1] {
+                "Enter" => KeyEvent::from(KeyCode::Enter),
+                "Esc" => KeyEvent::from(KeyCode::Esc),
+                "Tab" => KeyEvent::from(KeyCode::Tab),
+                "BackTab" => KeyEvent::new(KeyCode::BackTab, KeyModifiers::SHIFT),
+                "Down" => KeyEvent::from(KeyCode::Down),
+                "Up" => KeyEvent::from(KeyCode::Up),
+                "Left" => KeyEvent::from(KeyCode::Left),
+                "Right" => KeyEvent::from(KeyCode::Right),
+                "Bksp" => KeyEvent::from(KeyCode::Backspace),
+                "C-u" => KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+                "C-c" => KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL),
+                other => panic!("unknown key <{other}>"),
+            };
+            (key, end)
+        } else {
+            let c = rest.chars().next().expect("non-empty");
+            (KeyEvent::from(KeyCode::Char(c)), c.len_utf8())
+        };
+        rest = &rest[len..];
+        let mut next = app.update(Msg::Key(key));
+        while let Some(effect) = next.take() {
+            effects.push(effect.clone());
+            if let Some(reply) = perform(effect) {
+                next = app.update(reply);
+            }
+        }
+    }
+    effects
+}
+
+#[test]
+fn every_screen_at_80x24_and_120x40() {
+    let mut app = app();
+    for screen in Screen::ALL {
+        app.screen = screen;
+        for (w, h) in [(80, 24), (120, 40)] {
+            insta::assert_snapshot!(
+                format!("{}_{w}x{h}", screen.slug()),
+                screen_text(&app, w, h)
+            );
+        }
+    }
+}
+
+fn screen_text(app: &App, w: u16, h: u16) -> String {
+    screen(app, w, h)
+}
+
+#[test]
+fn ascii_charts_and_help_and_small_terminal() {
+    let mut app = App::new(
+        Parameters::default(),
+        None,
+        Options {
+            ascii: true,
+            ..plain()
+        },
+    );
+    keys(&mut app, "4");
+    let text = screen(&app, 80, 24);
+    assert!(
+        !text.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c)),
+        "{text}"
+    );
+    insta::assert_snapshot!("frequency_ascii_80x24", text);
+    keys(&mut app, "?");
+    insta::assert_snapshot!("help_80x24", screen(&app, 80, 24));
+    keys(&mut app, "<Esc>");
+    assert!(!app.help);
+    assert_eq!(
+        screen(&app, 79, 24).trim(),
+        "terminal too small (need 80×24, have 79×24)"
+    );
+    assert!(screen(&app, 100, 12).contains("have 100×12"));
+}
+
+#[test]
+fn tabs_switch_screens_and_q_quits() {
+    let mut app = app();
+    keys(&mut app, "<Tab><Tab>");
+    assert_eq!(app.screen, Screen::Time);
+    keys(&mut app, "<BackTab>");
+    assert_eq!(app.screen, Screen::Road);
+    keys(&mut app, "6");
+    assert_eq!(app.screen, Screen::Ride);
+    keys(&mut app, "<Tab>");
+    assert_eq!(app.screen, Screen::Vehicle);
+    assert_eq!(keys(&mut app, "q"), [Effect::Quit]);
+    let mut app = self::app();
+    assert_eq!(keys(&mut app, "<C-c>"), [Effect::Quit]);
+}
+
+#[test]
+fn a_bad_value_shows_its_reason_and_is_never_applied() {
+    let mut app = app();
+    let before = app.params.clone();
+    let frequency = app.results.analysis.modes[0].frequency_hz;
+    // body.mass is the first field.
+    keys(&mut app, "<Enter><C-u>-5");
+    let editor = app.editor.as_ref().expect("editing");
+    let reason = editor.error.clone().expect("rejected while typing");
+    assert!(
+        reason.contains("body.mass") && reason.contains("-5"),
+        "{reason}"
+    );
+    assert!(screen(&app, 80, 24).contains("must be a finite number greater than 0"));
+    insta::assert_snapshot!("vehicle_bad_value_80x24", screen(&app, 80, 24));
+    keys(&mut app, "<Enter>");
+    assert!(app.editor.is_some(), "Enter on a bad value keeps editing");
+    assert_eq!(app.params, before);
+    keys(&mut app, "<Bksp><Bksp>abc");
+    assert!(app.editor.as_ref().unwrap().error.is_some());
+    keys(&mut app, "<Esc>");
+    assert!(app.editor.is_none());
+    assert_eq!(app.params, before);
+    assert_eq!(app.results.analysis.modes[0].frequency_hz, frequency);
+    assert!(screen(&app, 80, 24).contains("1500"));
+}
+
+#[test]
+fn a_good_value_is_applied_and_the_results_change() {
+    let mut app = app();
+    let old_modes = app.results.analysis.modes.clone();
+    let old_sweep = app.results.sweep.clone();
+    // Front spring stiffness (row 9) in kN/m: 45 kN/m is 45000 N/m.
+    keys(&mut app, "jjjjjjjj<Enter><C-u>45<Enter>");
+    assert!(app.editor.is_none());
+    assert_eq!(app.params.vehicle.front_spring_stiffness, 45_000.0);
+    assert_ne!(app.results.analysis.modes, old_modes);
+    assert_ne!(app.results.sweep, old_sweep);
+    assert!(app.results.analysis.modes[0].frequency_hz > old_modes[0].frequency_hz);
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("45 kN/m"), "{text}");
+    // Modes screen shows the new frequency from the core.
+    keys(&mut app, "5");
+    let shown = format!("{:.3}", app.results.analysis.modes[0].frequency_hz);
+    assert!(screen(&app, 80, 24).contains(&shown));
+}
+
+#[test]
+fn display_units_round_trip_exactly() {
+    let mut app = app();
+    keys(&mut app, "jjjjjjjj<Enter><C-u>1.1<Enter>");
+    assert_eq!(app.params.vehicle.front_spring_stiffness, 1100.0);
+}
+
+#[test]
+fn road_source_cycles_and_seed_changes_the_road() {
+    let mut app = app();
+    keys(&mut app, "2");
+    let profile = app.results.road.samples.clone();
+    keys(&mut app, "r");
+    assert_ne!(app.params.road.seed, 1);
+    assert_ne!(app.results.road.samples, profile);
+    keys(&mut app, "l");
+    assert_eq!(app.params.road.source, RoadSource::Iso8608);
+    insta::assert_snapshot!("road_iso_80x24", screen(&app, 80, 24));
+    // Class B → C, ISO roughness quadruples.
+    let before = app.results.road.sample_variance;
+    keys(&mut app, "jjl");
+    assert_eq!(app.params.road.iso_class.key(), "C");
+    assert!(app.results.road.sample_variance > 3.0 * before);
+    // On to a bump (profile is skipped while no file is set): no PSD, no sweep.
+    keys(&mut app, "kkll");
+    assert_eq!(app.params.road.source, RoadSource::Pothole);
+    keys(&mut app, "h");
+    assert_eq!(app.params.road.source, RoadSource::Bump);
+    assert!(app.results.sweep.is_none());
+    keys(&mut app, "6");
+    assert!(screen(&app, 80, 24).contains("needs a random road"));
+}
+
+#[test]
+fn a_profile_that_cannot_be_read_is_refused_and_a_good_one_is_used() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = app();
+    let missing = dir.path().join("missing.csv");
+    keys(
+        &mut app,
+        &format!("2j<Enter><C-u>{}<Enter>", missing.display()),
+    );
+    assert_eq!(app.params.road.profile_file, missing.display().to_string());
+    keys(&mut app, "kll");
+    assert_eq!(
+        app.params.road.source,
+        RoadSource::Iso8608,
+        "profile refused"
+    );
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Error);
+    assert!(text.contains("road.profileFile"), "{text}");
+    // A real file: a 20 mm ramp over 40 m.
+    let good = dir.path().join("ramp.csv");
+    let rows: String = (0..=400)
+        .map(|i| format!("{},{}\n", f64::from(i) * 0.1, f64::from(i) * 0.00005))
+        .collect();
+    std::fs::write(&good, format!("x_m,elevation_m\n{rows}")).unwrap();
+    keys(
+        &mut app,
+        &format!("j<Enter><C-u>{}<Enter>kl", good.display()),
+    );
+    assert_eq!(app.params.road.source, RoadSource::Profile);
+    let last = app.results.road.samples.last().unwrap();
+    assert!((last.1 - 0.02).abs() < 1e-9, "{last:?}");
+}
+
+#[test]
+fn save_then_open_gives_the_same_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("set.toml");
+    let mut app = app();
+    keys(&mut app, "jjjjjjjjjj<Enter><C-u>1234<Enter>");
+    assert_eq!(app.params.vehicle.front_damping, 1234.0);
+    let saved = app.params.clone();
+    keys(&mut app, &format!("s<C-u>{}<Enter>", path.display()));
+    assert!(path.exists());
+    assert_eq!(app.status.as_ref().unwrap().1, StatusKind::Ok);
+    let mut other = self::app();
+    keys(&mut other, &format!("o<C-u>{}<Enter>", path.display()));
+    assert_eq!(other.params, saved);
+    assert_eq!(other.results.analysis.modes, app.results.analysis.modes);
+}
+
+#[test]
+fn a_malformed_file_shows_line_and_column_and_keeps_the_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.toml");
+    std::fs::write(&path, "[body]\nmass = 1600\npitchInertia = = 3\n").unwrap();
+    let mut app = app();
+    let before = app.params.clone();
+    keys(&mut app, &format!("o<C-u>{}<Enter>", path.display()));
+    assert_eq!(app.params, before);
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Error);
+    assert!(text.contains("line 3, column"), "{text}");
+    assert!(screen(&app, 120, 40).contains("line 3, column"));
+    keys(
+        &mut app,
+        &format!("o<C-u>{}<Enter>", dir.path().join("missing.toml").display()),
+    );
+    assert!(app.status.as_ref().unwrap().0.contains("cannot read"));
+    assert_eq!(app.params, before);
+}
+
+#[test]
+fn export_writes_csv_and_svg_and_names_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = app();
+    app.export_dir = dir.path().to_path_buf();
+    keys(&mut app, "4e");
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Ok, "{text}");
+    let svg = dir.path().join("halfcar-frequency-magnitude.svg");
+    assert!(text.contains("halfcar-frequency-magnitude.svg"), "{text}");
+    let svg = std::fs::read_to_string(svg).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("f (Hz)"));
+    let csv = std::fs::read_to_string(dir.path().join("halfcar-frequency-magnitude.csv")).unwrap();
+    let rows = csv.lines().count();
+    assert_eq!(rows, 1 + 4 * 400, "four responses of 400 points");
+    keys(&mut app, "5e6e1e");
+    let modes = std::fs::read_to_string(dir.path().join("halfcar-modes.csv")).unwrap();
+    assert_eq!(modes.lines().count(), 5);
+    assert!(dir.path().join("halfcar-ride-comfort.svg").exists());
+    let vehicle = std::fs::read_to_string(dir.path().join("halfcar-vehicle.csv")).unwrap();
+    assert!(vehicle.contains("front.springStiffness,k_sd"), "{vehicle}");
+}
+
+#[test]
+fn time_zoom_pan_and_toggles() {
+    let mut app = app();
+    keys(&mut app, "3");
+    let (t0, t1) = time::window(&app);
+    keys(&mut app, "++");
+    let (z0, z1) = time::window(&app);
+    assert!(((z1 - z0) - (t1 - t0) / 4.0).abs() < 1e-9);
+    keys(&mut app, "l");
+    assert!(time::window(&app).0 > z0);
+    keys(&mut app, "0");
+    assert_eq!(time::window(&app), (t0, t1));
+    // Hide y_v; show the tyre force (row 13), which gets its own chart in kN.
+    keys(&mut app, " jjjjjjjjjjjj ");
+    assert!(!app.time.shown[0] && app.time.shown[12]);
+    let plots = time::plots(&app);
+    assert!(plots.iter().any(|(name, _)| *name == "tyre-force"));
+    insta::assert_snapshot!("time_tyre_force_80x24", screen(&app, 80, 24));
+}
+
+#[test]
+fn modes_select_and_animate() {
+    let mut app = app();
+    keys(&mut app, "5j");
+    assert_eq!(app.mode_cursor, 1);
+    assert_eq!(keys(&mut app, "a"), [Effect::Animate(true)]);
+    let still = modes::shape_plot(&app);
+    app.update(Msg::Tick);
+    app.update(Msg::Tick);
+    assert_ne!(modes::shape_plot(&app), still, "the shape moves");
+    assert_eq!(keys(&mut app, "1"), [Effect::Animate(false)]);
+}
+
+#[test]
+fn colours_are_16_ansi_only() {
+    let app = App::new(Parameters::default(), None, Options::default());
+    for screen in Screen::ALL {
+        let mut app = app.clone();
+        app.screen = screen;
+        let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+        terminal.draw(|frame| app.render(frame)).unwrap();
+        for cell in terminal.backend().buffer().content() {
+            for colour in [cell.fg, cell.bg] {
+                assert!(
+                    !matches!(
+                        colour,
+                        ratatui::style::Color::Rgb(..) | ratatui::style::Color::Indexed(_)
+                    ),
+                    "{colour:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn no_color_draws_no_colour() {
+    let app = app();
+    let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    terminal.draw(|frame| app.render(frame)).unwrap();
+    for cell in terminal.backend().buffer().content() {
+        assert_eq!(cell.fg, ratatui::style::Color::Reset);
+        assert_eq!(cell.bg, ratatui::style::Color::Reset);
+    }
+}

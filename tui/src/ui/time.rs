@@ -1,0 +1,229 @@
+//! Screen 3, Time: the time response over the road. Each shown signal is drawn in its
+//! display unit, one chart per unit; the window zooms and pans along time.
+
+use halfcar_core::Signal;
+use ratatui::Frame;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph};
+
+use super::App;
+use super::plot::{Axis, Plot, PlotWidget, Series, range_or};
+
+/// The paper's symbol of each signal, in `Signal::ALL` order.
+pub const SYMBOLS: [&str; 16] = [
+    "y_v", "θ", "y_rd", "y_rt", "ẏ_v", "θ̇", "ẏ_rd", "ẏ_rt", "ÿ_v", "θ̈", "s_d", "s_t", "F_d", "F_t",
+    "y_pd", "y_pt",
+];
+
+/// The display unit of a signal and the factor from its SI value.
+pub fn display_unit(signal: Signal) -> (&'static str, f64) {
+    match signal.unit() {
+        "m" => ("mm", 1e3),
+        "rad" => ("mrad", 1e3),
+        "m/s" => ("m/s", 1.0),
+        "rad/s" => ("rad/s", 1.0),
+        "m/s2" => ("m/s²", 1.0),
+        "rad/s2" => ("rad/s²", 1.0),
+        "N" => ("kN", 1e-3),
+        other => (other, 1.0),
+    }
+}
+
+/// Draws a list of signals with check boxes.
+pub fn render_signal_list(
+    app: &App,
+    frame: &mut Frame,
+    area: Rect,
+    title: &str,
+    shown: &[bool; 16],
+    cursor: usize,
+) {
+    let theme = app.theme();
+    let block = Block::bordered()
+        .border_style(theme.dim())
+        .title(Span::styled(format!(" {title} "), theme.title()));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    // Scroll so that the cursor stays visible.
+    let rows = inner.height as usize;
+    let first = cursor.saturating_sub(rows.saturating_sub(1));
+    let lines: Vec<Line> = Signal::ALL
+        .iter()
+        .enumerate()
+        .skip(first)
+        .take(rows)
+        .map(|(i, s)| {
+            let mark = if shown[i] { "[x]" } else { "[ ]" };
+            let text = format!("{mark} {:<5}{}", SYMBOLS[i], s.key());
+            let line = Line::raw(text);
+            if i == cursor {
+                line.style(theme.selected())
+            } else {
+                line
+            }
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(lines), inner);
+}
+
+/// Draws the screen.
+pub fn render(app: &App, frame: &mut Frame, area: Rect) {
+    let [list, charts] =
+        Layout::horizontal([Constraint::Length(32), Constraint::Min(0)]).areas(area);
+    render_signal_list(
+        app,
+        frame,
+        list,
+        "Signals",
+        &app.time.shown,
+        app.time.cursor,
+    );
+    let plots = plots(app);
+    if plots.is_empty() {
+        frame.render_widget(
+            Paragraph::new("no signal shown: select one with ↑↓ and press Space")
+                .block(Block::bordered().border_style(app.theme().dim())),
+            charts,
+        );
+        return;
+    }
+    let rows =
+        Layout::vertical(vec![Constraint::Ratio(1, plots.len() as u32); plots.len()]).split(charts);
+    for ((_, plot), rect) in plots.iter().zip(rows.iter()) {
+        frame.render_widget(
+            PlotWidget {
+                plot,
+                theme: app.theme(),
+                ascii: app.options.ascii,
+            },
+            *rect,
+        );
+    }
+}
+
+/// The whole run's time span, s.
+fn run_span(app: &App) -> (f64, f64) {
+    let t = &app.results.analysis.time_response.time;
+    (
+        t.first().copied().unwrap_or(0.0),
+        t.last().copied().unwrap_or(1.0),
+    )
+}
+
+/// The visible window (start, end), s.
+pub fn window(app: &App) -> (f64, f64) {
+    match app.time.window {
+        Some((start, length)) => (start, start + length),
+        None => run_span(app),
+    }
+}
+
+/// One chart per display unit of the shown signals, over the window.
+pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
+    let response = &app.results.analysis.time_response;
+    let (t0, t1) = window(app);
+    let mut groups: Vec<(&'static str, Vec<Series>)> = Vec::new();
+    for (i, signal) in Signal::ALL.iter().enumerate() {
+        if !app.time.shown[i] {
+            continue;
+        }
+        let (unit, factor) = display_unit(*signal);
+        let points: Vec<(f64, f64)> = response
+            .time
+            .iter()
+            .zip(&response.values)
+            .filter(|(t, _)| (t0..=t1).contains(*t))
+            .map(|(t, v)| (*t, v[i] * factor))
+            .collect();
+        let series = Series {
+            name: format!("{} {}", SYMBOLS[i], signal.key()),
+            points,
+        };
+        match groups.iter_mut().find(|g| g.0 == unit) {
+            Some(group) => group.1.push(series),
+            None => groups.push((unit, vec![series])),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(unit, series)| {
+            let y = range_or(
+                series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
+                (-1.0, 1.0),
+            );
+            (
+                unit_slug(unit),
+                Plot {
+                    title: format!("Time response ({unit})"),
+                    x: Axis::linear("t (s)", (t0, t1), 8),
+                    y: Axis::linear(unit, y, 4),
+                    series,
+                    vertical: Vec::new(),
+                    horizontal: Vec::new(),
+                },
+            )
+        })
+        .collect()
+}
+
+fn unit_slug(unit: &str) -> &'static str {
+    match unit {
+        "mm" => "displacement",
+        "mrad" => "pitch",
+        "m/s" => "velocity",
+        "rad/s" => "pitch-rate",
+        "m/s²" => "acceleration",
+        "rad/s²" => "pitch-acceleration",
+        "kN" => "tyre-force",
+        _ => "signal",
+    }
+}
+
+/// Footer keys.
+pub fn hints() -> Vec<(&'static str, &'static str)> {
+    vec![
+        ("jk", "signal"),
+        ("Space", "show"),
+        ("+-", "zoom"),
+        ("hl", "pan"),
+        ("0", "all"),
+    ]
+}
+
+/// Keys of the screen.
+pub fn key(app: &mut App, key: KeyEvent) {
+    let n = Signal::ALL.len();
+    let (start, end) = run_span(app);
+    let (w0, w1) = window(app);
+    let length = w1 - w0;
+    let clamp = |s: f64, l: f64| {
+        let l = l.min(end - start);
+        (s.clamp(start, end - l), l)
+    };
+    match key.code {
+        KeyCode::Down | KeyCode::Char('j') => app.time.cursor = (app.time.cursor + 1) % n,
+        KeyCode::Up | KeyCode::Char('k') => app.time.cursor = (app.time.cursor + n - 1) % n,
+        KeyCode::Char(' ') | KeyCode::Enter => {
+            app.time.shown[app.time.cursor] = !app.time.shown[app.time.cursor];
+        }
+        KeyCode::Char('+' | '=') => {
+            let l = (length / 2.0).max(0.05);
+            app.time.window = Some(clamp(w0 + (length - l) / 2.0, l));
+        }
+        KeyCode::Char('-') => {
+            let l = length * 2.0;
+            let (s, l) = clamp(w0 - (l - length) / 2.0, l);
+            app.time.window = if l >= end - start { None } else { Some((s, l)) };
+        }
+        KeyCode::Right | KeyCode::Char('l') if app.time.window.is_some() => {
+            app.time.window = Some(clamp(w0 + length / 4.0, length));
+        }
+        KeyCode::Left | KeyCode::Char('h') if app.time.window.is_some() => {
+            app.time.window = Some(clamp(w0 - length / 4.0, length));
+        }
+        KeyCode::Char('0') => app.time.window = None,
+        _ => {}
+    }
+}

@@ -1,0 +1,150 @@
+//! Screen 1, Vehicle: the form of every vehicle parameter and a side view of the half car
+//! drawn to the proportions of l_d and l_t.
+
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
+
+use super::App;
+use super::fields::{render_form, vehicle_fields};
+
+/// Rows the sketch needs.
+const SKETCH_ROWS: u16 = 7;
+
+/// Draws the screen.
+pub fn render(app: &App, frame: &mut Frame, area: Rect) {
+    let fields = vehicle_fields();
+    let [form, sketch] = Layout::vertical([
+        Constraint::Length(fields.len() as u16 + 2),
+        Constraint::Min(SKETCH_ROWS),
+    ])
+    .areas(area);
+    render_form(
+        app,
+        frame,
+        form,
+        "Vehicle (SI values in display units)",
+        &fields,
+        app.vehicle_cursor,
+        Vec::new(),
+    );
+    let lines: Vec<Line> = sketch_lines(app, sketch.width.min(100) as usize)
+        .into_iter()
+        .map(|l| Line::styled(l, app.theme().text()))
+        .collect();
+    frame.render_widget(Paragraph::new(lines), sketch);
+}
+
+fn put(line: &mut [char], at: usize, text: &str) {
+    for (i, c) in text.chars().enumerate() {
+        if let Some(slot) = line.get_mut(at + i) {
+            *slot = c;
+        }
+    }
+}
+
+/// The side view, rear axle on the left, travelling right, `width` columns wide.
+pub fn sketch_lines(app: &App, width: usize) -> Vec<String> {
+    let v = &app.params.vehicle;
+    let width = width.max(60);
+    let rear = 6;
+    let front = width - 12;
+    let centre = rear + ((front - rear) as f64 * v.rear_distance / v.wheelbase()).round() as usize;
+    let centre = centre.clamp(rear + 1, front - 1);
+    let mut rows = vec![vec![' '; width]; SKETCH_ROWS as usize];
+    // Dimension line with l_t and l_d.
+    for c in rear..=front {
+        rows[0][c] = '─';
+    }
+    rows[0][rear] = '├';
+    rows[0][front] = '┤';
+    rows[0][centre] = 'C';
+    let lt = format!(" l_t {} m ", v.rear_distance);
+    let ld = format!(" l_d {} m ", v.front_distance);
+    put(
+        &mut rows[0],
+        (rear + centre).saturating_sub(lt.chars().count()) / 2 + 1,
+        &lt,
+    );
+    put(
+        &mut rows[0],
+        (centre + front).saturating_sub(ld.chars().count()) / 2 + 1,
+        &ld,
+    );
+    put(&mut rows[0], front + 2, "→ travel");
+    // Body.
+    let (left, right) = (rear - 4, front + 4);
+    for c in left..=right {
+        rows[1][c] = '─';
+        rows[3][c] = '─';
+    }
+    rows[1][left] = '┌';
+    rows[1][right] = '┐';
+    rows[2][left] = '│';
+    rows[2][right] = '│';
+    rows[3][left] = '└';
+    rows[3][right] = '┘';
+    rows[3][rear] = '┬';
+    rows[3][front] = '┬';
+    rows[1][centre] = '┴';
+    let body = format!("m_v {} kg  J_v {} kg·m²", v.body_mass, v.pitch_inertia);
+    put(
+        &mut rows[2],
+        (left + right).saturating_sub(body.chars().count()) / 2,
+        &body,
+    );
+    // Suspension, wheels and tyres.
+    rows[4][rear] = '≷';
+    rows[4][front] = '≷';
+    let rear_susp = format!(
+        "k_st {} c_st {} N·s/m",
+        kilo(v.rear_spring_stiffness),
+        v.rear_damping
+    );
+    put(&mut rows[4], rear + 2, &rear_susp);
+    let front_susp = format!(
+        "k_sd {} c_sd {} N·s/m",
+        kilo(v.front_spring_stiffness),
+        v.front_damping
+    );
+    put(
+        &mut rows[4],
+        front - 1 - front_susp.chars().count(),
+        &front_susp,
+    );
+    rows[5][rear] = '●';
+    rows[5][front] = '●';
+    put(
+        &mut rows[5],
+        rear + 2,
+        &format!("m_t {} kg", v.rear_unsprung_mass),
+    );
+    let front_wheel = format!("m_d {} kg", v.front_unsprung_mass);
+    put(
+        &mut rows[5],
+        front - 1 - front_wheel.chars().count(),
+        &front_wheel,
+    );
+    for c in 0..width {
+        rows[6][c] = '▔';
+    }
+    put(
+        &mut rows[6],
+        rear + 2,
+        &format!(" k_t {} ", kilo(v.rear_tire_stiffness)),
+    );
+    let front_tyre = format!(" k_d {} ", kilo(v.front_tire_stiffness));
+    put(
+        &mut rows[6],
+        front - 1 - front_tyre.chars().count(),
+        &front_tyre,
+    );
+    rows.into_iter()
+        .map(|r| r.into_iter().collect::<String>().trim_end().to_string())
+        .collect()
+}
+
+fn kilo(stiffness: f64) -> String {
+    format!("{} kN/m", stiffness / 1000.0)
+}
