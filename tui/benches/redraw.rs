@@ -1,1 +1,42 @@
-fn main() {}
+//! Redraw benchmark: one full frame of each screen at 120×40 into ratatui's TestBackend,
+//! and the recompute that an applied edit triggers (the core's whole analysis plus the
+//! road summary, its PSD estimate and the 20-speed sweep).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use halfcar::ui::{App, Options, Results, Screen};
+use halfcar_core::Parameters;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+fn redraw(c: &mut Criterion) {
+    let options = Options {
+        color: true,
+        ascii: false,
+        mouse: false,
+    };
+    let mut app = App::new(Parameters::default(), None, options);
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("test backend");
+    for screen in Screen::ALL {
+        app.screen = screen;
+        c.bench_function(&format!("redraw {} 120x40", screen.slug()), |b| {
+            b.iter(|| {
+                terminal
+                    .draw(|frame| black_box(&app).render(frame))
+                    .expect("draw");
+            });
+        });
+    }
+    let params = Parameters::default();
+    c.bench_function("recompute (analysis, road, sweep)", |b| {
+        b.iter(|| Results::compute(black_box(&params), None).expect("analysable"));
+    });
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(20);
+    targets = redraw
+}
+criterion_main!(benches);

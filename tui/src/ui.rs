@@ -142,7 +142,7 @@ pub enum Msg {
         /// The file.
         path: PathBuf,
         /// The parameters and the profile they name, or why not.
-        result: Result<(Parameters, Option<ProfileRoad>), String>,
+        result: Result<Box<(Parameters, Option<ProfileRoad>)>, String>,
     },
     /// The profile file of `params` was read (or not).
     ProfileLoaded {
@@ -467,7 +467,8 @@ impl App {
             }
             Msg::Opened { path, result } => {
                 match result {
-                    Ok((params, profile)) => {
+                    Ok(loaded) => {
+                        let (params, profile) = *loaded;
                         let text = format!("opened {}", path.display());
                         self.commit(params, profile, Some(text));
                         if self.status.as_ref().is_some_and(|s| s.1 == StatusKind::Ok) {
@@ -499,6 +500,8 @@ impl App {
         }
     }
 
+    // The global keys in the order they take precedence: dialogs first, then the screen.
+    #[allow(clippy::too_many_lines)]
     fn key(&mut self, key: KeyEvent) -> Option<Effect> {
         let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
         if ctrl && key.code == KeyCode::Char('c') {

@@ -331,3 +331,13 @@ fn no_subcommand_prints_the_summary() {
         assert!(text.contains(needle), "missing {needle}:\n{text}");
     }
 }
+
+#[test]
+fn summary_subcommand_equals_the_piped_default_and_ui_flags_parse() {
+    let piped = stdout(&[]);
+    assert_eq!(stdout(&["summary"]), piped);
+    // The UI flags are accepted; with stdout piped the summary is still printed.
+    assert_eq!(stdout(&["--no-color", "--ascii", "--mouse"]), piped);
+    let with_mass = stdout(&["summary", "--set", "body.mass=1600"]);
+    assert!(with_mass.contains("m_v = 1600 kg"), "{with_mass}");
+}

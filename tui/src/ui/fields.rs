@@ -2,6 +2,8 @@
 //! display unit, and how typed text becomes a checked parameter set. The rules and their
 //! messages are the core's (`Parameters::set_from_text`); this module only converts units.
 
+use std::fmt::Write as _;
+
 use halfcar_core::Parameters;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, RoadSource, Rule, Value, spec};
 use ratatui::Frame;
@@ -140,8 +142,9 @@ pub fn csv(params: &Parameters, fields: &[Field]) -> String {
             Value::Integer(i) => i.to_string(),
             Value::Text(t) => t,
         };
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{}\n",
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{}",
             f.key,
             csv_field(spec.symbol),
             csv_field(spec.description),
@@ -149,7 +152,7 @@ pub fn csv(params: &Parameters, fields: &[Field]) -> String {
             f.unit,
             csv_field(&si),
             spec.unit
-        ));
+        );
     }
     out
 }
@@ -192,10 +195,10 @@ impl App {
             KeyCode::Home | KeyCode::Char('g') => self.set_cursor(0),
             KeyCode::End | KeyCode::Char('G') => self.set_cursor(fields.len() - 1),
             KeyCode::Enter | KeyCode::Char(' ' | 'l') | KeyCode::Right if field.is_choice() => {
-                return self.cycle(&field, 1);
+                return self.cycle(&field, true);
             }
             KeyCode::Char('h') | KeyCode::Left if field.is_choice() => {
-                return self.cycle(&field, -1);
+                return self.cycle(&field, false);
             }
             KeyCode::Enter => {
                 let mut editor = Editor::new(field, &self.params);
@@ -207,21 +210,22 @@ impl App {
         None
     }
 
-    /// Moves a choice field to the next (`step` 1) or previous (−1) word and applies it.
-    fn cycle(&mut self, field: &Field, step: isize) -> Option<Effect> {
+    /// Moves a choice field to the next (`forward`) or previous word and applies it.
+    fn cycle(&mut self, field: &Field, forward: bool) -> Option<Effect> {
         let Rule::OneOf(words) = field.spec().rule else {
             return None;
         };
         let current = field.display_value(&self.params);
         let at = words.iter().position(|w| *w == current).unwrap_or(0);
-        let n = words.len() as isize;
-        let mut next = words[((at as isize + step).rem_euclid(n)) as usize];
+        let n = words.len();
+        let step = if forward { 1 } else { n - 1 };
+        let mut next = words[(at + step) % n];
         if field.key == "road.source"
             && next == "profile"
             && self.params.road.profile_file.is_empty()
         {
             // A profile needs its file: skip it until road.profileFile is set.
-            next = words[((at as isize + 2 * step).rem_euclid(n)) as usize];
+            next = words[(at + 2 * step) % n];
         }
         match candidate(&self.params, field, next) {
             Ok(c) => self.apply(c),

@@ -22,7 +22,7 @@ pub fn perform(effect: Effect) -> Option<Msg> {
         Effect::Open(path) => {
             let result = load::parameters_from_file(&path).and_then(|params| {
                 let profile = load::profile(&params)?;
-                Ok((params, profile))
+                Ok(Box::new((params, profile)))
             });
             Some(Msg::Opened { path, result })
         }

@@ -188,7 +188,7 @@ pub fn decade_ticks(bounds: (f64, f64), max_ticks: usize) -> Vec<(f64, String)> 
     let count = (last - first + 1) as usize;
     let stride = count.div_ceil(max_ticks.max(1)).max(1);
     (first..=last)
-        .filter(|k| (k - first) as usize % stride == 0)
+        .filter(|k| ((k - first) as usize).is_multiple_of(stride))
         .map(|k| (f64::from(k), decade_label(k)))
         .collect()
 }
@@ -276,6 +276,9 @@ impl Raster {
 }
 
 impl Widget for PlotWidget<'_> {
+    // One pass over the layers of a chart, in drawing order; splitting it would only pass
+    // the same dozen locals around.
+    #[allow(clippy::too_many_lines)]
     fn render(self, area: Rect, buf: &mut Buffer) {
         let theme = self.theme;
         let plot = self.plot;
@@ -481,7 +484,8 @@ fn draw_svg(
 ) -> Result<(), DrawingAreaErrorKind<<SVGBackend<'static> as DrawingBackend>::ErrorType>> {
     root.fill(&WHITE)?;
     let (left, right, top, bottom) = (70i32, 20i32, 50i32, 50i32);
-    let (w, h) = (width as i32 - left - right, height as i32 - top - bottom);
+    let pixels = |v: u32| i32::try_from(v).unwrap_or(i32::MAX);
+    let (w, h) = (pixels(width) - left - right, pixels(height) - top - bottom);
     let (x0, x1) = plot.x.bounds;
     let (y0, y1) = plot.y.bounds;
     let px = |x: f64| left + ((x - x0) / (x1 - x0) * f64::from(w)).round() as i32;
@@ -543,7 +547,7 @@ fn draw_svg(
         if !run.is_empty() {
             root.draw(&PathElement::new(run, colour.stroke_width(2)))?;
         }
-        let y = top + 16 * i as i32 + 4;
+        let y = top + 16 * i32::try_from(i).unwrap_or(0) + 4;
         root.draw(&PathElement::new(
             vec![(left + w - 200, y + 6), (left + w - 180, y + 6)],
             colour.stroke_width(2),

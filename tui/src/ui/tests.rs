@@ -241,9 +241,10 @@ fn a_profile_that_cannot_be_read_is_refused_and_a_good_one_is_used() {
     assert!(text.contains("road.profileFile"), "{text}");
     // A real file: a 20 mm ramp over 40 m.
     let good = dir.path().join("ramp.csv");
-    let rows: String = (0..=400)
-        .map(|i| format!("{},{}\n", f64::from(i) * 0.1, f64::from(i) * 0.00005))
+    let rows: Vec<String> = (0..=400)
+        .map(|i| format!("{},{}", f64::from(i) * 0.1, f64::from(i) * 0.00005))
         .collect();
+    let rows = rows.join("\n");
     std::fs::write(&good, format!("x_m,elevation_m\n{rows}")).unwrap();
     keys(
         &mut app,

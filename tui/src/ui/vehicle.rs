@@ -54,9 +54,7 @@ pub fn sketch_lines(app: &App, width: usize) -> Vec<String> {
     let centre = centre.clamp(rear + 1, front - 1);
     let mut rows = vec![vec![' '; width]; SKETCH_ROWS as usize];
     // Dimension line with l_t and l_d.
-    for c in rear..=front {
-        rows[0][c] = '─';
-    }
+    rows[0][rear..=front].fill('─');
     rows[0][rear] = '├';
     rows[0][front] = '┤';
     rows[0][centre] = 'C';
@@ -75,10 +73,8 @@ pub fn sketch_lines(app: &App, width: usize) -> Vec<String> {
     put(&mut rows[0], front + 2, "→ travel");
     // Body.
     let (left, right) = (rear - 4, front + 4);
-    for c in left..=right {
-        rows[1][c] = '─';
-        rows[3][c] = '─';
-    }
+    rows[1][left..=right].fill('─');
+    rows[3][left..=right].fill('─');
     rows[1][left] = '┌';
     rows[1][right] = '┐';
     rows[2][left] = '│';
@@ -126,9 +122,7 @@ pub fn sketch_lines(app: &App, width: usize) -> Vec<String> {
         front - 1 - front_wheel.chars().count(),
         &front_wheel,
     );
-    for c in 0..width {
-        rows[6][c] = '▔';
-    }
+    rows[6].fill('▔');
     put(
         &mut rows[6],
         rear + 2,

@@ -1,0 +1,118 @@
+//! End to end: the real `halfcar` binary in a pseudo-terminal (portable-pty), its screen
+//! read back through a vt100 parser: switch screens, edit a value, read the results, quit.
+
+use std::io::{Read, Write};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use halfcar_core::{Analysis, AnalysisOptions, Parameters};
+use portable_pty::{CommandBuilder, PtySize, native_pty_system};
+
+struct Screen {
+    parser: vt100::Parser,
+    output: mpsc::Receiver<Vec<u8>>,
+}
+
+impl Screen {
+    /// Waits until the screen holds `text`; panics with the screen after `timeout`.
+    fn wait_for(&mut self, text: &str, timeout: Duration) -> String {
+        let start = Instant::now();
+        loop {
+            let contents = self.parser.screen().contents();
+            if contents.contains(text) {
+                return contents;
+            }
+            let left = timeout.saturating_sub(start.elapsed());
+            assert!(
+                !left.is_zero(),
+                "`{text}` never appeared; the screen:\n{contents}"
+            );
+            if let Ok(bytes) = self
+                .output
+                .recv_timeout(left.min(Duration::from_millis(100)))
+            {
+                self.parser.process(&bytes);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_ui_runs_in_a_real_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    let pair = native_pty_system()
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .expect("a pseudo-terminal");
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let mut child = pair.slave.spawn_command(command).expect("halfcar starts");
+    drop(pair.slave);
+    let mut reader = pair.master.try_clone_reader().unwrap();
+    let mut keys = pair.master.take_writer().unwrap();
+    let (send, output) = mpsc::channel();
+    std::thread::spawn(move || {
+        let mut buffer = [0u8; 4096];
+        while let Ok(n) = reader.read(&mut buffer) {
+            if n == 0 || send.send(buffer[..n].to_vec()).is_err() {
+                break;
+            }
+        }
+    });
+    let mut screen = Screen {
+        parser: vt100::Parser::new(24, 80, 0),
+        output,
+    };
+    let wait = Duration::from_secs(20);
+    let mut press = |text: &str| {
+        keys.write_all(text.as_bytes()).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("1 Vehicle", wait);
+    screen.wait_for("sprung mass", wait);
+    press("3");
+    screen.wait_for("Time response (mm)", wait);
+    press("4");
+    screen.wait_for("Magnitude", wait);
+    // Back to the Vehicle form: body mass (first row) becomes 1600 kg.
+    press("1");
+    screen.wait_for("sprung mass", wait);
+    press("\r\x151600\r");
+    screen.wait_for("m_v 1600 kg", wait);
+    let mut params = Parameters::default();
+    params.vehicle.body_mass = 1600.0;
+    let analysis = Analysis::run(&params, None, &AnalysisOptions::default()).unwrap();
+    let bounce = format!("{:.3}", analysis.modes[0].frequency_hz);
+    press("5");
+    let modes = screen.wait_for("Static deflection", wait);
+    assert!(
+        modes.contains(&bounce),
+        "bounce {bounce} Hz not on\n{modes}"
+    );
+    // A bad value is refused in place.
+    press("1\r\x15-3");
+    screen.wait_for("must be a finite number greater than 0", wait);
+    press("\x1b");
+    // Esc has been handled (the form's own keys are back) before q is sent, so that the
+    // two bytes cannot be read as one Alt-q.
+    screen.wait_for("jk move", wait);
+    press("q");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > wait {
+            child.kill().unwrap();
+            panic!("halfcar did not quit on q");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert!(status.success(), "exit status {status:?}");
+}
