@@ -29,6 +29,16 @@ fn redraw(c: &mut Criterion) {
         });
     }
     let params = Parameters::default();
+    c.bench_function("core analysis alone", |b| {
+        b.iter(|| {
+            halfcar_core::Analysis::run(
+                black_box(&params),
+                None,
+                &halfcar_core::AnalysisOptions::default(),
+            )
+            .expect("analysable")
+        });
+    });
     c.bench_function("recompute (analysis, road, sweep)", |b| {
         b.iter(|| Results::compute(black_box(&params), None).expect("analysable"));
     });
