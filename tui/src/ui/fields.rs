@@ -228,12 +228,32 @@ impl App {
             next = words[(at + 2 * step) % n];
         }
         match candidate(&self.params, field, next) {
-            Ok(c) => self.apply(c),
+            Ok(c) => self.apply_field(field, c),
             Err(e) => {
                 self.info(e, super::StatusKind::Error);
                 None
             }
         }
+    }
+
+    /// Applies a form edit and, when it went through, says so.
+    fn apply_field(&mut self, field: &Field, candidate: Parameters) -> Option<Effect> {
+        let effect = self.apply(candidate);
+        // A successful commit clears the status; a refusal or a pending read sets it.
+        if effect.is_none() && self.status.is_none() {
+            self.info(
+                format!(
+                    "applied {} = {} {}",
+                    field.key,
+                    field.display_value(&self.params),
+                    field.unit
+                )
+                .trim_end()
+                .to_string(),
+                super::StatusKind::Ok,
+            );
+        }
+        effect
     }
 
     /// Keys while a field is being edited.
@@ -252,7 +272,7 @@ impl App {
                 }
                 let editor = self.editor.take().expect("editing");
                 match candidate(&self.params, &editor.field, &editor.buffer) {
-                    Ok(c) => return self.apply(c),
+                    Ok(c) => return self.apply_field(&editor.field, c),
                     Err(e) => self.info(e, super::StatusKind::Error),
                 }
                 return None;

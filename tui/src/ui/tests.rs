@@ -381,3 +381,45 @@ fn no_color_draws_no_colour() {
         assert_eq!(cell.bg, ratatui::style::Color::Reset);
     }
 }
+
+#[test]
+fn extreme_values_never_break_the_screens() {
+    for field in fields::vehicle_fields() {
+        for value in ["1e-9", "1e12", "0"] {
+            let mut app = app();
+            let Ok(candidate) = fields::candidate(&app.params, &field, value) else {
+                continue;
+            };
+            let _ = app.apply(candidate);
+            for shown in Screen::ALL {
+                app.screen = shown;
+                let text = screen(&app, 80, 24);
+                assert!(text.contains("HalfCar"), "{} = {value}\n{text}", field.key);
+            }
+        }
+    }
+}
+
+#[test]
+fn an_applied_edit_says_so_and_the_mouse_switches_tabs() {
+    let mut app = app();
+    keys(&mut app, "jjjjjjjjjj<Enter><C-u>900<Enter>");
+    assert_eq!(
+        app.status,
+        Some((
+            "applied front.damping = 900 N·s/m".to_string(),
+            StatusKind::Ok
+        ))
+    );
+    let at = |column| MouseEvent {
+        kind: MouseEventKind::Down(MouseButton::Left),
+        column,
+        row: 0,
+        modifiers: KeyModifiers::NONE,
+    };
+    // " HalfCar " is 9 columns, then " 1 Vehicle " (11), then " 2 Road ".
+    app.update(Msg::Mouse(at(22)));
+    assert_eq!(app.screen, Screen::Road);
+    app.update(Msg::Mouse(at(3)));
+    assert_eq!(app.screen, Screen::Road, "the title is not a tab");
+}

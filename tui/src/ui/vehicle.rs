@@ -1,10 +1,11 @@
 //! Screen 1, Vehicle: the form of every vehicle parameter and a side view of the half car
 //! drawn to the proportions of l_d and l_t.
 
+use halfcar_core::Signal;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::text::Line;
-use ratatui::widgets::Paragraph;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Wrap};
 
 use super::App;
 use super::fields::{render_form, vehicle_fields};
@@ -34,6 +35,65 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
         .map(|l| Line::styled(l, app.theme().text()))
         .collect();
     frame.render_widget(Paragraph::new(lines), sketch);
+    // On a taller terminal, the results an edit changes, at a glance.
+    if sketch.height >= SKETCH_ROWS + 1 + GLANCE_ROWS {
+        let glance = Rect {
+            y: sketch.y + SKETCH_ROWS + 1,
+            height: GLANCE_ROWS,
+            ..sketch
+        };
+        frame.render_widget(
+            Paragraph::new(glance_lines(app))
+                .wrap(Wrap { trim: false })
+                .block(
+                    Block::bordered()
+                        .border_style(app.theme().dim())
+                        .title(Span::styled(" Results at a glance ", app.theme().title())),
+                ),
+            glance,
+        );
+    }
+}
+
+/// Rows of the results panel, borders included.
+const GLANCE_ROWS: u16 = 5;
+
+/// Modes, statics and ride comfort of the current set, one line each.
+fn glance_lines(app: &App) -> Vec<Line<'static>> {
+    let a = &app.results.analysis;
+    let modes: Vec<String> = a
+        .modes
+        .iter()
+        .map(|m| {
+            format!(
+                "{} {:.3} Hz ζ {:.1}%",
+                m.label.key().replace(" wheel hop", " hop"),
+                m.frequency_hz,
+                100.0 * m.damping_ratio
+            )
+        })
+        .collect();
+    let s = &a.statics;
+    let ride = a.spectral_metrics.as_ref().unwrap_or(&a.time_metrics);
+    vec![
+        Line::raw(format!(" modes   {}", modes.join("  "))),
+        Line::raw(format!(
+            " static  springs {:.2} / {:.2} mm, tyres {:.2} / {:.2} mm (front / rear)",
+            1e3 * s.front_spring_deflection,
+            1e3 * s.rear_spring_deflection,
+            1e3 * s.front_tire_deflection,
+            1e3 * s.rear_tire_deflection
+        )),
+        Line::raw(format!(
+            " ride    a_w {:.3} m/s² ({}), travel RMS {:.2} / {:.2} mm, tyre load RMS/static {:.3} / {:.3}",
+            ride.weighted_acceleration_rms,
+            ride.comfort,
+            1e3 * ride.rms_of(Signal::FrontSuspensionTravel),
+            1e3 * ride.rms_of(Signal::RearSuspensionTravel),
+            ride.front_relative_tire_load,
+            ride.rear_relative_tire_load
+        )),
+    ]
 }
 
 fn put(line: &mut [char], at: usize, text: &str) {
