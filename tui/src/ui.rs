@@ -489,9 +489,7 @@ impl App {
             Msg::Written { what, result } => {
                 match result {
                     Ok(files) => {
-                        let names: Vec<String> =
-                            files.iter().map(|f| f.display().to_string()).collect();
-                        self.info(format!("{what}: {}", names.join(", ")), StatusKind::Ok);
+                        self.info(format!("{what} {}", file_list(&files)), StatusKind::Ok);
                     }
                     Err(e) => self.info(e, StatusKind::Error),
                 }
@@ -535,7 +533,7 @@ impl App {
                     return Some(if prompt.save {
                         self.parameter_file.clone_from(&path);
                         Effect::Write {
-                            what: "saved parameters to".into(),
+                            what: "saved parameters".into(),
                             files: vec![(path, self.params.to_toml_string())],
                         }
                     } else {
@@ -840,6 +838,44 @@ impl App {
 }
 
 const TITLE: &str = " HalfCar ";
+
+/// Names files briefly: the folder once, then each stem with its extensions, e.g.
+/// `./: halfcar-ride.csv, halfcar-ride-comfort.{csv,svg}`.
+pub fn file_list(files: &[PathBuf]) -> String {
+    let folder = files
+        .first()
+        .and_then(|f| f.parent())
+        .map(|p| p.display().to_string())
+        .unwrap_or_default();
+    let mut stems: Vec<(String, Vec<String>)> = Vec::new();
+    for file in files {
+        let stem = file
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let extension = file
+            .extension()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        match stems.iter_mut().find(|s| s.0 == stem) {
+            Some(entry) => entry.1.push(extension),
+            None => stems.push((stem, vec![extension])),
+        }
+    }
+    let names: Vec<String> = stems
+        .into_iter()
+        .map(|(stem, extensions)| match extensions.as_slice() {
+            [one] if one.is_empty() => stem,
+            [one] => format!("{stem}.{one}"),
+            many => format!("{stem}.{{{}}}", many.join(",")),
+        })
+        .collect();
+    if folder.is_empty() {
+        names.join(", ")
+    } else {
+        format!("in {folder}: {}", names.join(", "))
+    }
+}
 
 fn tab_label(screen: Screen) -> String {
     format!(" {} {} ", screen.index() + 1, screen.title())

@@ -337,7 +337,20 @@ impl Widget for PlotWidget<'_> {
         };
         // Gridlines first, data over them.
         let grid_columns: Vec<u16> = plot.x.ticks.iter().filter_map(|t| column(t.0)).collect();
-        let grid_rows: Vec<u16> = plot.y.ticks.iter().filter_map(|t| row(t.0)).collect();
+        // One label per row, so that no label overwrites another: of the ticks that fall
+        // on one row, the one that sits closest to it.
+        let exact_row = |y: f64| (y1 - y) / (y1 - y0) * f64::from(canvas.height - 1);
+        let mut y_ticks: Vec<(u16, &str, f64)> = Vec::new();
+        for (value, label) in &plot.y.ticks {
+            let Some(r) = row(*value) else { continue };
+            let miss = (exact_row(*value) - exact_row(*value).round()).abs();
+            match y_ticks.iter_mut().find(|t| t.0 == r) {
+                Some(t) if miss < t.2 => *t = (r, label.as_str(), miss),
+                Some(_) => {}
+                None => y_ticks.push((r, label.as_str(), miss)),
+            }
+        }
+        let grid_rows: Vec<u16> = y_ticks.iter().map(|t| t.0).collect();
         for &r in &grid_rows {
             for c in canvas.x..canvas.right() {
                 buf[(c, r)].set_symbol(horizontal).set_style(theme.dim());
@@ -428,11 +441,9 @@ impl Widget for PlotWidget<'_> {
             }
         }
         // Tick labels.
-        for (value, label) in &plot.y.ticks {
-            if let Some(r) = row(*value) {
-                let x = canvas.x - 1 - label.chars().count() as u16;
-                buf.set_string(x.max(inner.x), r, label, theme.dim());
-            }
+        for &(r, label, _) in &y_ticks {
+            let x = (canvas.x - 1).saturating_sub(label.chars().count() as u16);
+            buf.set_string(x.max(inner.x), r, label, theme.dim());
         }
         let ticks_row = inner.bottom() - 1;
         let title = &plot.x.title;

@@ -302,7 +302,11 @@ fn export_writes_csv_and_svg_and_names_them() {
     let (text, kind) = app.status.clone().unwrap();
     assert_eq!(kind, StatusKind::Ok, "{text}");
     let svg = dir.path().join("halfcar-frequency-magnitude.svg");
-    assert!(text.contains("halfcar-frequency-magnitude.svg"), "{text}");
+    assert!(
+        text.contains("halfcar-frequency-magnitude.{csv,svg}"),
+        "{text}"
+    );
+    assert!(text.contains(&dir.path().display().to_string()), "{text}");
     let svg = std::fs::read_to_string(svg).unwrap();
     assert!(svg.contains("<svg") && svg.contains("f (Hz)"));
     let csv = std::fs::read_to_string(dir.path().join("halfcar-frequency-magnitude.csv")).unwrap();
@@ -422,4 +426,52 @@ fn an_applied_edit_says_so_and_the_mouse_switches_tabs() {
     assert_eq!(app.screen, Screen::Road);
     app.update(Msg::Mouse(at(3)));
     assert_eq!(app.screen, Screen::Road, "the title is not a tab");
+}
+
+#[test]
+fn file_lists_group_extensions() {
+    let files = [
+        PathBuf::from("out/halfcar-ride.csv"),
+        PathBuf::from("out/halfcar-ride-comfort.csv"),
+        PathBuf::from("out/halfcar-ride-comfort.svg"),
+    ];
+    assert_eq!(
+        file_list(&files),
+        "in out: halfcar-ride.csv, halfcar-ride-comfort.{csv,svg}"
+    );
+}
+
+#[test]
+fn decade_gridlines_are_drawn_where_the_decades_fall() {
+    // A log axis from 0.1 to 25 Hz: the labels 1 and 10 sit at log10 positions.
+    let plot = Plot {
+        title: "t".into(),
+        x: plot::Axis::log("f (Hz)", 0.1, 25.0, 8),
+        y: plot::Axis::linear("y", (0.0, 1.0), 2),
+        series: Vec::new(),
+        vertical: Vec::new(),
+        horizontal: Vec::new(),
+    };
+    let area = ratatui::layout::Rect::new(0, 0, 60, 10);
+    let mut buffer = ratatui::buffer::Buffer::empty(area);
+    ratatui::widgets::Widget::render(
+        plot::PlotWidget {
+            plot: &plot,
+            theme: Theme { color: false },
+            ascii: true,
+        },
+        area,
+        &mut buffer,
+    );
+    // Canvas: after the border (1) and the y labels ("0.5" → 3 + 1), 54 columns wide.
+    let (left, width) = (5.0, 54.0);
+    let span = 25f64.log10() + 1.0;
+    for decade in [-1.0, 0.0, 1.0] {
+        let column = (left + (decade + 1.0) / span * (width - 1.0)).round() as u16;
+        let symbol = buffer[(column, 4)].symbol().to_string();
+        assert!(
+            symbol == ":" || symbol == "+",
+            "decade {decade} at {column}: {symbol:?}"
+        );
+    }
 }

@@ -138,7 +138,8 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
             .map(|(t, v)| (*t, v[i] * factor))
             .collect();
         let series = Series {
-            name: format!("{} {}", SYMBOLS[i], signal.key()),
+            // The list beside the chart gives each symbol's key.
+            name: SYMBOLS[i].to_string(),
             points,
         };
         match groups.iter_mut().find(|g| g.0 == unit) {
