@@ -218,6 +218,13 @@ pub fn sweep_speeds() -> impl Iterator<Item = f64> {
     (1..=20).map(|k| 2.0 * f64::from(k))
 }
 
+/// Most samples of a time response the UI computes on an edit (1 ms steps: 1000 s of
+/// driving, about 130 MB): beyond that an edit would freeze the UI, so it is refused.
+pub const MAX_TIME_SAMPLES: f64 = 1e6;
+
+/// Most harmonic terms (harmonics × time steps) the UI sums on an edit.
+pub const MAX_HARMONIC_WORK: f64 = 1e9;
+
 /// Everything computed from one parameter set, kept so that drawing only reads.
 #[derive(Debug, Clone)]
 pub struct Results {
@@ -237,8 +244,33 @@ impl Results {
     /// Runs the analysis of `params` and everything the screens draw from it.
     pub fn compute(params: &Parameters, profile: Option<ProfileRoad>) -> Result<Self, String> {
         let start = Instant::now();
-        let analysis = Analysis::run(params, profile, &AnalysisOptions::default())
-            .map_err(|e| e.to_string())?;
+        let options = AnalysisOptions::default();
+        let road =
+            Road::from_parameters(&params.road, profile.clone()).map_err(|e| e.to_string())?;
+        let samples = road.length() / params.road.speed / options.time_step;
+        if samples > MAX_TIME_SAMPLES {
+            return Err(format!(
+                "the time response would take {samples:.0} steps of {} s \
+                 (road length {} m at {} m/s); the UI computes at most {MAX_TIME_SAMPLES:.0}: \
+                 shorten road.length or drive faster",
+                options.time_step,
+                road.length(),
+                params.road.speed
+            ));
+        }
+        if let Road::Harmonic(h) = &road {
+            // Every step sums every harmonic: about 2 ns each, so 1e9 is two seconds.
+            let work = h.wavenumbers.len() as f64 * samples;
+            if work > MAX_HARMONIC_WORK {
+                return Err(format!(
+                    "{} harmonics over {samples:.0} time steps is {work:.1e} terms, more than \
+                     the UI computes on an edit ({MAX_HARMONIC_WORK:.0e}): lower road.harmonics \
+                     or road.length",
+                    h.wavenumbers.len()
+                ));
+            }
+        }
+        let analysis = Analysis::run(params, profile, &options).map_err(|e| e.to_string())?;
         let road = RoadSummary::of(&analysis.road);
         let z: Vec<f64> = road.samples.iter().map(|s| s.1).collect();
         let road_spectrum =

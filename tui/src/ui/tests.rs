@@ -475,3 +475,23 @@ fn decade_gridlines_are_drawn_where_the_decades_fall() {
         );
     }
 }
+
+#[test]
+fn an_edit_that_would_freeze_the_ui_is_refused() {
+    let mut app = app();
+    let before = app.params.clone();
+    // road.length is the fifth Road field (source, profileFile, G0, nu0, length).
+    keys(&mut app, "2jjjj<Enter><C-u>100000000<Enter>");
+    assert_eq!(app.params, before);
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Error);
+    assert!(text.contains("shorten road.length"), "{text}");
+    // A long but reasonable road is fine.
+    keys(&mut app, "<Enter><C-u>2000<Enter>");
+    assert_eq!(app.params.road.length, 2000.0);
+    // 100000 harmonics over 2000 m would sum 1e10 terms: refused.
+    keys(&mut app, "j<Enter><C-u>100000<Enter>");
+    assert_eq!(app.params.road.harmonics, 50);
+    let (text, _) = app.status.clone().unwrap();
+    assert!(text.contains("lower road.harmonics"), "{text}");
+}
