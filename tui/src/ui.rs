@@ -24,6 +24,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use halfcar_core::analysis::RoadSummary;
+use halfcar_core::frequency::{Excitation, FrequencyResponse};
 use halfcar_core::metrics::spectral_metrics;
 use halfcar_core::model::SIGNALS;
 use halfcar_core::params::RoadSource;
@@ -236,6 +237,9 @@ pub struct Results {
     pub road_spectrum: Option<Spectrum>,
     /// Comfort and road holding against speed (random roads only).
     pub sweep: Option<Vec<SweepPoint>>,
+    /// Frequency responses to the front tyre alone and the rear tyre alone, on the grid of
+    /// the road response.
+    pub single_inputs: [FrequencyResponse; 2],
     /// How long the computation took.
     pub elapsed: Duration,
 }
@@ -298,11 +302,15 @@ impl Results {
             ),
             _ => None,
         };
+        let grid = &analysis.frequency_response.frequency_hz;
+        let single_inputs = [Excitation::FrontOnly, Excitation::RearOnly]
+            .map(|e| FrequencyResponse::compute(&analysis.model, e, grid));
         Ok(Self {
             analysis,
             road,
             road_spectrum,
             sweep,
+            single_inputs,
             elapsed: start.elapsed(),
         })
     }
@@ -326,6 +334,9 @@ pub struct FrequencyView {
     pub shown: [bool; SIGNALS],
     /// The highlighted signal of the list.
     pub cursor: usize,
+    /// Which input drives the response: 0 the road (rear one wheelbase later), 1 the
+    /// front tyre alone, 2 the rear tyre alone.
+    pub input: usize,
 }
 
 fn first_four() -> [bool; SIGNALS] {
@@ -408,6 +419,7 @@ impl App {
             frequency: FrequencyView {
                 shown: first_four(),
                 cursor: 0,
+                input: 0,
             },
             mode_cursor: 0,
             animation: None,

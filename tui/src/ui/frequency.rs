@@ -40,7 +40,11 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
 
 /// Magnitude and phase charts.
 pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
-    let frf = &app.results.analysis.frequency_response;
+    let frf = match app.frequency.input {
+        1 => &app.results.single_inputs[0],
+        2 => &app.results.single_inputs[1],
+        _ => &app.results.analysis.frequency_response,
+    };
     let f = &frf.frequency_hz;
     let log_f: Vec<f64> = f.iter().map(|v| v.log10()).collect();
     let shown: Vec<Signal> = Signal::ALL
@@ -103,7 +107,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
         (
             "magnitude",
             Plot {
-                title: "Magnitude (natural frequencies marked, Hz)".into(),
+                title: format!("Magnitude, {} (modes marked, Hz)", input_name(app)),
                 x: Axis::log("f (Hz)", fmin, fmax, 8),
                 y: magnitude_y,
                 series: magnitude_series,
@@ -125,9 +129,26 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
     ]
 }
 
+/// What drives the response shown.
+pub fn input_name(app: &App) -> String {
+    match app.frequency.input {
+        1 => "front tyre only".to_string(),
+        2 => "rear tyre only".to_string(),
+        _ => format!(
+            "road, rear {:.3} s later",
+            app.params.vehicle.wheelbase() / app.params.road.speed
+        ),
+    }
+}
+
 /// Footer keys.
 pub fn hints() -> Vec<(&'static str, &'static str)> {
-    vec![("jk", "signal"), ("Space", "show"), ("Tab/1-6", "screen")]
+    vec![
+        ("jk", "signal"),
+        ("Space", "show"),
+        ("i", "input"),
+        ("Tab/1-6", "screen"),
+    ]
 }
 
 /// Keys of the screen.
@@ -138,6 +159,7 @@ pub fn key(app: &mut App, key: KeyEvent) {
         KeyCode::Down | KeyCode::Char('j') => view.cursor = (view.cursor + 1) % n,
         KeyCode::Up | KeyCode::Char('k') => view.cursor = (view.cursor + n - 1) % n,
         KeyCode::Char(' ') | KeyCode::Enter => view.shown[view.cursor] = !view.shown[view.cursor],
+        KeyCode::Char('i') => view.input = (view.input + 1) % 3,
         _ => {}
     }
 }

@@ -8,7 +8,7 @@ use ratatui::widgets::{Block, Clear, Paragraph};
 use super::App;
 
 /// Every key, as (keys, what they do).
-pub const KEYS: [(&str, &str); 18] = [
+pub const KEYS: [(&str, &str); 19] = [
     ("1-6 Tab S-Tab", "switch screen"),
     ("↑↓ jk", "move in a list or form"),
     ("Enter", "edit the field / apply the edit"),
@@ -19,6 +19,7 @@ pub const KEYS: [(&str, &str); 18] = [
     ("s / o", "save / open parameters (TOML)"),
     ("e", "export screen: CSV data, SVG chart"),
     ("Space", "Time, Frequency: show a signal"),
+    ("i", "Frequency: road / front / rear input"),
     ("+ - 0", "Time: zoom in, out, whole run"),
     ("←→ hl", "Time: pan when zoomed"),
     ("a", "Modes: animate the mode shape"),

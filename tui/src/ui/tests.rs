@@ -495,3 +495,26 @@ fn an_edit_that_would_freeze_the_ui_is_refused() {
     let (text, _) = app.status.clone().unwrap();
     assert!(text.contains("lower road.harmonics"), "{text}");
 }
+
+#[test]
+fn frequency_input_choice_uses_the_single_tyre_responses() {
+    let mut app = app();
+    keys(&mut app, "4");
+    let road = frequency::plots(&app)[0].1.clone();
+    assert!(
+        road.title.contains("road, rear 0.142 s later"),
+        "{}",
+        road.title
+    );
+    keys(&mut app, "i");
+    let front = frequency::plots(&app)[0].1.clone();
+    assert!(front.title.contains("front tyre only"));
+    assert_ne!(front.series, road.series);
+    // The front wheel alone: |y_rd / y_pd| → 1 at low frequency.
+    let shown: Vec<&str> = front.series.iter().map(|s| s.name.as_str()).collect();
+    let wheel = shown.iter().position(|n| n.starts_with("y_rd")).unwrap();
+    let low = front.series[wheel].points[0].1;
+    assert!(low.abs() < 0.01, "log10 |H| at 0.1 Hz = {low}");
+    keys(&mut app, "ii");
+    assert_eq!(frequency::plots(&app)[0].1, road);
+}
