@@ -7,6 +7,7 @@
 //! [`Effect`], which only the event loop in [`run`] carries out; its answer comes back as
 //! another [`Msg`]. Every number on screen comes from `halfcar-core`.
 
+mod ansi;
 mod editor;
 mod fields;
 mod frequency;
@@ -39,6 +40,7 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
+pub use ansi::Ansi16Backend;
 pub use editor::Editor;
 pub use io::{perform, run};
 pub use plot::Plot;

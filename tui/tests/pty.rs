@@ -11,6 +11,8 @@ use portable_pty::{CommandBuilder, PtySize, native_pty_system};
 struct Screen {
     parser: vt100::Parser,
     output: mpsc::Receiver<Vec<u8>>,
+    /// Every byte the program wrote.
+    raw: Vec<u8>,
 }
 
 impl Screen {
@@ -32,14 +34,16 @@ impl Screen {
                 .recv_timeout(left.min(Duration::from_millis(100)))
             {
                 self.parser.process(&bytes);
+                self.raw.extend_from_slice(&bytes);
             }
         }
     }
 }
 
-#[test]
-fn the_ui_runs_in_a_real_terminal() {
-    let dir = tempfile::tempdir().unwrap();
+type Child = Box<dyn portable_pty::Child + Send + Sync>;
+
+/// Starts `halfcar` (no arguments) in an 80×24 pseudo-terminal.
+fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Write + Send>) {
     let pair = native_pty_system()
         .openpty(PtySize {
             rows: 24,
@@ -50,14 +54,20 @@ fn the_ui_runs_in_a_real_terminal() {
         .expect("a pseudo-terminal");
     let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
     command.env("TERM", "xterm");
-    command.env("NO_COLOR", "1");
-    command.cwd(dir.path());
-    let mut child = pair.slave.spawn_command(command).expect("halfcar starts");
+    if no_color {
+        command.env("NO_COLOR", "1");
+    } else {
+        command.env_remove("NO_COLOR");
+    }
+    command.cwd(folder);
+    let child = pair.slave.spawn_command(command).expect("halfcar starts");
     drop(pair.slave);
     let mut reader = pair.master.try_clone_reader().unwrap();
-    let mut keys = pair.master.take_writer().unwrap();
+    let keys = pair.master.take_writer().unwrap();
     let (send, output) = mpsc::channel();
     std::thread::spawn(move || {
+        // The master must outlive the reader: closing it hangs up the child.
+        let _master = pair.master;
         let mut buffer = [0u8; 4096];
         while let Ok(n) = reader.read(&mut buffer) {
             if n == 0 || send.send(buffer[..n].to_vec()).is_err() {
@@ -65,10 +75,55 @@ fn the_ui_runs_in_a_real_terminal() {
             }
         }
     });
-    let mut screen = Screen {
+    let screen = Screen {
         parser: vt100::Parser::new(24, 80, 0),
         output,
+        raw: Vec::new(),
     };
+    (child, screen, keys)
+}
+
+/// Waits for the child to exit; kills it and fails after `wait`.
+fn exit_status(child: &mut Child, wait: Duration) -> portable_pty::ExitStatus {
+    let start = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            return status;
+        }
+        if start.elapsed() > wait {
+            child.kill().unwrap();
+            panic!("halfcar did not quit on q");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn colours_are_written_as_16_colour_sgr_codes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut child, mut screen, mut keys) = start(false, dir.path());
+    let wait = Duration::from_secs(20);
+    screen.wait_for("sprung mass", wait);
+    keys.write_all(b"q").unwrap();
+    keys.flush().unwrap();
+    assert!(exit_status(&mut child, wait).success());
+    let raw = String::from_utf8_lossy(&screen.raw);
+    // The tab bar's title: bold cyan, as SGR 1 and 36.
+    assert!(raw.contains("\x1b[0;1;36m HalfCar "), "{raw:?}");
+    assert!(
+        !raw.contains("38;5;") && !raw.contains("48;5;"),
+        "256-colour codes"
+    );
+    assert!(
+        !raw.contains("38;2;") && !raw.contains("48;2;"),
+        "truecolor codes"
+    );
+}
+
+#[test]
+fn the_ui_runs_in_a_real_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut child, mut screen, mut keys) = start(true, dir.path());
     let wait = Duration::from_secs(20);
     let mut press = |text: &str| {
         keys.write_all(text.as_bytes()).unwrap();
@@ -76,6 +131,14 @@ fn the_ui_runs_in_a_real_terminal() {
     };
     screen.wait_for("1 Vehicle", wait);
     screen.wait_for("sprung mass", wait);
+    // NO_COLOR: not one cell has a colour.
+    for row in 0..24 {
+        for col in 0..80 {
+            let cell = screen.parser.screen().cell(row, col).unwrap();
+            assert_eq!(cell.fgcolor(), vt100::Color::Default, "({row}, {col})");
+            assert_eq!(cell.bgcolor(), vt100::Color::Default, "({row}, {col})");
+        }
+    }
     press("3");
     screen.wait_for("Time response (mm)", wait);
     press("4");
@@ -103,16 +166,6 @@ fn the_ui_runs_in_a_real_terminal() {
     // two bytes cannot be read as one Alt-q.
     screen.wait_for("jk move", wait);
     press("q");
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().unwrap() {
-            break status;
-        }
-        if start.elapsed() > wait {
-            child.kill().unwrap();
-            panic!("halfcar did not quit on q");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    };
+    let status = exit_status(&mut child, wait);
     assert!(status.success(), "exit status {status:?}");
 }

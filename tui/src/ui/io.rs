@@ -5,10 +5,12 @@ use std::fs;
 use std::io;
 use std::time::Duration;
 
+use ratatui::Terminal;
 use ratatui::crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event};
 use ratatui::crossterm::execute;
+use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 
-use super::{App, Effect, Msg};
+use super::{Ansi16Backend, App, Effect, Msg};
 use crate::load;
 
 /// Time between animation frames.
@@ -49,10 +51,31 @@ pub fn perform(effect: Effect) -> Option<Msg> {
     }
 }
 
-/// Runs the UI in the terminal until the user quits. The terminal is restored on return
-/// and, through ratatui's panic hook, on a panic.
+type Screen = Terminal<Ansi16Backend<io::Stdout>>;
+
+/// Raw mode, the alternate screen, and a panic hook that gives the terminal back before
+/// the panic message is printed (as `ratatui::init` does, with the 16-colour backend).
+fn init() -> io::Result<Screen> {
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        ratatui::restore();
+        hook(info);
+    }));
+    enable_raw_mode()?;
+    execute!(io::stdout(), EnterAlternateScreen)?;
+    Terminal::new(Ansi16Backend::new(io::stdout()))
+}
+
+/// Runs the UI in the terminal until the user quits. The terminal is restored on return,
+/// on an error and, through the panic hook, on a panic.
 pub fn run(app: &mut App) -> io::Result<()> {
-    let mut terminal = ratatui::try_init()?;
+    let mut terminal = match init() {
+        Ok(terminal) => terminal,
+        Err(e) => {
+            ratatui::restore();
+            return Err(e);
+        }
+    };
     let mouse = app.options.mouse;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture)?;
@@ -65,7 +88,7 @@ pub fn run(app: &mut App) -> io::Result<()> {
     result
 }
 
-fn event_loop(app: &mut App, terminal: &mut ratatui::DefaultTerminal) -> io::Result<()> {
+fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
     let mut animating = false;
     loop {
         terminal.draw(|frame| app.render(frame))?;
