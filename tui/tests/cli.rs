@@ -396,3 +396,13 @@ fn aliasing_and_external_roads_are_warned_about() {
         .clone();
     assert!(String::from_utf8(out.stderr).unwrap().contains("flat road"));
 }
+
+#[test]
+fn summary_subcommand_equals_the_piped_default_and_ui_flags_parse() {
+    let piped = stdout(&[]);
+    assert_eq!(stdout(&["summary"]), piped);
+    // The UI flags are accepted; with stdout piped the summary is still printed.
+    assert_eq!(stdout(&["--no-color", "--ascii", "--mouse"]), piped);
+    let with_mass = stdout(&["summary", "--set", "body.mass=1600"]);
+    assert!(with_mass.contains("m_v = 1600 kg"), "{with_mass}");
+}

@@ -80,6 +80,20 @@ pub fn response_psd(
     std::array::from_fn(|i| response[i].norm_sqr() * road)
 }
 
+/// Natural frequencies (Hz) of the modes with no damping at all that lie inside `band_hz`.
+fn undamped_frequencies(model: &HalfCarModel, band_hz: (f64, f64)) -> Vec<f64> {
+    crate::modes::modes(model)
+        .map(|modes| {
+            modes
+                .iter()
+                .filter(|m| m.damping_ratio.abs() <= 1e-12)
+                .map(|m| m.frequency_hz)
+                .filter(|f| (band_hz.0..=band_hz.1).contains(f))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
 /// Relative accuracy of every spectral RMS (on the variance).
 pub const SPECTRAL_TOLERANCE: f64 = 1e-7;
 
@@ -88,8 +102,8 @@ pub const SPECTRAL_TOLERANCE: f64 = 1e-7;
 /// variances ∫ S_y df are integrated in ln f by adaptive Simpson, which refines around the
 /// resonances until every one is within [`SPECTRAL_TOLERANCE`].
 ///
-/// Undamped modes inside the band make the variance infinite; the refinement then stops at
-/// its depth limit and the result is large but finite, so check the damping first.
+/// An undamped mode inside the band makes the variance of every signal it moves infinite,
+/// and that is what is returned for them.
 pub fn spectral_metrics(
     model: &HalfCarModel,
     statics: &StaticEquilibrium,
@@ -111,12 +125,26 @@ pub fn spectral_metrics(
             }
         })
     };
-    let variance = adaptive_simpson(
+    let mut variance = adaptive_simpson(
         integrand,
         band_hz.0.ln(),
         band_hz.1.ln(),
         SPECTRAL_TOLERANCE,
     );
+    for f0 in undamped_frequencies(model, band_hz) {
+        // |H|² grows without bound towards an undamped pole for every signal the mode
+        // moves; the variance of those signals is infinite.
+        let near = response_psd(model, psd, speed, wheelbase, f0 * (1.0 + 1e-7));
+        let off = response_psd(model, psd, speed, wheelbase, f0 * (1.0 + 1e-2));
+        for i in 0..SIGNALS {
+            if near[i] > 1e6 * off[i] {
+                variance[i] = f64::INFINITY;
+                if i == acceleration {
+                    variance[SIGNALS] = f64::INFINITY;
+                }
+            }
+        }
+    }
     let rms: [f64; SIGNALS] = std::array::from_fn(|i| variance[i].max(0.0).sqrt());
     let weighted_acceleration_rms = variance[SIGNALS].max(0.0).sqrt();
     finish(
@@ -136,6 +164,9 @@ pub fn spectral_metrics(
 const FIRST_PANELS: usize = 64;
 /// Halvings of a first-pass panel at most (2⁻⁴⁰ of it: far below any resonance width).
 const MAX_DEPTH: u32 = 40;
+/// Integrand evaluations at most. A lightly damped car needs a few thousand; only a
+/// non-integrable pole (an undamped mode in the band) would want more, without end.
+const MAX_EVALUATIONS: usize = 40_000;
 
 fn adaptive_simpson<const K: usize>(
     g: impl Fn(f64) -> [f64; K],
@@ -182,7 +213,16 @@ fn adaptive_simpson<const K: usize>(
         }
     }
     let mut total = [0.0; K];
+    let mut evaluations = 2 * FIRST_PANELS + 1;
     while let Some(p) = stack.pop() {
+        if evaluations + 2 > MAX_EVALUATIONS {
+            // Out of budget: keep the panel's own estimate.
+            for (t, w) in total.iter_mut().zip(&p.whole) {
+                *t += w;
+            }
+            continue;
+        }
+        evaluations += 2;
         let m = f64::midpoint(p.a, p.b);
         let (fl, fr) = (g(f64::midpoint(p.a, m)), g(f64::midpoint(m, p.b)));
         let left = simpson(m - p.a, &p.fa, &fl, &p.fm);
@@ -515,6 +555,36 @@ mod tests {
             (rms - reference).abs() < 1e-6 * reference,
             "{rms} vs {reference}"
         );
+    }
+
+    /// An undamped car has infinite response variance: the quadrature must still end
+    /// within its budget, and the answer must say infinite, not some large number.
+    #[test]
+    fn undamped_car_has_infinite_variance_and_the_quadrature_ends() {
+        let mut p = Parameters::default();
+        p.vehicle.front_damping = 0.0;
+        p.vehicle.rear_damping = 0.0;
+        let model = HalfCarModel::new(&p.vehicle);
+        let statics = StaticEquilibrium::new(&p.vehicle);
+        let psd = RoadPsd::Iso8608 { class: IsoClass::B };
+        let calls = std::cell::Cell::new(0usize);
+        adaptive_simpson(
+            |u| {
+                calls.set(calls.get() + 1);
+                response_psd(&model, &psd, 20.0, 2.84, u.exp())
+            },
+            0.2f64.ln(),
+            20f64.ln(),
+            SPECTRAL_TOLERANCE,
+        );
+        assert!(calls.get() <= MAX_EVALUATIONS, "{}", calls.get());
+        let m = spectral_metrics(&model, &statics, &psd, 20.0, 2.84, (0.2, 20.0));
+        assert_eq!(m.rms_of(Signal::BodyBounceAcceleration), f64::INFINITY);
+        assert_eq!(m.weighted_acceleration_rms, f64::INFINITY);
+        assert_eq!(m.rms_of(Signal::FrontTireForce), f64::INFINITY);
+        // The road itself does not resonate.
+        let road = m.rms_of(Signal::FrontRoadElevation);
+        assert!(road.is_finite() && road > 0.0);
     }
 
     #[test]
