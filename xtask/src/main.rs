@@ -1,20 +1,33 @@
 //! Project automation, reached as `cargo xtask <task>` through the alias in
 //! `.cargo/config.toml`.
 //!
-//! - `cargo xtask test`: every check CI runs, in order, stopping at the first failure.
+//! - `cargo xtask test`: every check CI runs, in order, stopping at the first failure:
+//!   formatting, clippy, the Rust tests, then the FMU packaged and tested with fmpy
+//!   (pytest in a virtual environment at `tests/.venv` that this task creates).
+//! - `cargo xtask fmu`: builds the release library and writes `HalfCar.fmu` into
+//!   `<target dir>/fmu/` (`target/fmu/HalfCar.fmu` by default).
 //!
 //! It only orchestrates other tools (cargo, python); it holds no product logic.
 
 use std::env;
+use std::fs;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipWriter};
 
 fn main() -> ExitCode {
     let task = env::args().nth(1);
     let result = match task.as_deref() {
         Some("test") => test(),
+        Some("fmu") => fmu().map(|path| eprintln!("xtask: wrote {}", path.display())),
         _ => {
-            eprintln!("usage: cargo xtask <task>\n\ntasks:\n  test    formatting, lints and every test");
+            eprintln!(
+                "usage: cargo xtask <task>\n\ntasks:\n  test    formatting, lints and every test \
+                 (Rust and the FMU's pytest suite)\n  fmu     build target/fmu/HalfCar.fmu"
+            );
             return ExitCode::from(2);
         }
     };
@@ -54,6 +67,111 @@ fn run(description: &str, command: &mut Command) -> Result<(), String> {
     }
 }
 
+/// Cargo's target directory: `CARGO_TARGET_DIR` if set, else what `cargo metadata` says.
+fn target_dir() -> Result<PathBuf, String> {
+    if let Some(dir) = env::var_os("CARGO_TARGET_DIR") {
+        let dir = PathBuf::from(dir);
+        return Ok(if dir.is_absolute() {
+            dir
+        } else {
+            root().join(dir)
+        });
+    }
+    let output = cargo()
+        .args(["metadata", "--format-version", "1", "--no-deps"])
+        .output()
+        .map_err(|e| format!("cargo metadata: {e}"))?;
+    let text = String::from_utf8_lossy(&output.stdout);
+    let key = "\"target_directory\":\"";
+    let start = text
+        .find(key)
+        .ok_or("cargo metadata printed no target_directory")?
+        + key.len();
+    let end = text[start..]
+        .find('"')
+        .ok_or("cargo metadata: unterminated target_directory")?
+        + start;
+    Ok(PathBuf::from(text[start..end].replace("\\\\", "\\")))
+}
+
+/// Builds the release library and writes HalfCar.fmu; returns its path.
+fn fmu() -> Result<PathBuf, String> {
+    run(
+        "cargo build --release -p halfcar-fmu --lib",
+        cargo().args(["build", "--release", "-p", "halfcar-fmu", "--lib"]),
+    )?;
+    let target = target_dir()?;
+    let library = target.join("release").join("libhalfcar_fmu.so");
+    let read = |path: &Path| fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
+    let entries = [
+        (
+            "modelDescription.xml",
+            read(&root().join("modelDescription/modelDescription.xml"))?,
+            0o644,
+        ),
+        ("binaries/linux64/HalfCar.so", read(&library)?, 0o755),
+        (
+            "documentation/index.html",
+            read(&root().join("fmu/documentation/index.html"))?,
+            0o644,
+        ),
+    ];
+    let folder = target.join("fmu");
+    fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    let path = folder.join("HalfCar.fmu");
+    let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = ZipWriter::new(file);
+    for (name, bytes, mode) in entries {
+        // A fixed date (the zip default, 1980-01-01) keeps the archive reproducible.
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .unix_permissions(mode);
+        zip.start_file(name, options)
+            .and_then(|()| zip.write_all(&bytes).map_err(Into::into))
+            .map_err(|e| format!("{}: {name}: {e}", path.display()))?;
+    }
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
+}
+
+/// The venv's python, after creating the venv and installing `tests/requirements.txt`
+/// unless an up-to-date one exists.
+fn venv() -> Result<PathBuf, String> {
+    let root = root();
+    let venv = root.join("tests/.venv");
+    let python = venv.join("bin/python");
+    let requirements = root.join("tests/requirements.txt");
+    let wanted = fs::read_to_string(&requirements)
+        .map_err(|e| format!("{}: {e}", requirements.display()))?;
+    let stamp = venv.join("requirements.installed");
+    if python.exists() && fs::read_to_string(&stamp).ok().as_deref() == Some(wanted.as_str()) {
+        return Ok(python);
+    }
+    let system_python = env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    run(
+        "python3 -m venv tests/.venv",
+        Command::new(&system_python)
+            .args(["-m", "venv", "--clear"])
+            .arg(&venv),
+    )?;
+    run(
+        "pip install -r tests/requirements.txt",
+        Command::new(&python)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--disable-pip-version-check",
+                "-q",
+                "-r",
+            ])
+            .arg(&requirements),
+    )?;
+    fs::write(&stamp, wanted).map_err(|e| format!("{}: {e}", stamp.display()))?;
+    Ok(python)
+}
+
 fn test() -> Result<(), String> {
     run(
         "cargo fmt --check",
@@ -61,13 +179,42 @@ fn test() -> Result<(), String> {
     )?;
     run(
         "cargo clippy --all-targets -- -D warnings",
-        cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
+        cargo().args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]),
     )?;
     // Release: the numeric tests step hundreds of thousands of exact updates, and the
     // release build is shared with the FMU packaging.
     run(
         "cargo test --workspace --release",
         cargo().args(["test", "--workspace", "--release"]),
+    )?;
+    let fmu = fmu()?;
+    run(
+        "cargo build --release -p halfcar-fmu --example reference",
+        cargo().args([
+            "build",
+            "--release",
+            "-p",
+            "halfcar-fmu",
+            "--example",
+            "reference",
+        ]),
+    )?;
+    let reference = target_dir()?.join("release/examples/reference");
+    let python = venv()?;
+    run(
+        "pytest tests",
+        Command::new(python)
+            .args(["-m", "pytest", "-q", "tests"])
+            .current_dir(root())
+            .env("HALFCAR_FMU", &fmu)
+            .env("HALFCAR_REFERENCE", &reference),
     )?;
     Ok(())
 }

@@ -1,0 +1,785 @@
+//! One FMU instance: the state machine of FMI 2.0.4 (sections 3.2.3 and 4.2.4), the checks
+//! of every call against it, and who may set which variable when.
+//!
+//! Every failed call leaves the instance exactly as it was, so an importer may carry on
+//! (or reset, restore a saved state, free it) as the standard allows. Only a panic inside
+//! the model makes an instance fatal.
+
+use std::collections::HashMap;
+
+use crate::description::{
+    BaseType, Causality, Initial, ModelDescription, ScalarVariable, Variability,
+};
+use crate::logging::{Category, Logger};
+use crate::model::{Interface, Model};
+use crate::types::fmi2Status;
+
+/// The states of the FMI 2.0 state machines, as bits so that a call can list where it is
+/// allowed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u32)]
+pub enum Mode {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated = 1,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode = 2,
+    /// Model exchange: event mode.
+    EventMode = 4,
+    /// Model exchange: continuous-time mode.
+    ContinuousTimeMode = 8,
+    /// Co-simulation: between steps.
+    StepComplete = 16,
+    /// After fmi2Terminate.
+    Terminated = 32,
+    /// After a panic: only fmi2FreeInstance is allowed.
+    Fatal = 64,
+}
+
+impl Mode {
+    fn name(self) -> &'static str {
+        match self {
+            Mode::Instantiated => "instantiated",
+            Mode::InitializationMode => "initialization mode",
+            Mode::EventMode => "event mode",
+            Mode::ContinuousTimeMode => "continuous-time mode",
+            Mode::StepComplete => "step complete",
+            Mode::Terminated => "terminated",
+            Mode::Fatal => "fatal",
+        }
+    }
+
+    fn from_byte(b: u8) -> Option<Mode> {
+        [
+            Mode::Instantiated,
+            Mode::InitializationMode,
+            Mode::EventMode,
+            Mode::ContinuousTimeMode,
+            Mode::StepComplete,
+            Mode::Terminated,
+        ]
+        .into_iter()
+        .find(|m| *m as u32 == u32::from(b))
+    }
+}
+
+/// Bit masks of the modes in which each call is allowed.
+pub mod allowed {
+    use super::Mode::{
+        ContinuousTimeMode as C, EventMode as E, InitializationMode as I, Instantiated as N,
+        StepComplete as S, Terminated as T,
+    };
+    /// Every mode but fatal.
+    pub const ANY: u32 = N as u32 | I as u32 | E as u32 | C as u32 | S as u32 | T as u32;
+    /// fmi2SetupExperiment, fmi2EnterInitializationMode.
+    pub const INSTANTIATED: u32 = N as u32;
+    /// fmi2ExitInitializationMode.
+    pub const INITIALIZATION: u32 = I as u32;
+    /// fmi2Terminate.
+    pub const TERMINATE: u32 = E as u32 | C as u32 | S as u32;
+    /// fmi2GetXXX, fmi2GetDirectionalDerivative.
+    pub const GET: u32 = I as u32 | E as u32 | C as u32 | S as u32 | T as u32;
+    /// fmi2SetReal.
+    pub const SET_REAL: u32 = N as u32 | I as u32 | E as u32 | C as u32 | S as u32;
+    /// fmi2SetInteger, fmi2SetBoolean, fmi2SetString.
+    pub const SET_OTHER: u32 = N as u32 | I as u32 | E as u32 | S as u32;
+    /// fmi2EnterEventMode, fmi2SetTime.
+    pub const EVENT_OR_CONTINUOUS: u32 = E as u32 | C as u32;
+    /// fmi2NewDiscreteStates, fmi2EnterContinuousTimeMode.
+    pub const EVENT: u32 = E as u32;
+    /// fmi2CompletedIntegratorStep, fmi2SetContinuousStates.
+    pub const CONTINUOUS: u32 = C as u32;
+    /// fmi2GetContinuousStates, fmi2GetEventIndicators.
+    pub const GET_STATES: u32 = I as u32 | E as u32 | C as u32 | T as u32;
+    /// fmi2GetDerivatives.
+    pub const DERIVATIVES: u32 = E as u32 | C as u32 | T as u32;
+    /// fmi2GetNominalsOfContinuousStates.
+    pub const NOMINALS: u32 = N as u32 | E as u32 | C as u32 | T as u32;
+    /// fmi2SetRealInputDerivatives.
+    pub const INPUT_DERIVATIVES: u32 = N as u32 | I as u32 | S as u32;
+    /// fmi2GetRealOutputDerivatives, fmi2GetXXXStatus.
+    pub const AFTER_STEP: u32 = S as u32 | T as u32;
+    /// fmi2DoStep.
+    pub const STEP: u32 = S as u32;
+    /// fmi2CancelStep: only while an asynchronous step runs, which never happens here.
+    pub const NEVER: u32 = 0;
+}
+
+/// Why a call failed: the status to return and the message to log.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// fmi2Error or fmi2Fatal.
+    pub status: fmi2Status,
+    /// What was wrong, naming the variable, the value and the rule.
+    pub message: String,
+}
+
+impl Failure {
+    /// An fmi2Error with `message`.
+    pub fn error(message: impl Into<String>) -> Self {
+        Self {
+            status: fmi2Status::fmi2Error,
+            message: message.into(),
+        }
+    }
+}
+
+/// A saved FMU state: the mode and a copy of the model.
+#[derive(Debug, Clone)]
+pub struct SavedState<M> {
+    mode: Mode,
+    model: M,
+}
+
+/// Magic number at the start of every [`Instance`], to catch pointers that are not ours.
+pub const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354;
+
+/// Layout version of serialized states.
+const STATE_FORMAT: u32 = 1;
+const STATE_TAG: &[u8; 8] = b"FMI2STAT";
+
+/// One instance of model `M`.
+#[derive(Debug)]
+pub struct Instance<M: Model> {
+    magic: u64,
+    /// The interface the instance was created for.
+    pub interface: Interface,
+    /// The current state of the state machine.
+    pub mode: Mode,
+    /// The importer's logger.
+    pub logger: Logger,
+    logging_on_at_start: bool,
+    description: ModelDescription,
+    model: M,
+    /// The saved states this instance handed out and has not freed, by the address the
+    /// importer holds as its handle; handles are looked up here, never dereferenced.
+    saved: HashMap<usize, Box<SavedState<M>>>,
+}
+
+/// Tolerance on the communication point a master passes: masters accumulate time in
+/// floating point, so a point may be off by rounding.
+fn time_tolerance(time: f64, step: f64) -> f64 {
+    1e-9 * step.abs().max(1e-9) + 16.0 * f64::EPSILON * time.abs().max(1.0)
+}
+
+impl<M: Model> Instance<M> {
+    /// A new instance at its start values.
+    pub fn new(interface: Interface, logger: Logger, logging_on: bool) -> Self {
+        Self {
+            magic: INSTANCE_MAGIC,
+            interface,
+            mode: Mode::Instantiated,
+            logger,
+            logging_on_at_start: logging_on,
+            description: M::description(),
+            model: M::new(interface),
+            saved: HashMap::new(),
+        }
+    }
+
+    /// Whether the magic number is intact.
+    pub fn is_valid(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    /// The model (for tests and benchmarks).
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    /// Fails unless the instance is in one of the `allowed` modes.
+    pub fn require(&self, function: &str, allowed: u32) -> Result<(), Failure> {
+        if self.mode as u32 & allowed != 0 {
+            return Ok(());
+        }
+        Err(Failure::error(format!(
+            "illegal call sequence: {function} is not allowed in the {} state",
+            self.mode.name()
+        )))
+    }
+
+    /// Fails unless the instance was created for `interface`.
+    pub fn require_interface(&self, function: &str, interface: Interface) -> Result<(), Failure> {
+        if self.interface == interface {
+            return Ok(());
+        }
+        let (wanted, has) = match interface {
+            Interface::CoSimulation => ("co-simulation", "model exchange"),
+            Interface::ModelExchange => ("model-exchange", "co-simulation"),
+        };
+        Err(Failure::error(format!(
+            "{function} is a {wanted} function, but this instance was created for {has}"
+        )))
+    }
+
+    /// Logs an event (a state change) in category logEvents.
+    pub fn log_event(&self, message: &str) {
+        self.logger
+            .log(fmi2Status::fmi2OK, Category::Events, message);
+    }
+
+    fn lookup(&self, base: BaseType, vr: u32) -> Result<&ScalarVariable, Failure> {
+        if let Some(v) = self.description.variable(base, vr) {
+            return Ok(v);
+        }
+        let other = [
+            BaseType::Real,
+            BaseType::Integer,
+            BaseType::Boolean,
+            BaseType::String,
+        ]
+        .into_iter()
+        .find_map(|b| self.description.variable(b, vr));
+        Err(Failure::error(match other {
+            Some(v) => format!(
+                "value reference {vr} is {}, a {} variable, not a {} one",
+                v.name,
+                v.kind.base().name(),
+                base.name()
+            ),
+            None => format!("no {} variable has value reference {vr}", base.name()),
+        }))
+    }
+
+    /// Whether variable `v` may be set now (FMI 2.0.4, the tables of sections 3.2.3 and 4.2.4).
+    fn check_settable(&self, v: &ScalarVariable, value: &str) -> Result<(), Failure> {
+        let refuse = |why: &str| {
+            Err(Failure::error(format!(
+                "cannot set {} (value reference {}) to {value} in the {} state: {why}",
+                v.name,
+                v.value_reference,
+                self.mode.name()
+            )))
+        };
+        if v.variability == Variability::Constant {
+            return refuse("it is a constant");
+        }
+        let initial_set = matches!(
+            v.effective_initial(),
+            Some(Initial::Exact | Initial::Approx)
+        );
+        match self.mode {
+            Mode::Instantiated | Mode::InitializationMode => {
+                if v.causality == Causality::Input || initial_set {
+                    Ok(())
+                } else {
+                    refuse("it is calculated by the FMU")
+                }
+            }
+            Mode::EventMode | Mode::StepComplete => match (v.causality, v.variability) {
+                (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
+                (Causality::Parameter, _) => refuse(
+                    "it is a fixed parameter, which may be set only before \
+                     fmi2ExitInitializationMode (reset the instance to change it)",
+                ),
+                _ => refuse("only inputs and tunable parameters may be set after initialization"),
+            },
+            Mode::ContinuousTimeMode => {
+                if v.causality == Causality::Input && v.variability == Variability::Continuous {
+                    Ok(())
+                } else {
+                    refuse("only continuous inputs may be set in continuous-time mode")
+                }
+            }
+            Mode::Terminated | Mode::Fatal => refuse("the simulation has ended"),
+        }
+    }
+
+    // ----- common functions -----
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), Failure> {
+        self.require("fmi2SetDebugLogging", allowed::ANY)?;
+        self.logger
+            .set_debug_logging(on, categories)
+            .map_err(Failure::error)
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), Failure> {
+        self.require("fmi2SetupExperiment", allowed::INSTANTIATED)?;
+        if !start.is_finite() {
+            return Err(Failure::error(format!(
+                "startTime {start} must be a finite number of seconds"
+            )));
+        }
+        if let Some(stop) = stop
+            && !(stop.is_finite() && stop >= start)
+        {
+            return Err(Failure::error(format!(
+                "stopTime {stop} must be finite and not before startTime {start}"
+            )));
+        }
+        self.model.setup_experiment(start, stop);
+        Ok(())
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.require("fmi2EnterInitializationMode", allowed::INSTANTIATED)?;
+        self.mode = Mode::InitializationMode;
+        self.log_event("entered initialization mode");
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
+        self.require("fmi2ExitInitializationMode", allowed::INITIALIZATION)?;
+        self.model.exit_initialization().map_err(Failure::error)?;
+        self.mode = match self.interface {
+            Interface::ModelExchange => Mode::EventMode,
+            Interface::CoSimulation => Mode::StepComplete,
+        };
+        self.log_event("left initialization mode");
+        Ok(())
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Result<(), Failure> {
+        self.require("fmi2Terminate", allowed::TERMINATE)?;
+        self.mode = Mode::Terminated;
+        self.log_event("terminated");
+        Ok(())
+    }
+
+    /// fmi2Reset: every start value, the start time and the logging as fmi2Instantiate
+    /// left them. Saved states stay valid (they belong to the importer until freed).
+    pub fn reset(&mut self) -> Result<(), Failure> {
+        self.require("fmi2Reset", allowed::ANY)?;
+        self.model = M::new(self.interface);
+        self.mode = Mode::Instantiated;
+        self.logger
+            .set_debug_logging(self.logging_on_at_start, &[])
+            .map_err(Failure::error)?;
+        self.log_event("reset to the state after instantiation");
+        Ok(())
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
+        self.require("fmi2GetReal", allowed::GET)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            self.lookup(BaseType::Real, *vr)?;
+            *value = self.model.real(*vr);
+        }
+        Ok(())
+    }
+
+    /// fmi2GetInteger (Integer and Enumeration variables).
+    pub fn get_integer(&self, vrs: &[u32], values: &mut [i32]) -> Result<(), Failure> {
+        self.require("fmi2GetInteger", allowed::GET)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            self.lookup(BaseType::Integer, *vr)?;
+            *value = self.model.integer(*vr);
+        }
+        Ok(())
+    }
+
+    /// fmi2GetBoolean, fmi2GetString, fmi2SetBoolean, fmi2SetString: checked against the
+    /// table, which may hold no variable of that type.
+    pub fn check_other(
+        &self,
+        function: &str,
+        base: BaseType,
+        allowed: u32,
+        vrs: &[u32],
+    ) -> Result<(), Failure> {
+        self.require(function, allowed)?;
+        for vr in vrs {
+            self.lookup(base, *vr)?;
+        }
+        Ok(())
+    }
+
+    /// fmi2SetReal: each value in turn; the first refused one stops the call (the ones
+    /// before it are set, each of them valid).
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        self.require("fmi2SetReal", allowed::SET_REAL)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.lookup(BaseType::Real, *vr)?;
+            self.check_settable(v, &value.to_string())?;
+            self.model.set_real(*vr, *value).map_err(Failure::error)?;
+        }
+        Ok(())
+    }
+
+    /// fmi2SetInteger, as [`Instance::set_real`].
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), Failure> {
+        self.require("fmi2SetInteger", allowed::SET_OTHER)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.lookup(BaseType::Integer, *vr)?;
+            self.check_settable(v, &value.to_string())?;
+            self.model
+                .set_integer(*vr, *value)
+                .map_err(Failure::error)?;
+        }
+        Ok(())
+    }
+
+    /// fmi2GetDirectionalDerivative: dv_unknown = Σ ∂unknown/∂known · dv_known.
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), Failure> {
+        self.require("fmi2GetDirectionalDerivative", allowed::GET)?;
+        for vr in unknowns.iter().chain(knowns) {
+            self.lookup(BaseType::Real, *vr)?;
+        }
+        for (unknown, result) in unknowns.iter().zip(out.iter_mut()) {
+            let mut sum = 0.0;
+            for (known, dv) in knowns.iter().zip(seed) {
+                sum += self
+                    .model
+                    .partial_derivative(*unknown, *known)
+                    .map_err(Failure::error)?
+                    * dv;
+            }
+            *result = sum;
+        }
+        Ok(())
+    }
+
+    // ----- saved states -----
+
+    /// fmi2GetFMUstate: a new saved state, or `existing` overwritten when it is ours.
+    pub fn get_state(&mut self, existing: usize) -> Result<usize, Failure> {
+        self.require("fmi2GetFMUstate", allowed::ANY)?;
+        let copy = SavedState {
+            mode: self.mode,
+            model: self.model.clone(),
+        };
+        if existing != 0 {
+            *self.owned_mut(existing, "fmi2GetFMUstate")? = copy;
+            return Ok(existing);
+        }
+        Ok(self.adopt(copy))
+    }
+
+    fn adopt(&mut self, state: SavedState<M>) -> usize {
+        let boxed = Box::new(state);
+        let handle = std::ptr::from_ref::<SavedState<M>>(&boxed) as usize;
+        self.saved.insert(handle, boxed);
+        handle
+    }
+
+    fn not_ours(handle: usize, function: &str) -> Failure {
+        Failure::error(format!(
+            "{function}: the FMU state {handle:#x} was not created by this instance \
+             (or was freed already)"
+        ))
+    }
+
+    fn owned(&self, handle: usize, function: &str) -> Result<&SavedState<M>, Failure> {
+        if handle == 0 {
+            return Err(Failure::error(format!("{function}: the FMU state is NULL")));
+        }
+        self.saved
+            .get(&handle)
+            .map(AsRef::as_ref)
+            .ok_or_else(|| Self::not_ours(handle, function))
+    }
+
+    fn owned_mut(&mut self, handle: usize, function: &str) -> Result<&mut SavedState<M>, Failure> {
+        self.saved
+            .get_mut(&handle)
+            .map(AsMut::as_mut)
+            .ok_or_else(|| Self::not_ours(handle, function))
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_state(&mut self, handle: usize) -> Result<(), Failure> {
+        self.require("fmi2SetFMUstate", allowed::ANY)?;
+        let saved = self.owned(handle, "fmi2SetFMUstate")?;
+        let (mode, model) = (saved.mode, saved.model.clone());
+        self.mode = mode;
+        self.model = model;
+        Ok(())
+    }
+
+    /// fmi2FreeFMUstate (a NULL handle is nothing to free).
+    pub fn free_state(&mut self, handle: usize) -> Result<(), Failure> {
+        self.require("fmi2FreeFMUstate", allowed::ANY)?;
+        if handle == 0 {
+            return Ok(());
+        }
+        self.saved
+            .remove(&handle)
+            .map(drop)
+            .ok_or_else(|| Self::not_ours(handle, "fmi2FreeFMUstate"))
+    }
+
+    fn serialize_state(state: &SavedState<M>) -> Vec<u8> {
+        let mut payload = Vec::new();
+        state.model.serialize(&mut payload);
+        let mut out = Vec::with_capacity(payload.len() + 64);
+        out.extend_from_slice(STATE_TAG);
+        out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
+        let guid = M::guid().as_bytes();
+        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        out.extend_from_slice(guid);
+        out.push(state.mode as u8);
+        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+        out.extend_from_slice(&payload);
+        out
+    }
+
+    /// fmi2SerializedFMUstateSize / fmi2SerializeFMUstate: the bytes of a saved state.
+    pub fn serialized(&self, handle: usize, function: &str) -> Result<Vec<u8>, Failure> {
+        self.require(function, allowed::ANY)?;
+        Ok(Self::serialize_state(self.owned(handle, function)?))
+    }
+
+    /// fmi2DeSerializeFMUstate: checks tag, format version, GUID, mode and length before
+    /// the model reads its own fields.
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<usize, Failure> {
+        self.require("fmi2DeSerializeFMUstate", allowed::ANY)?;
+        let state = parse_state::<M>(bytes).map_err(|why| {
+            Failure::error(format!(
+                "the {} bytes are not a serialized state of this FMU: {why}",
+                bytes.len()
+            ))
+        })?;
+        Ok(self.adopt(state))
+    }
+
+    // ----- co-simulation -----
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, current: f64, step: f64) -> Result<(), Failure> {
+        self.require_interface("fmi2DoStep", Interface::CoSimulation)?;
+        self.require("fmi2DoStep", allowed::STEP)?;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(Failure::error(format!(
+                "communicationStepSize {step} must be a finite number greater than 0"
+            )));
+        }
+        let time = self.model.time();
+        if !current.is_finite() || (current - time).abs() > time_tolerance(time, step) {
+            return Err(Failure::error(format!(
+                "currentCommunicationPoint {current} is not the FMU's time {time}"
+            )));
+        }
+        if !(current + step).is_finite() {
+            return Err(Failure::error(format!(
+                "communicationStepSize {step} from {current} overflows"
+            )));
+        }
+        self.model.do_step(current, step).map_err(Failure::error)?;
+        if self.logger.is_enabled(Category::All) {
+            self.logger.log(
+                fmi2Status::fmi2OK,
+                Category::All,
+                &format!("fmi2DoStep from {current} s by {step} s"),
+            );
+        }
+        Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), Failure> {
+        self.require_interface("fmi2SetRealInputDerivatives", Interface::CoSimulation)?;
+        self.require("fmi2SetRealInputDerivatives", allowed::INPUT_DERIVATIVES)?;
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = self.lookup(BaseType::Real, *vr)?;
+            if v.causality != Causality::Input {
+                return Err(Failure::error(format!(
+                    "{} (value reference {vr}) is not an input, so it has no input derivative",
+                    v.name
+                )));
+            }
+            self.model
+                .set_input_derivative(*vr, *order, *value)
+                .map_err(Failure::error)?;
+        }
+        Ok(())
+    }
+
+    /// fmi2GetRealOutputDerivatives.
+    pub fn output_derivatives(
+        &self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &mut [f64],
+    ) -> Result<(), Failure> {
+        self.require_interface("fmi2GetRealOutputDerivatives", Interface::CoSimulation)?;
+        self.require("fmi2GetRealOutputDerivatives", allowed::AFTER_STEP)?;
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values.iter_mut()) {
+            let v = self.lookup(BaseType::Real, *vr)?;
+            if v.causality != Causality::Output {
+                return Err(Failure::error(format!(
+                    "{} (value reference {vr}) is not an output",
+                    v.name
+                )));
+            }
+            *value = self
+                .model
+                .output_derivative(*vr, *order)
+                .map_err(Failure::error)?;
+        }
+        Ok(())
+    }
+
+    // ----- model exchange -----
+
+    /// Enters event mode or continuous-time mode (fmi2EnterEventMode,
+    /// fmi2EnterContinuousTimeMode).
+    pub fn enter_mode(&mut self, function: &str, allowed: u32, mode: Mode) -> Result<(), Failure> {
+        self.require_interface(function, Interface::ModelExchange)?;
+        self.require(function, allowed)?;
+        self.mode = mode;
+        self.log_event(&format!("entered {}", mode.name()));
+        Ok(())
+    }
+
+    /// A model-exchange call that only needs the state check.
+    pub fn model_exchange(&self, function: &str, allowed: u32) -> Result<(), Failure> {
+        self.require_interface(function, Interface::ModelExchange)?;
+        self.require(function, allowed)
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, time: f64) -> Result<(), Failure> {
+        self.model_exchange("fmi2SetTime", allowed::EVENT_OR_CONTINUOUS)?;
+        if !time.is_finite() {
+            return Err(Failure::error(format!("time {time} must be finite")));
+        }
+        self.model.set_time(time);
+        Ok(())
+    }
+
+    fn check_state_count(&self, function: &str, n: usize) -> Result<(), Failure> {
+        let states = self.description.states().len();
+        if n == states {
+            Ok(())
+        } else {
+            Err(Failure::error(format!(
+                "{function}: nx = {n}, but the model has {states} continuous states"
+            )))
+        }
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, states: &[f64]) -> Result<(), Failure> {
+        self.model_exchange("fmi2SetContinuousStates", allowed::CONTINUOUS)?;
+        self.check_state_count("fmi2SetContinuousStates", states.len())?;
+        if let Some((i, x)) = states.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(Failure::error(format!("state {i} = {x} must be finite")));
+        }
+        self.model.set_continuous_states(states);
+        Ok(())
+    }
+
+    /// fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetNominalsOfContinuousStates.
+    pub fn state_vector(
+        &self,
+        function: &str,
+        allowed: u32,
+        out: &mut [f64],
+    ) -> Result<(), Failure> {
+        self.model_exchange(function, allowed)?;
+        self.check_state_count(function, out.len())?;
+        match function {
+            "fmi2GetDerivatives" => self.model.derivatives(out),
+            "fmi2GetNominalsOfContinuousStates" => self.model.nominals(out),
+            _ => self.model.continuous_states(out),
+        }
+        Ok(())
+    }
+
+    /// The current time, s.
+    pub fn time(&self) -> f64 {
+        self.model.time()
+    }
+
+    /// Frees every saved state still held (at fmi2FreeInstance).
+    pub fn free_all_states(&mut self) {
+        self.saved.clear();
+    }
+}
+
+fn parse_state<M: Model>(bytes: &[u8]) -> Result<SavedState<M>, String> {
+    let mut reader = Reader { bytes, at: 0 };
+    if reader.take(8)? != STATE_TAG {
+        return Err("the tag FMI2STAT is missing".into());
+    }
+    let format = reader.u32()?;
+    if format != STATE_FORMAT {
+        return Err(format!(
+            "format version {format}, this FMU reads {STATE_FORMAT}"
+        ));
+    }
+    let guid_length = reader.u32()? as usize;
+    let guid = reader.take(guid_length)?;
+    if guid != M::guid().as_bytes() {
+        return Err(format!(
+            "it was saved by the FMU with GUID {}, this is {}",
+            String::from_utf8_lossy(guid),
+            M::guid()
+        ));
+    }
+    let mode = Mode::from_byte(reader.take(1)?[0]).ok_or("the mode byte is invalid")?;
+    let length = usize::try_from(reader.u64()?).map_err(|_| "the length is too large")?;
+    let payload = reader.take(length)?;
+    if reader.at != bytes.len() {
+        return Err(format!(
+            "{} bytes follow the end of the state",
+            bytes.len() - reader.at
+        ));
+    }
+    let model = M::deserialize(payload)?;
+    Ok(SavedState { mode, model })
+}
+
+/// Reads little-endian fields from a byte slice, refusing to read past its end.
+#[derive(Debug)]
+pub struct Reader<'a> {
+    /// The bytes.
+    pub bytes: &'a [u8],
+    /// Position of the next byte.
+    pub at: usize,
+}
+
+impl<'a> Reader<'a> {
+    /// The next `n` bytes.
+    pub fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        let end = self
+            .at
+            .checked_add(n)
+            .filter(|end| *end <= self.bytes.len())
+            .ok_or_else(|| format!("it ends after {} bytes", self.bytes.len()))?;
+        let slice = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(slice)
+    }
+
+    /// A u32.
+    pub fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(
+            self.take(4)?.try_into().expect("4 bytes"),
+        ))
+    }
+
+    /// A u64.
+    pub fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
+    }
+
+    /// An f64.
+    pub fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+
+    /// Whether every byte was read.
+    pub fn is_done(&self) -> bool {
+        self.at == self.bytes.len()
+    }
+}

@@ -1,0 +1,98 @@
+//! One 1 ms fmi2DoStep through the C ABI (the exported `extern "C"` functions), on the
+//! default random road, with outputs read as a master would.
+
+use std::ffi::{CString, c_char, c_void};
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use fmi2_export::types::{fmi2CallbackFunctions, fmi2Status};
+use halfcar_fmu as fmu;
+
+/// A silent logger. Rust cannot define a C-variadic function on stable, so this one takes
+/// the five fixed arguments only; on x86-64 (System V) a variadic call passes those exactly
+/// as a plain call does, which is also how Python's ctypes loggers (fmpy's) work.
+unsafe extern "C" fn logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: fmi2Status,
+    _category: *const c_char,
+    _message: *const c_char,
+) {
+}
+
+type VariadicLogger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
+type PlainLogger =
+    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
+
+unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
+    unsafe { fmi2_export::libc::calloc(n, size) }
+}
+
+unsafe extern "C" fn free(p: *mut c_void) {
+    unsafe { fmi2_export::libc::free(p) }
+}
+
+fn bench(c: &mut Criterion) {
+    let callbacks = fmi2CallbackFunctions {
+        // SAFETY: see `logger`.
+        logger: Some(unsafe {
+            std::mem::transmute::<PlainLogger, VariadicLogger>(logger as PlainLogger)
+        }),
+        allocateMemory: Some(allocate),
+        freeMemory: Some(free),
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let name = CString::new("bench").unwrap();
+    let guid = CString::new(fmu::guid()).unwrap();
+    unsafe {
+        let instance = fmu::fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &raw const callbacks,
+            0,
+            0,
+        );
+        assert!(!instance.is_null());
+        assert_eq!(
+            fmu::fmi2SetupExperiment(instance, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(
+            fmu::fmi2EnterInitializationMode(instance),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(
+            fmu::fmi2ExitInitializationMode(instance),
+            fmi2Status::fmi2OK
+        );
+        let mut time = 0.0;
+        let mut step = 0u64;
+        c.bench_function("fmi2DoStep 1 ms (default road)", |b| {
+            b.iter(|| {
+                let status = fmu::fmi2DoStep(instance, time, 1e-3, 1);
+                step += 1;
+                time = step as f64 * 1e-3;
+                black_box(status)
+            });
+        });
+        let vrs: Vec<u32> = (1..=16).collect();
+        let mut values = [0.0; 16];
+        c.bench_function("fmi2DoStep 1 ms + fmi2GetReal of the 16 outputs", |b| {
+            b.iter(|| {
+                let status = fmu::fmi2DoStep(instance, time, 1e-3, 1);
+                step += 1;
+                time = step as f64 * 1e-3;
+                fmu::fmi2GetReal(instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr());
+                black_box((status, values[0]))
+            });
+        });
+        fmu::fmi2FreeInstance(instance);
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,549 @@
+//! The FMU's variable table, built from the core's vocabulary (`PARAMETERS`, `Signal::ALL`):
+//! the one table that `modelDescription.xml` is written from and that the library
+//! dispatches on.
+//!
+//! Value references: 0 time; 1–16 the signals (outputs; 1–8 are also the continuous
+//! states); 17–18 the external road inputs; 19–26 the state derivatives; 100 + i the
+//! parameters, in the order of [`fmu_parameters`].
+
+use fmi2_export::description::{
+    BaseUnit, Capabilities, Causality, DefaultExperiment, DependencyKind, DisplayUnit,
+    EnumerationType, Initial, ModelDescription, ScalarVariable, Unit, Unknown, Variability,
+    VariableType,
+};
+use halfcar_core::model::{HalfCarModel, INPUTS, SIGNALS, STATES, Signal};
+use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value, Vehicle};
+
+/// Value reference of time.
+pub const TIME: u32 = 0;
+/// Value reference of the first signal (signal i has 1 + i).
+pub const FIRST_SIGNAL: u32 = 1;
+/// Value reference of the front road input (the rear one follows).
+pub const FIRST_INPUT: u32 = FIRST_SIGNAL + SIGNALS as u32;
+/// Value reference of der(body.bounce) (the other derivatives follow, in state order).
+pub const FIRST_DERIVATIVE: u32 = FIRST_INPUT + INPUTS as u32;
+/// Value reference of the first parameter.
+pub const FIRST_PARAMETER: u32 = 100;
+
+/// Names of the two inputs. The outputs `front.roadElevation` and `rear.roadElevation`
+/// always report the road under the tyres; with `road.source = External` that road is
+/// these inputs, with the other sources the inputs are ignored.
+pub const INPUT_NAMES: [&str; INPUTS] = ["front.roadElevationInput", "rear.roadElevationInput"];
+
+/// The road-sample interval parameter, which exists only in the FMU.
+pub const SAMPLE_INTERVAL: &str = "road.sampleInterval";
+/// Default road-sample interval, s (the `--dt` of `halfcar simulate`).
+pub const DEFAULT_SAMPLE_INTERVAL: f64 = 1e-3;
+/// Largest road-sample interval, s.
+pub const MAX_SAMPLE_INTERVAL: f64 = 0.1;
+
+/// An enumeration parameter: the FMI type name and its items (FMI name, core key).
+#[derive(Debug, Clone, Copy)]
+pub struct Enumeration {
+    /// The parameter key.
+    pub key: &'static str,
+    /// `SimpleType` name.
+    pub type_name: &'static str,
+    /// Description of the type.
+    pub description: &'static str,
+    /// Items in value order (value = position + 1): FMI item name, core key, description.
+    pub items: &'static [(&'static str, &'static str, &'static str)],
+}
+
+/// The enumerations. `road.source = profile` is left out: the FMU reads no files.
+pub const ENUMERATIONS: [Enumeration; 3] = [
+    Enumeration {
+        key: "road.source",
+        type_name: "RoadSource",
+        description: "where the road elevation under the tyres comes from",
+        items: &[
+            (
+                "Gillespie",
+                "gillespie",
+                "random road from the Gillespie PSD (road.G0, road.nu0)",
+            ),
+            (
+                "ISO8608",
+                "iso8608",
+                "random road of an ISO 8608 class (road.isoClass)",
+            ),
+            ("Bump", "bump", "a single bump (road.event*)"),
+            ("Pothole", "pothole", "a single pothole (road.event*)"),
+            ("Step", "step", "a step up or down (road.event*)"),
+            (
+                "External",
+                "external",
+                "the inputs front/rear.roadElevationInput",
+            ),
+        ],
+    },
+    Enumeration {
+        key: "road.isoClass",
+        type_name: "IsoClass",
+        description: "ISO 8608 road class, A (smooth) to H (very rough)",
+        items: &[
+            ("A", "A", "G_d(n_0) = 16e-6 m3"),
+            ("B", "B", "G_d(n_0) = 64e-6 m3"),
+            ("C", "C", "G_d(n_0) = 256e-6 m3"),
+            ("D", "D", "G_d(n_0) = 1024e-6 m3"),
+            ("E", "E", "G_d(n_0) = 4096e-6 m3"),
+            ("F", "F", "G_d(n_0) = 16384e-6 m3"),
+            ("G", "G", "G_d(n_0) = 65536e-6 m3"),
+            ("H", "H", "G_d(n_0) = 262144e-6 m3"),
+        ],
+    },
+    Enumeration {
+        key: "road.eventShape",
+        type_name: "EventShape",
+        description: "profile shape of a bump or pothole",
+        items: &[
+            ("halfSine", "halfSine", "h*sin(pi*s): sharp-edged"),
+            (
+                "cosine",
+                "cosine",
+                "h*(1 - cos(2*pi*s))/2: smooth at both ends",
+            ),
+        ],
+    },
+];
+
+impl Enumeration {
+    /// The FMI value of a core key.
+    pub fn value_of(&self, core_key: &str) -> Option<i32> {
+        self.items
+            .iter()
+            .position(|(_, k, _)| k.eq_ignore_ascii_case(core_key))
+            .map(|i| i32::try_from(i + 1).expect("few items"))
+    }
+
+    /// The core key of an FMI value.
+    pub fn key_of(&self, value: i32) -> Option<&'static str> {
+        usize::try_from(value - 1)
+            .ok()
+            .and_then(|i| self.items.get(i))
+            .map(|(_, k, _)| *k)
+    }
+
+    /// `1 (Gillespie), 2 (ISO8608), …` for messages.
+    pub fn listing(&self) -> String {
+        self.items
+            .iter()
+            .enumerate()
+            .map(|(i, (n, _, _))| format!("{} ({n})", i + 1))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// How an FMU parameter is typed.
+#[derive(Debug, Clone, Copy)]
+pub enum Kind {
+    /// A Real.
+    Real,
+    /// An Integer in `min..=max`.
+    Integer {
+        /// Smallest value.
+        min: i32,
+        /// Largest value.
+        max: i32,
+    },
+    /// An Enumeration.
+    Enumeration(&'static Enumeration),
+}
+
+/// One parameter of the FMU.
+#[derive(Debug, Clone, Copy)]
+pub struct FmuParameter {
+    /// Its key (the FMI variable name).
+    pub key: &'static str,
+    /// The core's entry; `None` for [`SAMPLE_INTERVAL`].
+    pub spec: Option<&'static ParameterSpec>,
+    /// Its FMI type.
+    pub kind: Kind,
+}
+
+/// Every parameter of the FMU: the core's vocabulary except the text parameter
+/// `road.profileFile` (an FMU reads no files), then `road.sampleInterval`.
+pub fn fmu_parameters() -> Vec<FmuParameter> {
+    let mut list: Vec<FmuParameter> = PARAMETERS
+        .iter()
+        .filter_map(|spec| {
+            let kind = match spec.rule {
+                Rule::Positive | Rule::NonNegative | Rule::Finite => Kind::Real,
+                Rule::IntegerRange { min, max } => Kind::Integer {
+                    min: i32::try_from(min).unwrap_or(i32::MIN),
+                    max: i32::try_from(max).unwrap_or(i32::MAX),
+                },
+                Rule::OneOf(_) => Kind::Enumeration(
+                    ENUMERATIONS
+                        .iter()
+                        .find(|e| e.key == spec.key)
+                        .expect("every word parameter has an FMI enumeration"),
+                ),
+                Rule::AnyText => return None,
+            };
+            Some(FmuParameter {
+                key: spec.key,
+                spec: Some(spec),
+                kind,
+            })
+        })
+        .collect();
+    list.push(FmuParameter {
+        key: SAMPLE_INTERVAL,
+        spec: None,
+        kind: Kind::Real,
+    });
+    list
+}
+
+/// The FMI unit of a core unit string (`-` has none).
+fn unit_of(core: &str) -> Option<String> {
+    (core != "-").then(|| core.to_string())
+}
+
+fn display_unit_of(unit: &str) -> Option<String> {
+    match unit {
+        "m" => Some("mm".into()),
+        "rad" => Some("deg".into()),
+        "N/m" => Some("kN/m".into()),
+        _ => None,
+    }
+}
+
+fn units() -> Vec<Unit> {
+    let unit = |name: &str, kg: i32, m: i32, s: i32, rad: i32, display: &[(&str, f64)]| Unit {
+        name: name.into(),
+        base: BaseUnit {
+            kg,
+            m,
+            s,
+            rad,
+            factor: 1.0,
+        },
+        display_units: display
+            .iter()
+            .map(|(n, f)| DisplayUnit {
+                name: (*n).into(),
+                factor: *f,
+            })
+            .collect(),
+    };
+    let degrees = 180.0 / std::f64::consts::PI;
+    vec![
+        unit("s", 0, 0, 1, 0, &[("ms", 1000.0)]),
+        unit("m", 0, 1, 0, 0, &[("mm", 1000.0)]),
+        unit("rad", 0, 0, 0, 1, &[("deg", degrees)]),
+        unit("m/s", 0, 1, -1, 0, &[("km/h", 3.6)]),
+        unit("rad/s", 0, 0, -1, 1, &[("deg/s", degrees)]),
+        unit("m/s2", 0, 1, -2, 0, &[]),
+        unit("rad/s2", 0, 0, -2, 1, &[("deg/s2", degrees)]),
+        unit("N", 1, 1, -2, 0, &[("kN", 1e-3)]),
+        unit("kg", 1, 0, 0, 0, &[]),
+        unit("kg.m2", 1, 2, 0, 0, &[]),
+        unit("N/m", 1, 0, -2, 0, &[("kN/m", 1e-3)]),
+        unit("N.s/m", 1, 0, -1, 0, &[]),
+        // G_0 is in m per cycle: a cycle is a pure number.
+        unit("m/cycle", 0, 1, 0, 0, &[]),
+        unit("1/m", 0, -1, 0, 0, &[]),
+    ]
+}
+
+fn real(
+    unit: Option<String>,
+    start: Option<f64>,
+    min: Option<f64>,
+    derivative: Option<u32>,
+) -> VariableType {
+    let display_unit = unit.as_deref().and_then(display_unit_of);
+    VariableType::Real {
+        declared_type: None,
+        unit,
+        display_unit,
+        start,
+        min,
+        max: None,
+        derivative,
+    }
+}
+
+/// A vehicle whose every parameter is distinct, so that no entry of A, B, C, D is zero by
+/// coincidence: its non-zero pattern is the model's structure.
+fn generic_vehicle() -> Vehicle {
+    Vehicle {
+        body_mass: 1321.0,
+        pitch_inertia: 1913.0,
+        front_distance: 1.07,
+        rear_distance: 1.53,
+        front_unsprung_mass: 87.0,
+        rear_unsprung_mass: 71.0,
+        front_tire_stiffness: 211_000.0,
+        rear_tire_stiffness: 187_000.0,
+        front_spring_stiffness: 24_300.0,
+        rear_spring_stiffness: 19_100.0,
+        front_damping: 1_410.0,
+        rear_damping: 1_130.0,
+    }
+}
+
+/// Dependencies of one row of [A B] or [C D] on the states, the inputs and time (the
+/// internal road enters wherever an input does).
+fn row_dependencies(states: &[f64], inputs: &[f64]) -> Vec<(u32, DependencyKind)> {
+    let mut deps = Vec::new();
+    let mut road = false;
+    for (j, a) in states.iter().enumerate() {
+        if *a != 0.0 {
+            let kind = if *a == 1.0 {
+                DependencyKind::Constant
+            } else {
+                DependencyKind::Fixed
+            };
+            deps.push((FIRST_SIGNAL + j as u32, kind));
+        }
+    }
+    for (j, b) in inputs.iter().enumerate() {
+        if *b != 0.0 {
+            road = true;
+            let kind = if *b == 1.0 {
+                DependencyKind::Constant
+            } else {
+                DependencyKind::Fixed
+            };
+            deps.push((FIRST_INPUT + j as u32, kind));
+        }
+    }
+    if road {
+        deps.push((TIME, DependencyKind::Dependent));
+    }
+    deps
+}
+
+/// The model's interface.
+#[allow(clippy::too_many_lines)]
+pub fn model_description() -> ModelDescription {
+    let defaults = Parameters::default();
+    let mut variables = vec![ScalarVariable {
+        name: "time".into(),
+        value_reference: TIME,
+        description: "simulation time".into(),
+        causality: Causality::Independent,
+        variability: Variability::Continuous,
+        initial: None,
+        kind: real(Some("s".into()), None, None, None),
+    }];
+    for (i, signal) in Signal::ALL.iter().enumerate() {
+        let is_state = i < STATES;
+        variables.push(ScalarVariable {
+            name: signal.key().into(),
+            value_reference: FIRST_SIGNAL + i as u32,
+            description: if is_state {
+                format!(
+                    "{} (a continuous state; starts at 0, at rest)",
+                    signal.description()
+                )
+            } else {
+                signal.description().into()
+            },
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: is_state.then_some(Initial::Exact),
+            kind: real(
+                Some(signal.unit().into()),
+                is_state.then_some(0.0),
+                None,
+                None,
+            ),
+        });
+    }
+    for (j, name) in INPUT_NAMES.iter().enumerate() {
+        let axle = if j == 0 { "front" } else { "rear" };
+        variables.push(ScalarVariable {
+            name: (*name).into(),
+            value_reference: FIRST_INPUT + j as u32,
+            description: format!(
+                "road elevation under the {axle} tyre when road.source = External (else ignored)"
+            ),
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: real(Some("m".into()), Some(0.0), None, None),
+        });
+    }
+    for (i, signal) in Signal::ALL.iter().take(STATES).enumerate() {
+        let unit = match signal.unit() {
+            "m" => "m/s",
+            "rad" => "rad/s",
+            "m/s" => "m/s2",
+            _ => "rad/s2",
+        };
+        variables.push(ScalarVariable {
+            name: format!("der({})", signal.key()),
+            value_reference: FIRST_DERIVATIVE + i as u32,
+            description: format!("time derivative of {}", signal.key()),
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: VariableType::Real {
+                declared_type: None,
+                unit: Some(unit.into()),
+                display_unit: None,
+                start: None,
+                min: None,
+                max: None,
+                derivative: Some(FIRST_SIGNAL + i as u32),
+            },
+        });
+    }
+    for (i, p) in fmu_parameters().iter().enumerate() {
+        let vr = FIRST_PARAMETER + i as u32;
+        let (description, kind) = match (p.spec, p.kind) {
+            (None, _) => (
+                "interval between road samples, s: the road under the tyres is the straight-line \
+                 interpolant of samples taken every road.sampleInterval (the --dt of halfcar \
+                 simulate); results do not depend on the communication step"
+                    .to_string(),
+                real(Some("s".into()), Some(DEFAULT_SAMPLE_INTERVAL), None, None),
+            ),
+            (Some(spec), kind) => {
+                let symbol = if spec.symbol == "-" {
+                    String::new()
+                } else {
+                    format!(" ({})", spec.symbol)
+                };
+                let description = format!("{}{symbol}; rule: {}", spec.description, spec.rule);
+                let value = spec.get(&defaults);
+                let kind = match (kind, value) {
+                    (Kind::Real, Value::Real(v)) => {
+                        let min =
+                            matches!(spec.rule, Rule::Positive | Rule::NonNegative).then_some(0.0);
+                        real(unit_of(spec.unit), Some(v), min, None)
+                    }
+                    (Kind::Integer { min, max }, Value::Integer(v)) => VariableType::Integer {
+                        start: Some(i32::try_from(v).expect("defaults fit an FMI Integer")),
+                        min: Some(min),
+                        max: Some(max),
+                    },
+                    (Kind::Enumeration(e), Value::Text(t)) => VariableType::Enumeration {
+                        declared_type: e.type_name.into(),
+                        start: Some(e.value_of(&t).expect("the default is an item")),
+                    },
+                    _ => unreachable!("the kind follows the rule"),
+                };
+                (description, kind)
+            }
+        };
+        variables.push(ScalarVariable {
+            name: p.key.into(),
+            value_reference: vr,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: None,
+            kind,
+        });
+    }
+
+    let model = HalfCarModel::new(&generic_vehicle());
+    let outputs = (0..SIGNALS)
+        .map(|i| Unknown {
+            value_reference: FIRST_SIGNAL + i as u32,
+            dependencies: Some(row_dependencies(
+                model
+                    .c
+                    .row(i)
+                    .iter()
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .as_slice(),
+                model
+                    .d
+                    .row(i)
+                    .iter()
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .as_slice(),
+            )),
+            write_kinds: true,
+        })
+        .collect();
+    let derivatives = (0..STATES)
+        .map(|i| Unknown {
+            value_reference: FIRST_DERIVATIVE + i as u32,
+            dependencies: Some(row_dependencies(
+                model
+                    .a
+                    .row(i)
+                    .iter()
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .as_slice(),
+                model
+                    .b
+                    .row(i)
+                    .iter()
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .as_slice(),
+            )),
+            write_kinds: true,
+        })
+        .collect();
+    // At initialization the unknowns also depend on the parameters; no `dependencies`
+    // attribute says exactly that: they may depend on every known.
+    let initial_unknowns = (STATES..SIGNALS)
+        .map(|i| FIRST_SIGNAL + i as u32)
+        .chain((0..STATES).map(|i| FIRST_DERIVATIVE + i as u32))
+        .map(|vr| Unknown {
+            value_reference: vr,
+            dependencies: None,
+            write_kinds: false,
+        })
+        .collect();
+
+    let enumerations = ENUMERATIONS
+        .iter()
+        .map(|e| EnumerationType {
+            name: e.type_name.into(),
+            description: e.description.into(),
+            items: e
+                .items
+                .iter()
+                .enumerate()
+                .map(|(i, (n, _, d))| {
+                    let value = i32::try_from(i + 1).expect("few items");
+                    ((*n).into(), value, (*d).into())
+                })
+                .collect(),
+        })
+        .collect();
+
+    ModelDescription {
+        model_name: "HalfCar".into(),
+        model_identifier: "HalfCar".into(),
+        description: "Planar half-car ride model (bounce, pitch, front and rear wheel hop) \
+                      driven by a road profile; exact linear stepping"
+            .into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        generation_tool: format!("halfcar-fmu {}", env!("CARGO_PKG_VERSION")),
+        capabilities: Capabilities {
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: true,
+            max_output_derivative_order: 1,
+            completed_integrator_step_not_needed: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivative: true,
+        },
+        units: units(),
+        enumerations,
+        default_experiment: DefaultExperiment {
+            start_time: 0.0,
+            stop_time: defaults.road.length / defaults.road.speed,
+            step_size: DEFAULT_SAMPLE_INTERVAL,
+        },
+        variables,
+        outputs,
+        derivatives,
+        initial_unknowns,
+    }
+}

@@ -1,0 +1,45 @@
+//! The committed modelDescription.xml is the one the variable table generates, the table
+//! is legal FMI 2.0.4, and the library's GUID is the file's.
+
+use std::path::Path;
+
+use fmi2_export::Model;
+use halfcar_fmu::HalfCar;
+
+const REFRESH: &str =
+    "UPDATE_MODEL_DESCRIPTION=1 cargo test -p halfcar-fmu --test model_description";
+
+#[test]
+fn the_variable_table_is_legal_fmi() {
+    if let Err(problems) = HalfCar::description().validate() {
+        panic!("modelDescription problems:\n{}", problems.join("\n"));
+    }
+}
+
+#[test]
+fn the_committed_model_description_is_fresh() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
+    let generated = HalfCar::description().to_xml();
+    let documentation = Path::new(env!("CARGO_MANIFEST_DIR")).join("documentation/index.html");
+    let page = halfcar_fmu::documentation::index_html(&HalfCar::description());
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::write(&path, &generated).expect("write modelDescription.xml");
+        std::fs::write(&documentation, &page).expect("write index.html");
+        return;
+    }
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        std::fs::read_to_string(&documentation).unwrap_or_default() == page,
+        "fmu/documentation/index.html is stale. Refresh it with\n    {REFRESH}"
+    );
+    assert!(
+        committed == generated,
+        "modelDescription/modelDescription.xml is stale: the variable table changed. \
+         Refresh it with\n    {REFRESH}\nthen rebuild (the GUID is compiled in) and commit it."
+    );
+    assert_eq!(
+        halfcar_fmu::guid(),
+        fmi2_export::description::guid_of(&generated).unwrap()
+    );
+}
