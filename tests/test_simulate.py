@@ -1,6 +1,7 @@
 """Simulation in co-simulation and model exchange, equal to the core's exact simulation,
 whatever communication steps the master takes."""
 
+import math
 import random
 
 import numpy as np
@@ -113,3 +114,22 @@ def test_start_time_other_than_zero_shifts_the_run(fmu_path, reference):
     expected = reference.simulate(dt=1e-3, duration=1.0)
     assert np.allclose(result["time"] - 10.0, expected["time"], atol=1e-9)
     assert_close(result, expected, 1e-9)
+
+
+@pytest.mark.parametrize("kind", ["cs", "me"])
+def test_every_variable_reads_back_its_start_value(make, md, vr, kind):
+    # Compliance checkers read every variable, not only the outputs.
+    fmu = make(kind)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    for phase in ("initialization", "after"):
+        for v in md.modelVariables:
+            if v.type == "Real":
+                value = fmu.getReal([v.valueReference])[0]
+            else:
+                value = fmu.getInteger([v.valueReference])[0]
+            assert math.isfinite(value), v.name
+            if v.start is not None:
+                assert value == float(v.start), (phase, v.name)
+        if phase == "initialization":
+            fmu.exitInitializationMode()

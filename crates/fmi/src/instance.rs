@@ -231,7 +231,7 @@ impl<M: Model> Instance<M> {
         .find_map(|b| self.description.variable(b, vr));
         Err(Failure::error(match other {
             Some(v) => format!(
-                "value reference {vr} is {}, a {} variable, not a {} one",
+                "value reference {vr} is {}, of type {}, not {}",
                 v.name,
                 v.kind.base().name(),
                 base.name()
