@@ -1,0 +1,345 @@
+//! The layer with a toy model (ẋ = −k·x), through the generic C functions: a panic in the
+//! model becomes fmi2Fatal with a log message and only fmi2FreeInstance is allowed after it;
+//! the description checks catch illegal tables.
+
+use std::ffi::{CStr, CString, c_char, c_void};
+
+use fmi2_export::abi;
+use fmi2_export::description::{
+    Capabilities, Causality, DefaultExperiment, Initial, ModelDescription, ScalarVariable, Unknown,
+    Variability, VariableType,
+};
+use fmi2_export::types::{fmi2CallbackFunctions, fmi2Status};
+use fmi2_export::{Interface, Model};
+
+#[derive(Debug, Clone)]
+struct Toy {
+    x: f64,
+    k: f64,
+    time: f64,
+}
+
+fn real(start: Option<f64>, derivative: Option<u32>) -> VariableType {
+    VariableType::Real {
+        declared_type: None,
+        unit: None,
+        display_unit: None,
+        start,
+        min: None,
+        max: None,
+        derivative,
+    }
+}
+
+fn variable(
+    name: &str,
+    vr: u32,
+    c: Causality,
+    v: Variability,
+    i: Option<Initial>,
+    kind: VariableType,
+) -> ScalarVariable {
+    ScalarVariable {
+        name: name.into(),
+        value_reference: vr,
+        description: String::new(),
+        causality: c,
+        variability: v,
+        initial: i,
+        kind,
+    }
+}
+
+impl Model for Toy {
+    fn description() -> ModelDescription {
+        ModelDescription {
+            model_name: "Toy".into(),
+            model_identifier: "Toy".into(),
+            description: String::new(),
+            version: "1".into(),
+            generation_tool: "test".into(),
+            capabilities: Capabilities::default(),
+            units: vec![],
+            enumerations: vec![],
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                step_size: 0.1,
+            },
+            variables: vec![
+                variable(
+                    "x",
+                    1,
+                    Causality::Output,
+                    Variability::Continuous,
+                    Some(Initial::Exact),
+                    real(Some(1.0), None),
+                ),
+                variable(
+                    "der(x)",
+                    2,
+                    Causality::Local,
+                    Variability::Continuous,
+                    None,
+                    real(None, Some(1)),
+                ),
+                variable(
+                    "k",
+                    3,
+                    Causality::Parameter,
+                    Variability::Fixed,
+                    None,
+                    real(Some(1.0), None),
+                ),
+            ],
+            outputs: vec![Unknown {
+                value_reference: 1,
+                dependencies: Some(vec![]),
+                write_kinds: false,
+            }],
+            derivatives: vec![Unknown {
+                value_reference: 2,
+                dependencies: Some(vec![(1, fmi2_export::description::DependencyKind::Fixed)]),
+                write_kinds: true,
+            }],
+            initial_unknowns: vec![Unknown {
+                value_reference: 2,
+                dependencies: None,
+                write_kinds: false,
+            }],
+        }
+    }
+    fn guid() -> &'static str {
+        "{toy}"
+    }
+    fn new(_: Interface) -> Self {
+        Toy {
+            x: 1.0,
+            k: 1.0,
+            time: 0.0,
+        }
+    }
+    fn setup_experiment(&mut self, start: f64, _: Option<f64>) {
+        self.time = start;
+    }
+    fn exit_initialization(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+    fn real(&self, vr: u32) -> f64 {
+        match vr {
+            1 => self.x,
+            2 => -self.k * self.x,
+            _ => self.k,
+        }
+    }
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+        if vr == 1 {
+            self.x = value;
+        } else {
+            self.k = value;
+        }
+        Ok(())
+    }
+    fn integer(&self, _: u32) -> i32 {
+        unreachable!()
+    }
+    fn set_integer(&mut self, _: u32, _: i32) -> Result<(), String> {
+        unreachable!()
+    }
+    fn time(&self) -> f64 {
+        self.time
+    }
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+    fn continuous_states(&self, out: &mut [f64]) {
+        out[0] = self.x;
+    }
+    fn set_continuous_states(&mut self, s: &[f64]) {
+        self.x = s[0];
+    }
+    fn derivatives(&self, out: &mut [f64]) {
+        out[0] = -self.k * self.x;
+    }
+    fn do_step(&mut self, current: f64, step: f64) -> Result<(), String> {
+        assert!(step < 100.0, "toy model refuses to step {step} s");
+        self.x *= (-self.k * step).exp();
+        self.time = current + step;
+        Ok(())
+    }
+    fn set_input_derivative(&mut self, _: u32, _: i32, _: f64) -> Result<(), String> {
+        Err("no inputs".into())
+    }
+    fn output_derivative(&self, _: u32, _: i32) -> Result<f64, String> {
+        Ok(-self.k * self.x)
+    }
+    fn partial_derivative(&self, _: u32, _: u32) -> Result<f64, String> {
+        Ok(-self.k)
+    }
+    fn serialize(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.x.to_le_bytes());
+    }
+    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
+        let x = f64::from_le_bytes(bytes.try_into().map_err(|_| "8 bytes".to_string())?);
+        Ok(Toy {
+            x,
+            k: 1.0,
+            time: 0.0,
+        })
+    }
+}
+
+/// Rust cannot define a C-variadic function; on x86-64 System V the fixed arguments of a
+/// variadic call are passed as in a plain call, which is what ctypes loggers rely on too.
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _: *const c_char,
+    status: fmi2Status,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let log = unsafe { &mut *env.cast::<Vec<(fmi2Status, String, String)>>() };
+    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    log.push((status, text(category), text(message)));
+}
+
+type Plain =
+    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
+type Variadic =
+    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
+
+unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
+    unsafe { fmi2_export::libc::calloc(n, size) }
+}
+unsafe extern "C" fn release(p: *mut c_void) {
+    unsafe { fmi2_export::libc::free(p) }
+}
+
+#[test]
+fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
+    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
+    let callbacks = fmi2CallbackFunctions {
+        // SAFETY: see `record`.
+        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
+        allocateMemory: Some(allocate),
+        freeMemory: Some(release),
+        stepFinished: None,
+        componentEnvironment: (&raw mut log).cast(),
+    };
+    let name = CString::new("toy").unwrap();
+    let guid = CString::new("{toy}").unwrap();
+    unsafe {
+        let c = abi::instantiate::<Toy>(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &raw const callbacks,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            abi::setup_experiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(
+            abi::simple::<Toy>(
+                c,
+                "fmi2EnterInitializationMode",
+                fmi2_export::instance::Instance::enter_initialization_mode
+            ),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(
+            abi::simple::<Toy>(
+                c,
+                "fmi2ExitInitializationMode",
+                fmi2_export::instance::Instance::exit_initialization_mode
+            ),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(abi::do_step::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
+        let vr = [1u32];
+        let mut x = [0.0];
+        assert_eq!(
+            abi::get_real::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            fmi2Status::fmi2OK
+        );
+        assert!((x[0] - (-0.5f64).exp()).abs() < 1e-15);
+
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let status = abi::do_step::<Toy>(c, 0.5, 500.0, 0);
+        std::panic::set_hook(hook);
+        assert_eq!(status, fmi2Status::fmi2Fatal);
+        let (s, category, message) = log.last().unwrap().clone();
+        assert_eq!(
+            (s, category.as_str()),
+            (fmi2Status::fmi2Fatal, "logStatusFatal")
+        );
+        assert!(
+            message.contains("fmi2DoStep: internal error: toy model refuses to step 500 s"),
+            "{message}"
+        );
+
+        assert_eq!(
+            abi::get_real::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            fmi2Status::fmi2Error
+        );
+        assert!(
+            log.last()
+                .unwrap()
+                .2
+                .contains("only fmi2FreeInstance is allowed")
+        );
+        assert_eq!(
+            abi::simple::<Toy>(c, "fmi2Reset", fmi2_export::instance::Instance::reset),
+            fmi2Status::fmi2Error
+        );
+        abi::free_instance::<Toy>(c);
+    }
+}
+
+#[test]
+fn the_description_checks_catch_illegal_tables() {
+    let good = Toy::description();
+    assert_eq!(good.validate(), Ok(()));
+    let xml = good.to_xml();
+    assert!(
+        xml.contains(r#"<Unknown index="1" dependencies=""/>"#),
+        "{xml}"
+    );
+    assert!(xml.contains(r#"<Real derivative="1"/>"#), "{xml}");
+
+    let mut bad = good.clone();
+    bad.variables[2].causality = Causality::Input;
+    bad.variables[2].variability = Variability::Fixed;
+    let problems = bad.validate().unwrap_err().join("\n");
+    assert!(
+        problems.contains("causality input with variability fixed is not allowed"),
+        "{problems}"
+    );
+
+    let mut bad = good.clone();
+    bad.variables[1].name = "x".into();
+    bad.outputs.clear();
+    bad.initial_unknowns.clear();
+    let problems = bad.validate().unwrap_err().join("\n");
+    assert!(problems.contains("duplicate variable name x"), "{problems}");
+    assert!(
+        problems.contains("Outputs must list every output"),
+        "{problems}"
+    );
+    assert!(problems.contains("InitialUnknowns must list"), "{problems}");
+
+    let mut bad = good;
+    if let VariableType::Real { start, .. } = &mut bad.variables[1].kind {
+        *start = Some(0.0);
+    }
+    let problems = bad.validate().unwrap_err().join("\n");
+    assert!(
+        problems.contains("der(x): a start value is not allowed"),
+        "{problems}"
+    );
+}
