@@ -92,12 +92,16 @@ print(result["body.bounceAcceleration"].std())
 </pre>
 <h2>Use it from OMSimulator</h2>
 <pre>
-import OMSimulator as oms
-model = oms.newModel("ride")
-root = model.addSystem("root", oms.Types.System.WC)
-root.addSubModel("car", "HalfCar.fmu")
-model.instantiate(); model.setResultFile("ride.mat")
-model.initialize(); model.simulate(); model.terminate(); model.delete()
+from OMSimulator import OMSimulator
+oms = OMSimulator()
+oms.newModel("ride")
+oms.addSystem("ride.root", oms.system_wc)
+oms.addSubModel("ride.root.car", "HalfCar.fmu")
+oms.setResultFile("ride", "ride.mat")
+oms.setStopTime("ride", 5.0)
+oms.setFixedStepSize("ride.root", 1e-3)
+oms.instantiate("ride"); oms.initialize("ride"); oms.simulate("ride")
+oms.terminate("ride"); oms.delete("ride")
 </pre>
 <h2>Variables</h2>
 <table>

@@ -43,3 +43,13 @@ fn the_committed_model_description_is_fresh() {
         fmi2_export::description::guid_of(&generated).unwrap()
     );
 }
+
+#[test]
+fn the_readme_lists_every_variable() {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .expect("fmu/README.md");
+    for v in HalfCar::description().variables {
+        let row = format!("| `{}` | {} |", v.name, v.value_reference);
+        assert!(readme.contains(&row), "fmu/README.md has no row {row}");
+    }
+}
