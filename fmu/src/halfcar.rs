@@ -116,12 +116,18 @@ pub struct HalfCar {
     prepared: Prepared,
 }
 
+/// How close to a knot, in sample intervals, counts as on it: a billionth of an interval,
+/// or a few ulps of the position far out in time.
+fn knot_tolerance(position: f64) -> f64 {
+    1e-9_f64.max(8.0 * f64::EPSILON * position.abs())
+}
+
 /// Position of time `t` on the road-sample grid: the sample index k with t_k ≤ t < t_k+1,
 /// and whether t is on t_k (within rounding).
 fn grid_position(t: f64, start: f64, interval: f64) -> (i64, f64, bool) {
     let s = (t - start) / interval;
     let nearest = s.round();
-    if (s - nearest).abs() <= 1e-9 {
+    if (s - nearest).abs() <= knot_tolerance(s) {
         (nearest as i64, 0.0, true)
     } else {
         let k = s.floor();
@@ -212,12 +218,12 @@ impl HalfCar {
         loop {
             let (k, fraction, on_knot) = grid_position(t, start, interval);
             let here = k as f64 + fraction;
-            if end_position - here <= 1e-9 {
+            if end_position - here <= knot_tolerance(end_position) {
                 break;
             }
             let u0 = self.prepared.sample_cached(k, interval);
             let u1 = self.prepared.sample_cached(k + 1, interval);
-            let reaches_next = end_position >= (k + 1) as f64 - 1e-9;
+            let reaches_next = end_position >= (k + 1) as f64 - knot_tolerance(end_position);
             let (t_next, u_end, end_fraction) = if reaches_next {
                 (start + (k + 1) as f64 * interval, u1, 1.0)
             } else {
