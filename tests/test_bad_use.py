@@ -241,6 +241,8 @@ def test_logging_follows_set_debug_logging(make, vr):
     fmu = initialized(make("cs", log=chatty, logging_on=True), vr=vr)
     categories = {m[2] for m in chatty.messages}
     assert "logEvents" in categories and "logAll" in categories
+    # Some importers treat any warning during initialization as an error: there is none.
+    assert all(m[1] == 0 for m in chatty.messages)
     chatty.clear()
     fmu.setDebugLogging(False, [])
     fmu.doStep(0.0, 1e-3)

@@ -154,7 +154,13 @@ fn venv() -> Result<PathBuf, String> {
         Command::new(&system_python)
             .args(["-m", "venv", "--clear"])
             .arg(&venv),
-    )?;
+    )
+    .map_err(|e| {
+        format!(
+            "{e}\n(the FMU tests need Python 3 with its venv module: on Debian or Ubuntu \
+             `apt-get install python3-venv`; set PYTHON to use another interpreter)"
+        )
+    })?;
     run(
         "pip install -r tests/requirements.txt",
         Command::new(&python)
