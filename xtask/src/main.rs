@@ -6,6 +6,7 @@
 //!   (pytest in a virtual environment at `tests/.venv` that this task creates).
 //! - `cargo xtask fmu`: builds the release library and writes `HalfCar.fmu` into
 //!   `<target dir>/fmu/` (`target/fmu/HalfCar.fmu` by default).
+//! - `cargo xtask fmu-test`: the FMU and its pytest suite only (the last step of `test`).
 //!
 //! It only orchestrates other tools (cargo, python); it holds no product logic.
 
@@ -23,10 +24,12 @@ fn main() -> ExitCode {
     let result = match task.as_deref() {
         Some("test") => test(),
         Some("fmu") => fmu().map(|path| eprintln!("xtask: wrote {}", path.display())),
+        Some("fmu-test") => fmu_test(),
         _ => {
             eprintln!(
                 "usage: cargo xtask <task>\n\ntasks:\n  test    formatting, lints and every test \
-                 (Rust and the FMU's pytest suite)\n  fmu     build target/fmu/HalfCar.fmu"
+                 (Rust and the FMU's pytest suite)\n  fmu     build target/fmu/HalfCar.fmu\n  \
+                 fmu-test  build the FMU and run only its pytest suite"
             );
             return ExitCode::from(2);
         }
@@ -200,6 +203,11 @@ fn test() -> Result<(), String> {
         "cargo test --workspace --release",
         cargo().args(["test", "--workspace", "--release"]),
     )?;
+    fmu_test()
+}
+
+/// Packages the FMU, builds the core's reference example and runs pytest on `tests/`.
+fn fmu_test() -> Result<(), String> {
     let fmu = fmu()?;
     run(
         "cargo build --release -p halfcar-fmu --example reference",
@@ -221,6 +229,5 @@ fn test() -> Result<(), String> {
             .current_dir(root())
             .env("HALFCAR_FMU", &fmu)
             .env("HALFCAR_REFERENCE", &reference),
-    )?;
-    Ok(())
+    )
 }
