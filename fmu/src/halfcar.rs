@@ -46,22 +46,38 @@ struct Prepared {
     /// The two road samples computed last (index, value), so that reading outputs after
     /// a step needs no new road evaluation.
     samples: [(i64, Input); 2],
+    /// One period of the road on the sample grid, when the grid divides the road length:
+    /// sample k is entry k mod M, a lookup instead of a sum of cosines.
+    period: Option<Vec<Input>>,
 }
+
+/// Longest road period kept as a table, samples (16 bytes each: 4 MiB at most).
+const MAX_PERIOD_TABLE: usize = 1 << 18;
 
 impl Prepared {
     fn new(params: &Parameters, sample_interval: f64) -> Result<Self, String> {
         let model = HalfCarModel::new(&params.vehicle);
         let road = Road::from_parameters(&params.road, None).map_err(|e| e.to_string())?;
         let full = model.discretize(sample_interval).map_err(|e| e.0)?;
+        let wheelbase = params.vehicle.wheelbase();
+        let period = match &road {
+            Road::Harmonic(h) => h.periodic_pairs(
+                params.road.speed * sample_interval,
+                wheelbase,
+                MAX_PERIOD_TABLE,
+            ),
+            _ => None,
+        };
         Ok(Self {
             model,
             road,
             external: params.road.source == RoadSource::External,
             speed: params.road.speed,
-            wheelbase: params.vehicle.wheelbase(),
+            wheelbase,
             full,
             partial: Vec::new(),
             samples: [(i64::MIN, Input::zeros()); 2],
+            period,
         })
     }
 
@@ -69,6 +85,10 @@ impl Prepared {
     fn sample(&self, k: i64, sample_interval: f64) -> Input {
         if let Some((_, u)) = self.samples.iter().find(|(j, _)| *j == k) {
             return *u;
+        }
+        if let Some(period) = &self.period {
+            let m = i64::try_from(period.len()).expect("table length fits i64");
+            return period[usize::try_from(k.rem_euclid(m)).expect("non-negative")];
         }
         let x = self.speed * (sample_interval * k as f64);
         Input::from([

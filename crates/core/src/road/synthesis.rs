@@ -138,6 +138,19 @@ impl HarmonicRoad {
             .collect()
     }
 
+    /// One whole period of [`HarmonicRoad::sample_pair`] from x = 0 when `dx` divides the
+    /// road length into at most `max_samples` samples: sample k of any walk x_k = k·dx is
+    /// then entry k mod M. `None` when the spacing does not divide the length.
+    pub fn periodic_pairs(
+        &self,
+        dx: f64,
+        wheelbase: f64,
+        max_samples: usize,
+    ) -> Option<Vec<Input>> {
+        let period = self.samples_per_period(dx)?;
+        (period <= max_samples).then(|| self.sample_pair(0.0, dx, period, wheelbase))
+    }
+
     /// M when `dx` splits the road length into a whole number M of samples (the walk then
     /// repeats every M samples). The tolerance, 1e-12 relative, keeps the periodic grid
     /// within rounding of x_k = start + k·dx.
@@ -341,6 +354,24 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_period_table_holds_every_sample_of_a_commensurate_walk() {
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 2);
+        let table = road.periodic_pairs(0.02, 2.84, 10_000).unwrap();
+        assert_eq!(table.len(), 5000);
+        for k in [0usize, 1, 4999, 5000, 12_345] {
+            let x = 0.02 * k as f64;
+            let entry = table[k % 5000];
+            assert!((entry[0] - road.elevation(x)).abs() < 1e-13, "k = {k}");
+            assert!(
+                (entry[1] - road.elevation(x - 2.84)).abs() < 1e-13,
+                "k = {k}"
+            );
+        }
+        assert_eq!(road.periodic_pairs(0.0213, 2.84, 10_000), None);
+        assert_eq!(road.periodic_pairs(0.02, 2.84, 4999), None);
     }
 
     #[test]
