@@ -444,48 +444,28 @@ pub fn model_description() -> ModelDescription {
     }
 
     let model = HalfCarModel::new(&generic_vehicle());
+    // One row of [state matrix | input matrix] gives what an unknown depends on.
+    let unknown = |value_reference: u32, states: Vec<f64>, inputs: Vec<f64>| Unknown {
+        value_reference,
+        dependencies: Some(row_dependencies(&states, &inputs)),
+        write_kinds: true,
+    };
     let outputs = (0..SIGNALS)
-        .map(|i| Unknown {
-            value_reference: FIRST_SIGNAL + i as u32,
-            dependencies: Some(row_dependencies(
-                model
-                    .c
-                    .row(i)
-                    .iter()
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .as_slice(),
-                model
-                    .d
-                    .row(i)
-                    .iter()
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .as_slice(),
-            )),
-            write_kinds: true,
+        .map(|i| {
+            unknown(
+                FIRST_SIGNAL + i as u32,
+                model.c.row(i).iter().copied().collect(),
+                model.d.row(i).iter().copied().collect(),
+            )
         })
         .collect();
     let derivatives = (0..STATES)
-        .map(|i| Unknown {
-            value_reference: FIRST_DERIVATIVE + i as u32,
-            dependencies: Some(row_dependencies(
-                model
-                    .a
-                    .row(i)
-                    .iter()
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .as_slice(),
-                model
-                    .b
-                    .row(i)
-                    .iter()
-                    .copied()
-                    .collect::<Vec<_>>()
-                    .as_slice(),
-            )),
-            write_kinds: true,
+        .map(|i| {
+            unknown(
+                FIRST_DERIVATIVE + i as u32,
+                model.a.row(i).iter().copied().collect(),
+                model.b.row(i).iter().copied().collect(),
+            )
         })
         .collect();
     // At initialization the unknowns also depend on the parameters; no `dependencies`

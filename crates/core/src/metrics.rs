@@ -498,6 +498,33 @@ mod tests {
         );
     }
 
+    /// RMS of `signal` by the trapezoid rule on `n` equal intervals: the plainest possible
+    /// quadrature, as a reference for the adaptive one.
+    fn trapezoid_rms(
+        model: &HalfCarModel,
+        psd: &RoadPsd,
+        speed: f64,
+        wheelbase: f64,
+        signal: Signal,
+        band: (f64, f64),
+        n: u32,
+    ) -> f64 {
+        let excitation = Excitation::Road {
+            delay: wheelbase / speed,
+        };
+        let df = (band.1 - band.0) / f64::from(n);
+        let sum: f64 = (0..=n)
+            .map(|i| {
+                let f = band.0 + df * f64::from(i);
+                let w = if i == 0 || i == n { 0.5 } else { 1.0 };
+                w * response_at(model, excitation, f)[signal.index()].norm_sqr()
+                    * psd.density(f / speed)
+                    / speed
+            })
+            .sum();
+        (sum * df).sqrt()
+    }
+
     #[test]
     fn spectral_quadrature_has_converged() {
         let p = Parameters::default();
@@ -506,20 +533,15 @@ mod tests {
         let psd = RoadPsd::Iso8608 { class: IsoClass::C };
         let a = spectral_metrics(&model, &statics, &psd, 25.0, 2.84, (0.3, 25.0));
         // An independent, much finer trapezoid sum on a linear grid.
-        let excitation = Excitation::Road { delay: 2.84 / 25.0 };
-        let n = 400_000;
-        let df = (25.0 - 0.3) / f64::from(n);
-        let mut sum = 0.0;
-        for i in 0..=n {
-            let f = 0.3 + df * f64::from(i);
-            let w = if i == 0 || i == n { 0.5 } else { 1.0 };
-            sum += w
-                * response_at(&model, excitation, f)[Signal::BodyBounceAcceleration.index()]
-                    .norm_sqr()
-                * psd.density(f / 25.0)
-                / 25.0;
-        }
-        let reference = (sum * df).sqrt();
+        let reference = trapezoid_rms(
+            &model,
+            &psd,
+            25.0,
+            2.84,
+            Signal::BodyBounceAcceleration,
+            (0.3, 25.0),
+            400_000,
+        );
         let got = a.rms_of(Signal::BodyBounceAcceleration);
         assert!(
             (got - reference).abs() < 1e-6 * reference,
@@ -537,19 +559,15 @@ mod tests {
         let statics = StaticEquilibrium::new(&p.vehicle);
         let psd = RoadPsd::Iso8608 { class: IsoClass::C };
         let got = spectral_metrics(&model, &statics, &psd, 20.0, 2.84, (0.3, 25.0));
-        let excitation = Excitation::Road { delay: 2.84 / 20.0 };
-        let n = 2_000_000;
-        let df = (25.0 - 0.3) / f64::from(n);
-        let mut sum = 0.0;
-        for i in 0..=n {
-            let f = 0.3 + df * f64::from(i);
-            let w = if i == 0 || i == n { 0.5 } else { 1.0 };
-            sum += w
-                * response_at(&model, excitation, f)[Signal::FrontTireForce.index()].norm_sqr()
-                * psd.density(f / 20.0)
-                / 20.0;
-        }
-        let reference = (sum * df).sqrt();
+        let reference = trapezoid_rms(
+            &model,
+            &psd,
+            20.0,
+            2.84,
+            Signal::FrontTireForce,
+            (0.3, 25.0),
+            2_000_000,
+        );
         let rms = got.rms_of(Signal::FrontTireForce);
         assert!(
             (rms - reference).abs() < 1e-6 * reference,
