@@ -607,7 +607,7 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
 pub type StatusWriter<'a, M> =
     &'a mut dyn FnMut(&Instance<M>, fmi2StatusKind) -> Result<(), Failure>;
 
-/// The fmi2GetXXXStatus functions. fmi2DoStep never returns fmi2Pending or fmi2Discard,
+/// The fmi2Get*Status functions. fmi2DoStep never returns fmi2Pending or fmi2Discard,
 /// so only fmi2LastSuccessfulTime (Real) and fmi2Terminated (Boolean) have an answer.
 ///
 /// # Safety

@@ -76,7 +76,7 @@ pub mod allowed {
     pub const INITIALIZATION: u32 = I as u32;
     /// fmi2Terminate.
     pub const TERMINATE: u32 = E as u32 | C as u32 | S as u32;
-    /// fmi2GetXXX, fmi2GetDirectionalDerivative.
+    /// fmi2Get*, fmi2GetDirectionalDerivative.
     pub const GET: u32 = I as u32 | E as u32 | C as u32 | S as u32 | T as u32;
     /// fmi2SetReal.
     pub const SET_REAL: u32 = N as u32 | I as u32 | E as u32 | C as u32 | S as u32;
@@ -96,7 +96,7 @@ pub mod allowed {
     pub const NOMINALS: u32 = N as u32 | E as u32 | C as u32 | T as u32;
     /// fmi2SetRealInputDerivatives.
     pub const INPUT_DERIVATIVES: u32 = N as u32 | I as u32 | S as u32;
-    /// fmi2GetRealOutputDerivatives, fmi2GetXXXStatus.
+    /// fmi2GetRealOutputDerivatives, fmi2Get*Status.
     pub const AFTER_STEP: u32 = S as u32 | T as u32;
     /// fmi2DoStep.
     pub const STEP: u32 = S as u32;

@@ -59,7 +59,7 @@ pub enum fmi2Type {
     fmi2CoSimulation = 1,
 }
 
-/// `fmi2StatusKind`: what fmi2GetXXXStatus is asked about.
+/// `fmi2StatusKind`: what fmi2Get*Status is asked about.
 pub type fmi2StatusKind = c_int;
 /// `fmi2DoStepStatus`.
 pub const FMI2_DO_STEP_STATUS: fmi2StatusKind = 0;

@@ -8,7 +8,7 @@ use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
 
 use super::App;
-use super::plot::{Axis, Mark, Plot, PlotWidget, Series, range_or};
+use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::time::{SYMBOLS, render_signal_list};
 
 /// Draws the screen.
@@ -26,16 +26,7 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     let [magnitude, phase] =
         Layout::vertical([Constraint::Percentage(60), Constraint::Percentage(40)]).areas(charts);
     let plots = plots(app);
-    for ((_, plot), rect) in plots.iter().zip([magnitude, phase]) {
-        frame.render_widget(
-            PlotWidget {
-                plot,
-                theme: app.theme(),
-                ascii: app.options.ascii,
-            },
-            rect,
-        );
-    }
+    draw_plots(app, frame, &plots, [magnitude, phase]);
 }
 
 /// Magnitude and phase charts.

@@ -8,11 +8,13 @@
 use std::fmt::Write as _;
 
 use plotters::prelude::*;
+use ratatui::Frame;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Widget};
 
+use super::App;
 use super::theme::{SERIES_SYMBOLS, Theme, series_rgb};
 
 /// One line of a chart.
@@ -191,6 +193,25 @@ pub fn decade_ticks(bounds: (f64, f64), max_ticks: usize) -> Vec<(f64, String)> 
         .filter(|k| ((k - first) as usize).is_multiple_of(stride))
         .map(|k| (f64::from(k), decade_label(k)))
         .collect()
+}
+
+/// Draws each plot of `plots` into the matching rectangle of `areas`.
+pub fn draw_plots<T>(
+    app: &App,
+    frame: &mut Frame,
+    plots: &[(T, Plot)],
+    areas: impl IntoIterator<Item = Rect>,
+) {
+    for ((_, plot), rect) in plots.iter().zip(areas) {
+        frame.render_widget(
+            PlotWidget {
+                plot,
+                theme: app.theme(),
+                ascii: app.options.ascii,
+            },
+            rect,
+        );
+    }
 }
 
 /// A terminal rendering of a [`Plot`].

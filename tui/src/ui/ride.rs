@@ -13,7 +13,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
 use super::App;
-use super::plot::{Axis, Mark, Plot, PlotWidget, Series, range_or};
+use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 
 /// The ISO 2631-1 annex C reactions with their ranges, m/s².
 const BANDS: [(&str, &str, &str); 6] = [
@@ -143,16 +143,7 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     }
     let halves =
         Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).split(charts);
-    for ((_, plot), rect) in plots.iter().zip(halves.iter()) {
-        frame.render_widget(
-            PlotWidget {
-                plot,
-                theme,
-                ascii: app.options.ascii,
-            },
-            *rect,
-        );
-    }
+    draw_plots(app, frame, &plots, halves.iter().copied());
 }
 
 /// The speed sweep charts (random roads only).

@@ -8,7 +8,7 @@ use ratatui::text::Line;
 
 use super::App;
 use super::fields::{render_form, road_fields};
-use super::plot::{Axis, Mark, Plot, PlotWidget, Series, range_or};
+use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 
 /// Draws the screen.
 pub fn render(app: &App, frame: &mut Frame, area: Rect) {
@@ -21,16 +21,7 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     let plots = plots(app);
     let rows =
         Layout::vertical(vec![Constraint::Ratio(1, plots.len() as u32); plots.len()]).split(charts);
-    for ((_, plot), rect) in plots.iter().zip(rows.iter()) {
-        frame.render_widget(
-            PlotWidget {
-                plot,
-                theme: app.theme(),
-                ascii: app.options.ascii,
-            },
-            *rect,
-        );
-    }
+    draw_plots(app, frame, &plots, rows.iter().copied());
 }
 
 /// The statistics under the form.

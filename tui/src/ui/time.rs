@@ -9,7 +9,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
 use super::App;
-use super::plot::{Axis, Plot, PlotWidget, Series, range_or};
+use super::plot::{Axis, Plot, Series, draw_plots, range_or};
 
 /// The paper's symbol of each signal, in `Signal::ALL` order.
 pub const SYMBOLS: [&str; 16] = [
@@ -91,16 +91,7 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     }
     let rows =
         Layout::vertical(vec![Constraint::Ratio(1, plots.len() as u32); plots.len()]).split(charts);
-    for ((_, plot), rect) in plots.iter().zip(rows.iter()) {
-        frame.render_widget(
-            PlotWidget {
-                plot,
-                theme: app.theme(),
-                ascii: app.options.ascii,
-            },
-            *rect,
-        );
-    }
+    draw_plots(app, frame, &plots, rows.iter().copied());
 }
 
 /// The whole run's time span, s.
