@@ -150,31 +150,13 @@ pub struct FrfOptions {
 
 /// `halfcar frf`
 pub fn frf_command(ctx: &Context, options: &FrfOptions, format: Format) -> Result<String, String> {
-    if !(options.fmin.is_finite() && options.fmin > 0.0) {
-        return Err(format!(
-            "--fmin {}: must be a finite frequency in Hz greater than 0",
-            options.fmin
-        ));
-    }
-    if !(options.fmax.is_finite() && options.fmax > options.fmin) {
-        return Err(format!(
-            "--fmax {}: must be finite and greater than --fmin {}",
-            options.fmax, options.fmin
-        ));
-    }
-    if !(1..=1_000_000).contains(&options.points) {
-        return Err(format!(
-            "--points {}: must be from 1 to 1000000",
-            options.points
-        ));
-    }
     let delay = ctx.wheelbase() / ctx.speed();
     let excitation = match options.input {
         InputChoice::Road => Excitation::Road { delay },
         InputChoice::Front => Excitation::FrontOnly,
         InputChoice::Rear => Excitation::RearOnly,
     };
-    let grid = log_grid(options.fmin, options.fmax, options.points);
+    let grid = log_grid(options.fmin, options.fmax, options.points)?;
     let frf = FrequencyResponse::compute(&ctx.model(), excitation, &grid);
     Ok(match format {
         Format::Json => {
@@ -497,19 +479,8 @@ pub fn psd_command(ctx: &Context, options: &PsdOptions, format: Format) -> Resul
     let band = (h.band.0 * speed, h.band.1 * speed);
     let fmin = options.fmin.unwrap_or(band.0);
     let fmax = options.fmax.unwrap_or(band.1);
-    if !(fmin.is_finite() && fmin > 0.0 && fmax.is_finite() && fmax > fmin) {
-        return Err(format!(
-            "--fmin {fmin} and --fmax {fmax}: need 0 < fmin < fmax, both finite"
-        ));
-    }
-    if !(1..=1_000_000).contains(&options.points) {
-        return Err(format!(
-            "--points {}: must be from 1 to 1000000",
-            options.points
-        ));
-    }
     let model = ctx.model();
-    let grid = log_grid(fmin, fmax, options.points);
+    let grid = log_grid(fmin, fmax, options.points)?;
     let densities: Vec<[f64; SIGNALS]> = grid
         .iter()
         .map(|&f| response_psd(&model, &h.psd, speed, ctx.wheelbase(), f))

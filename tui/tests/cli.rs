@@ -21,6 +21,15 @@ fn json(args: &[&str]) -> Value {
     serde_json::from_slice(&out).unwrap_or_else(|e| panic!("{args:?}: not JSON: {e}"))
 }
 
+/// A JSON array of numbers.
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
 fn stdout(args: &[&str]) -> String {
     String::from_utf8(
         halfcar()
@@ -297,7 +306,10 @@ fn bad_values_name_the_key_the_value_and_the_rule() {
     let err = failure(&["simulate", "--dt", "0"]);
     assert!(err.contains("step"), "{err}");
     let err = failure(&["frf", "--fmin", "5", "--fmax", "1"]);
-    assert!(err.contains("--fmax"), "{err}");
+    assert!(
+        err.contains("highest frequency 1 Hz") && err.contains("greater than the lowest, 5 Hz"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -335,22 +347,12 @@ fn no_subcommand_prints_the_summary() {
 #[test]
 fn response_psd_integrates_to_the_reported_rms() {
     let v = json(&["psd", "--points", "4000"]);
-    let f: Vec<f64> = v["frequency_hz"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
+    let f = numbers(&v["frequency_hz"]);
     let band = v["road_band_hz"].as_array().unwrap();
     assert!((f[0] - band[0].as_f64().unwrap()).abs() < 1e-12);
     // Trapezoid over the 4000-point log grid: an independent, coarser quadrature.
     let r = &v["responses"]["body.bounceAcceleration"];
-    let s: Vec<f64> = r["psd"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
+    let s = numbers(&r["psd"]);
     let variance: f64 = f
         .windows(2)
         .zip(s.windows(2))

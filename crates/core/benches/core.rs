@@ -77,7 +77,7 @@ fn analysis(c: &mut Criterion) {
     let excitation = Excitation::Road {
         delay: wheelbase / p.road.speed,
     };
-    let grid = log_grid(0.1, 25.0, 400);
+    let grid = log_grid(0.1, 25.0, 400).unwrap();
     c.bench_function("analysis/modes", |b| b.iter(|| modes(black_box(&model))));
     c.bench_function("analysis/frf_400_points", |b| {
         b.iter(|| FrequencyResponse::compute(black_box(&model), excitation, &grid));

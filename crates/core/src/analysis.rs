@@ -44,18 +44,9 @@ impl Default for AnalysisOptions {
 }
 
 impl AnalysisOptions {
-    /// Checks the grid and the step.
+    /// Checks the step and the duration (the frequency grid checks itself).
     pub fn validate(&self) -> Result<(), AnalysisError> {
         let bad = |what: &str| Err(AnalysisError::Options(what.to_string()));
-        if !(self.frequency_min_hz.is_finite() && self.frequency_min_hz > 0.0) {
-            return bad("the lowest frequency must be a finite number of Hz greater than 0");
-        }
-        if !(self.frequency_max_hz.is_finite() && self.frequency_max_hz > self.frequency_min_hz) {
-            return bad("the highest frequency must be finite and above the lowest");
-        }
-        if !(1..=1_000_000).contains(&self.frequency_points) {
-            return bad("the number of frequencies must be from 1 to 1000000");
-        }
         if !(self.time_step.is_finite() && self.time_step > 0.0) {
             return bad("the time step must be a finite number of seconds greater than 0");
         }
@@ -206,7 +197,8 @@ impl Analysis {
             options.frequency_min_hz,
             options.frequency_max_hz,
             options.frequency_points,
-        );
+        )
+        .map_err(AnalysisError::Options)?;
         let frequency_response = FrequencyResponse::compute(
             &model,
             Excitation::Road {

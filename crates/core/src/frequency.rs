@@ -77,15 +77,34 @@ pub fn response_at(
     re.zip_map(&im, Complex::new)
 }
 
+/// Most points a frequency grid may have.
+pub const MAX_GRID_POINTS: usize = 1_000_000;
+
 /// `points` frequencies spaced evenly in log10 from `fmin` to `fmax` (both included), Hz.
-pub fn log_grid(fmin: f64, fmax: f64, points: usize) -> Vec<f64> {
+/// Needs 0 < fmin < fmax, both finite, and 1 to [`MAX_GRID_POINTS`] points.
+pub fn log_grid(fmin: f64, fmax: f64, points: usize) -> Result<Vec<f64>, String> {
+    if !(fmin.is_finite() && fmin > 0.0) {
+        return Err(format!(
+            "lowest frequency {fmin} Hz: must be a finite number greater than 0"
+        ));
+    }
+    if !(fmax.is_finite() && fmax > fmin) {
+        return Err(format!(
+            "highest frequency {fmax} Hz: must be finite and greater than the lowest, {fmin} Hz"
+        ));
+    }
+    if !(1..=MAX_GRID_POINTS).contains(&points) {
+        return Err(format!(
+            "{points} frequencies: must be from 1 to {MAX_GRID_POINTS}"
+        ));
+    }
     if points == 1 {
-        return vec![fmin];
+        return Ok(vec![fmin]);
     }
     let (a, b) = (fmin.log10(), fmax.log10());
-    (0..points)
+    Ok((0..points)
         .map(|i| 10f64.powf(a + (b - a) * i as f64 / (points - 1) as f64))
-        .collect()
+        .collect())
 }
 
 /// Magnitude and unwrapped phase of one signal over a frequency grid.
@@ -298,7 +317,18 @@ mod tests {
     fn unwrapping_removes_jumps() {
         let unwrapped = unwrap_degrees([170.0, -170.0, -10.0, 175.0, -175.0]);
         assert_eq!(unwrapped, vec![170.0, 190.0, 350.0, 175.0, 185.0]);
-        let grid = log_grid(0.1, 100.0, 4);
+        let grid = log_grid(0.1, 100.0, 4).unwrap();
+        assert!(
+            log_grid(0.0, 1.0, 4)
+                .unwrap_err()
+                .contains("greater than 0")
+        );
+        assert!(
+            log_grid(2.0, 1.0, 4)
+                .unwrap_err()
+                .contains("greater than the lowest")
+        );
+        assert!(log_grid(1.0, 2.0, 0).unwrap_err().contains("from 1 to"));
         assert!((grid[1] - 1.0).abs() < 1e-12 && (grid[3] - 100.0).abs() < 1e-12);
     }
 }

@@ -111,11 +111,6 @@ impl RoadSource {
             RoadSource::External => "external",
         }
     }
-
-    /// Whether the road is a stationary random process with a known PSD.
-    pub fn is_random(self) -> bool {
-        matches!(self, RoadSource::Gillespie | RoadSource::Iso8608)
-    }
 }
 
 /// ISO 8608 road class, A (best) to H (worst).

@@ -84,11 +84,6 @@ impl ProfileRoad {
         self.x[self.x.len() - 1]
     }
 
-    /// The samples.
-    pub fn samples(&self) -> (&[f64], &[f64]) {
-        (&self.x, &self.z)
-    }
-
     /// The smallest distance between two samples, m.
     pub fn finest_spacing(&self) -> f64 {
         self.x

@@ -275,10 +275,15 @@ mod tests {
         assert!(a.phases.iter().all(|p| (0.0..TAU).contains(p)));
     }
 
-    /// The phases of seed 1 are fixed by the ChaCha20 specification and our 53-bit mapping;
-    /// a change here means every saved result would change.
+    /// The phases rest on ChaCha20's output, which its specification fixes: the all-zero
+    /// key and nonce give the published keystream 76 b8 e0 ad a0 f1 3d 90 … If the library
+    /// ever produced another stream, every saved road would change; this catches it.
     #[test]
-    fn seed_one_phases_are_stable() {
+    fn generator_reproduces_the_published_chacha20_keystream() {
+        let mut rng = ChaCha20Rng::from_seed([0; 32]);
+        assert_eq!(rng.next_u64(), 0x903d_f1a0_ade0_b876);
+        assert_eq!(rng.next_u64(), 0x28bd_8653_e56a_5d40);
+        // A phase is the top 53 bits of one draw, scaled to [0, 2π).
         let mut rng = ChaCha20Rng::seed_from_u64(1);
         let first = rng.next_u64();
         let road = HarmonicRoad::synthesize(gillespie(), 100.0, 3, 1);
