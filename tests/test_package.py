@@ -3,10 +3,11 @@ libraries the binary needs."""
 
 import ctypes
 import os
-import struct
 import zipfile
 
 from fmpy.validation import validate_fmu
+
+from binaries import Elf
 
 FUNCTIONS = """
 fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
@@ -27,11 +28,11 @@ def test_fmpy_validation_reports_no_problem(fmu_path):
     assert validate_fmu(fmu_path) == []
 
 
-def test_archive_holds_the_three_entries_at_the_root(fmu_path):
+def test_archive_holds_its_entries_at_the_root(fmu_path):
     with zipfile.ZipFile(fmu_path) as z:
         names = sorted(z.namelist())
-        assert names == ["binaries/linux64/HalfCar.so", "documentation/index.html",
-                         "modelDescription.xml"]
+        assert names == ["binaries/linux64/HalfCar.so", "binaries/win64/HalfCar.dll",
+                         "documentation/index.html", "modelDescription.xml"]
         page = z.read("documentation/index.html").decode()
         assert "front.tireForce" in page and "OMSimulator" in page
 
@@ -47,31 +48,13 @@ def test_the_library_exports_all_44_functions(unzipped):
     assert library.fmi2GetTypesPlatform() == b"default"
 
 
-def needed_libraries(path):
-    """DT_NEEDED entries of a 64-bit little-endian ELF shared object."""
-    data = open(path, "rb").read()
-    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1
-    shoff, = struct.unpack_from("<Q", data, 0x28)
-    shentsize, shnum = struct.unpack_from("<HH", data, 0x3A)
-    sections = [struct.unpack_from("<IIQQQQIIQQ", data, shoff + i * shentsize)
-                for i in range(shnum)]
-    dynamic = next(s for s in sections if s[1] == 6)  # SHT_DYNAMIC
-    strtab = sections[dynamic[6]]  # sh_link: the string table
-    names = []
-    for offset in range(dynamic[4], dynamic[4] + dynamic[5], 16):
-        tag, value = struct.unpack_from("<qQ", data, offset)
-        if tag == 0:
-            break
-        if tag == 1:  # DT_NEEDED
-            start = strtab[4] + value
-            names.append(data[start:data.index(b"\0", start)].decode())
-    return names
-
-
-def test_the_library_links_only_libc_libm_libgcc_and_the_loader(unzipped):
-    needed = needed_libraries(os.path.join(unzipped, "binaries", "linux64", "HalfCar.so"))
+def test_the_library_links_only_base_libraries(unzipped):
+    """libc and its companions (separate libraries before glibc 2.34), libgcc, the loader:
+    test_platforms.py holds the full check with the symbol versions."""
+    needed = Elf(os.path.join(unzipped, "binaries", "linux64", "HalfCar.so")).needed()
     assert needed, "no DT_NEEDED entries found"
-    allowed = ("libc.so", "libm.so", "libgcc_s.so", "ld-linux")
+    allowed = ("libc.so", "libm.so", "libdl.so", "libpthread.so", "librt.so", "libgcc_s.so",
+               "ld-linux")
     assert [n for n in needed if not n.startswith(allowed)] == [], needed
 
 

@@ -4,12 +4,14 @@
 //! - `cargo xtask test`: every check CI runs, in order, stopping at the first failure:
 //!   formatting, clippy, the Rust tests, then the FMU packaged and tested with fmpy
 //!   (pytest in a virtual environment at `tests/.venv` that this task creates).
-//! - `cargo xtask fmu`: builds the release libraries and writes `HalfCar.fmu`,
+//! - `cargo xtask fmu`: builds the release libraries for every platform (linux64 against
+//!   glibc 2.17, win64; see `platforms.rs`) and writes `HalfCar.fmu`,
 //!   `SuspensionController.fmu` and `ActiveHalfCar.ssp` (the two in a closed loop) into
 //!   `<target dir>/fmu/` (`target/fmu/` by default).
 //! - `cargo xtask fmu-test`: the FMU and its pytest suite only (the last step of `test`).
 //!
-//! It only orchestrates other tools (cargo, python); it holds no product logic.
+//! It only orchestrates other tools (cargo, zig, python, apt-get, Wine); it holds no
+//! product logic.
 
 use std::env;
 use std::fs;
@@ -17,7 +19,10 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod platforms;
 mod ssp;
+
+use platforms::{PLATFORMS, Toolchains};
 
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
@@ -101,11 +106,11 @@ fn target_dir() -> Result<PathBuf, String> {
     Ok(PathBuf::from(text[start..end].replace("\\\\", "\\")))
 }
 
-/// One FMU: its model identifier, the crate's library file and the committed files.
+/// One FMU: its model identifier, the crate and its library's name, the committed files.
 struct Fmu {
     identifier: &'static str,
     package: &'static str,
-    library: &'static str,
+    crate_library: &'static str,
     model_description: &'static str,
     documentation: &'static str,
 }
@@ -113,7 +118,7 @@ struct Fmu {
 const HALFCAR: Fmu = Fmu {
     identifier: "HalfCar",
     package: "halfcar-fmu",
-    library: "libhalfcar_fmu.so",
+    crate_library: "halfcar_fmu",
     model_description: "modelDescription/HalfCar.xml",
     documentation: "fmu/halfcar/documentation/index.html",
 };
@@ -121,32 +126,32 @@ const HALFCAR: Fmu = Fmu {
 const CONTROLLER: Fmu = Fmu {
     identifier: "SuspensionController",
     package: "suspension-controller-fmu",
-    library: "libsuspension_controller_fmu.so",
+    crate_library: "suspension_controller_fmu",
     model_description: "modelDescription/SuspensionController.xml",
     documentation: "fmu/controller/documentation/index.html",
 };
 
-/// Zips `fmu` from the release library in `target` into `folder/<identifier>.fmu`.
+/// Zips `fmu`, with its release library for every platform from `target`, into
+/// `folder/<identifier>.fmu`.
 fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
     let read = |path: &Path| fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
-    let binary = format!("binaries/linux64/{}.so", fmu.identifier);
-    let entries = [
-        (
-            "modelDescription.xml",
-            read(&root().join(fmu.model_description))?,
-            0o644,
-        ),
-        (
-            binary.as_str(),
-            read(&target.join("release").join(fmu.library))?,
+    let mut entries = vec![(
+        "modelDescription.xml".to_string(),
+        read(&root().join(fmu.model_description))?,
+        0o644,
+    )];
+    for platform in PLATFORMS {
+        entries.push((
+            platform.archive_entry(fmu.identifier),
+            read(&platform.built_library(target, fmu.crate_library))?,
             0o755,
-        ),
-        (
-            "documentation/index.html",
-            read(&root().join(fmu.documentation))?,
-            0o644,
-        ),
-    ];
+        ));
+    }
+    entries.push((
+        "documentation/index.html".to_string(),
+        read(&root().join(fmu.documentation))?,
+        0o644,
+    ));
     let path = folder.join(format!("{}.fmu", fmu.identifier));
     let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = ZipWriter::new(file);
@@ -155,7 +160,7 @@ fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
             .unix_permissions(mode);
-        zip.start_file(name, options)
+        zip.start_file(name.as_str(), options)
             .and_then(|()| zip.write_all(&bytes).map_err(Into::into))
             .map_err(|e| format!("{}: {name}: {e}", path.display()))?;
     }
@@ -164,32 +169,27 @@ fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// Builds the release library of `fmu` and zips it into `folder`; returns the FMU's path.
-fn build_and_package(fmu: &Fmu, folder: &Path) -> Result<PathBuf, String> {
-    run(
-        &format!("cargo build --release -p {} --lib", fmu.package),
-        cargo().args(["build", "--release", "-p", fmu.package, "--lib"]),
-    )?;
-    fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
-    let path = package(fmu, &target_dir()?, folder)?;
-    eprintln!("xtask: wrote {}", path.display());
-    Ok(path)
-}
-
-/// Builds the release libraries and writes SuspensionController.fmu, HalfCar.fmu and
-/// ActiveHalfCar.ssp; returns the path of HalfCar.fmu. The controller comes first: it does
-/// not need the car, so it is there even when the car does not build.
+/// Builds the release libraries of every FMU for every platform and writes
+/// SuspensionController.fmu, HalfCar.fmu and ActiveHalfCar.ssp; returns the path of
+/// HalfCar.fmu. A platform whose toolchain cannot be installed fails the task.
 fn fmu() -> Result<PathBuf, String> {
-    let folder = target_dir()?.join("fmu");
-    let controller = build_and_package(&CONTROLLER, &folder)?;
-    let path = build_and_package(&HALFCAR, &folder)?;
-    // ActiveHalfCar.ssp (the car in a closed loop with the controller) once the controller
-    // FMU exists beside HalfCar.fmu. Keep this after the controller FMU is written.
-    if controller.exists() {
-        let ssp = folder.join("ActiveHalfCar.ssp");
-        write_ssp(&ssp, &path, &controller)?;
-        eprintln!("xtask: wrote {}", ssp.display());
+    let toolchains = Toolchains::ensure()?;
+    let fmus = [&CONTROLLER, &HALFCAR];
+    let packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
+    for platform in PLATFORMS {
+        toolchains.build(platform, &packages)?;
     }
+    let target = target_dir()?;
+    let folder = target.join("fmu");
+    fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    let controller = package(&CONTROLLER, &target, &folder)?;
+    eprintln!("xtask: wrote {}", controller.display());
+    let path = package(&HALFCAR, &target, &folder)?;
+    eprintln!("xtask: wrote {}", path.display());
+    // ActiveHalfCar.ssp: the car in a closed loop with the controller.
+    let ssp = folder.join("ActiveHalfCar.ssp");
+    write_ssp(&ssp, &path, &controller)?;
+    eprintln!("xtask: wrote {}", ssp.display());
     Ok(path)
 }
 
@@ -200,34 +200,52 @@ pub fn write_ssp(out: &Path, halfcar_fmu: &Path, controller_fmu: &Path) -> Resul
     fs::write(out, bytes).map_err(|e| format!("{}: {e}", out.display()))
 }
 
-/// The venv's python, after creating the venv and installing `tests/requirements.txt`
-/// unless an up-to-date one exists.
+/// The test venv's python (`tests/.venv`, with `tests/requirements.txt`).
 fn venv() -> Result<PathBuf, String> {
     let root = root();
-    let venv = root.join("tests/.venv");
+    python_venv(
+        &root.join("tests/.venv"),
+        &root.join("tests/requirements.txt"),
+        "the FMU tests",
+    )
+}
+
+/// The python of the virtual environment `venv` (needed for `purpose`), after creating it
+/// and installing the pinned `requirements` unless an up-to-date one exists.
+pub fn python_venv(venv: &Path, requirements: &Path, purpose: &str) -> Result<PathBuf, String> {
     let python = venv.join("bin/python");
-    let requirements = root.join("tests/requirements.txt");
-    let wanted = fs::read_to_string(&requirements)
-        .map_err(|e| format!("{}: {e}", requirements.display()))?;
+    let wanted =
+        fs::read_to_string(requirements).map_err(|e| format!("{}: {e}", requirements.display()))?;
     let stamp = venv.join("requirements.installed");
     if python.exists() && fs::read_to_string(&stamp).ok().as_deref() == Some(wanted.as_str()) {
         return Ok(python);
     }
     let system_python = env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let shown = venv
+        .strip_prefix(root())
+        .unwrap_or(venv)
+        .display()
+        .to_string();
     run(
-        "python3 -m venv tests/.venv",
+        &format!("python3 -m venv {shown}"),
         Command::new(&system_python)
             .args(["-m", "venv", "--clear"])
-            .arg(&venv),
+            .arg(venv),
     )
     .map_err(|e| {
         format!(
-            "{e}\n(the FMU tests need Python 3 with its venv module: on Debian or Ubuntu \
+            "{e}\n({purpose} needs Python 3 with its venv module: on Debian or Ubuntu \
              `apt-get install python3-venv`; set PYTHON to use another interpreter)"
         )
     })?;
     run(
-        "pip install -r tests/requirements.txt",
+        &format!(
+            "pip install -r {}",
+            requirements
+                .strip_prefix(root())
+                .unwrap_or(requirements)
+                .display()
+        ),
         Command::new(&python)
             .args([
                 "-m",
@@ -237,7 +255,7 @@ fn venv() -> Result<PathBuf, String> {
                 "-q",
                 "-r",
             ])
-            .arg(&requirements),
+            .arg(requirements),
     )?;
     fs::write(&stamp, wanted).map_err(|e| format!("{}: {e}", stamp.display()))?;
     Ok(python)
@@ -277,6 +295,7 @@ fn fmu_test() -> Result<(), String> {
         cargo().args(["build", "--release", "-p", "halfcar"]),
     )?;
     let halfcar = target_dir()?.join("release/halfcar");
+    let wine = platforms::wine()?;
     let python = venv()?;
     run(
         "pytest tests",
@@ -289,7 +308,11 @@ fn fmu_test() -> Result<(), String> {
                 "HALFCAR_CONTROLLER_FMU",
                 fmu.with_file_name("SuspensionController.fmu"),
             )
-            .env("HALFCAR_BIN", &halfcar),
+            .env("HALFCAR_BIN", &halfcar)
+            // The win64 binaries run under Wine, in a prefix of the target directory.
+            .env("HALFCAR_WINE", &wine)
+            .env("WINEPREFIX", target_dir()?.join("wine"))
+            .env("WINEDEBUG", "-all"),
     )
 }
 
