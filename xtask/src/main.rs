@@ -8,7 +8,10 @@
 //!   glibc 2.17, win64; see `platforms.rs`) and writes `HalfCar.fmu`,
 //!   `SuspensionController.fmu` and `ActiveHalfCar.ssp` (the two in a closed loop) into
 //!   `<target dir>/fmu/` (`target/fmu/` by default).
-//! - `cargo xtask fmu-test`: the FMU and its pytest suite only (the last step of `test`).
+//! - `cargo xtask cross-check`: the FMUs and the FMI Cross-Check vendor bundle in
+//!   `<target dir>/cross-check/` (see `cross_check.rs`).
+//! - `cargo xtask fmu-test`: the FMUs, the bundle and the pytest suite only (the last step
+//!   of `test`).
 //!
 //! It only orchestrates other tools (cargo, zig, python, apt-get, Wine); it holds no
 //! product logic.
@@ -19,6 +22,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod cross_check;
 mod platforms;
 mod ssp;
 
@@ -29,7 +33,8 @@ use zip::{CompressionMethod, ZipWriter};
 
 const USAGE: &str = "usage: cargo xtask <task>\n\ntasks:\n  test      formatting, lints and \
                      every test (Rust and the FMU's pytest suite)\n  fmu       build \
-                     target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite";
+                     target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite\n  cross-check  \
+                     write the FMI Cross-Check vendor bundle into target/cross-check";
 
 fn main() -> ExitCode {
     let task = env::args().nth(1);
@@ -37,6 +42,7 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("fmu") => fmu().map(|_| ()),
         Some("fmu-test") => fmu_test(),
+        Some("cross-check") => cross_check().map(|_| ()),
         Some(other) => Err(format!("unknown task `{other}`\n\n{USAGE}")),
         None => {
             eprintln!("{USAGE}");
@@ -287,14 +293,25 @@ fn test() -> Result<(), String> {
 }
 
 /// Packages the FMUs, builds the `halfcar` command line (the core's reference numbers) and
-/// runs pytest on `tests/`.
-fn fmu_test() -> Result<(), String> {
+/// writes the FMI Cross-Check bundle; returns the paths of HalfCar.fmu, `halfcar` and the
+/// bundle.
+fn cross_check() -> Result<(PathBuf, PathBuf, PathBuf), String> {
     let fmu = fmu()?;
     run(
         "cargo build --release -p halfcar",
         cargo().args(["build", "--release", "-p", "halfcar"]),
     )?;
-    let halfcar = target_dir()?.join("release/halfcar");
+    let target = target_dir()?;
+    let halfcar = target.join("release/halfcar");
+    let bundle = target.join("cross-check");
+    cross_check::write(&bundle, &target.join("fmu"), &halfcar)?;
+    eprintln!("xtask: wrote the cross-check bundle {}", bundle.display());
+    Ok((fmu, halfcar, bundle))
+}
+
+/// Packages the FMUs and the cross-check bundle, and runs pytest on `tests/`.
+fn fmu_test() -> Result<(), String> {
+    let (fmu, halfcar, bundle) = cross_check()?;
     let wine = platforms::wine()?;
     let python = venv()?;
     run(
@@ -309,6 +326,7 @@ fn fmu_test() -> Result<(), String> {
                 fmu.with_file_name("SuspensionController.fmu"),
             )
             .env("HALFCAR_BIN", &halfcar)
+            .env("HALFCAR_CROSS_CHECK", &bundle)
             // The win64 binaries run under Wine, in a prefix of the target directory.
             .env("HALFCAR_WINE", &wine)
             .env("WINEPREFIX", target_dir()?.join("wine"))
