@@ -39,6 +39,8 @@ def test_the_vendor_repository_validates(bundle):
     assert fmu_count == len(folders) and result_count == 0
     layout = {tuple(f.split(os.sep)[-6:-3]) for f in folders}
     assert layout == {("2.0", i, p) for i in ("cs", "me") for p in ("linux64", "win64")}
+    models = {os.path.basename(f) for f in folders}
+    assert models == {"HalfCar", "HalfCarExternalRoad", "SkyhookController"}
 
 
 def test_every_folder_holds_the_files_the_rules_ask_for(bundle):
@@ -80,6 +82,61 @@ def test_fmpy_reproduces_each_reference(bundle, interface):
         for name in reference.dtype.names[1:]:
             peak = np.max(np.abs(reference[name]))
             error = np.max(np.abs(result[name] - reference[name])) / peak
-            # Co-simulation steps exactly (seen: 0); model exchange is as good as CVode at
-            # RelTol across the road's kinks every sample (seen: 3e-5 of the peak).
-            assert error <= (1e-12 if interface == "cs" else 1e-4), f"{folder}: {name} {error:.3g}"
+            # Where the road is the model's own, co-simulation steps exactly (seen: 0) and
+            # model exchange is as good as CVode at RelTol across the road's kinks (seen:
+            # 3e-5 of the peak). fmpy holds an input over each step (its input slopes fail
+            # for other than nine inputs), so with _in.csv only the rules' band above
+            # applies; test_the_input_rows_joined_linearly_give_the_reference_exactly checks
+            # those models exactly.
+            if not os.path.exists(inputs):
+                bound = 1e-12 if interface == "cs" else 1e-4
+                assert error <= bound, f"{folder}: {name} {error:.3g}"
+
+
+def test_the_input_rows_joined_linearly_give_the_reference_exactly(bundle):
+    """A master that gives the FMU each _in.csv segment's slope (fmi2SetRealInputDerivatives,
+    where the FMU can interpolate inputs; the controller's outputs depend on the inputs at
+    the communication point only) reproduces the core's reference to rounding."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    folders = [f for f in model_folders(bundle) if f.split(os.sep)[-5] == "cs"
+               and f.split(os.sep)[-4] == "linux64"
+               and os.path.exists(os.path.join(f, os.path.basename(f) + "_in.csv"))]
+    assert folders
+    for folder in folders:
+        model = os.path.basename(folder)
+        path = os.path.join(folder, f"{model}.fmu")
+        md = read_model_description(path)
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        options = read_ref_opt_file(os.path.join(folder, f"{model}_ref.opt"))
+        reference = read_csv(os.path.join(folder, f"{model}_ref.csv"))
+        rows = read_csv(os.path.join(folder, f"{model}_in.csv"))
+        names = list(rows.dtype.names[1:])
+        table = np.stack([rows[n] for n in names], axis=1)
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=model)
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=options["StartTime"])
+        fmu.enterInitializationMode()
+        inputs = [vr[n] for n in names]
+        fmu.setReal(inputs, list(table[0]))
+        fmu.exitInitializationMode()
+        step = options["StepSize"]
+        outputs = [vr[n] for n in reference.dtype.names[1:]]
+        result = [fmu.getReal(outputs)]
+        for k in range(len(rows) - 1):
+            if md.coSimulation.canInterpolateInputs:
+                slopes = (table[k + 1] - table[k]) / (rows["time"][k + 1] - rows["time"][k])
+                fmu.setRealInputDerivatives(inputs, [1] * len(inputs), list(slopes))
+            fmu.doStep(currentCommunicationPoint=k * step, communicationStepSize=step)
+            # The next row at the new communication point (the line already reached it).
+            fmu.setReal(inputs, list(table[k + 1]))
+            result.append(fmu.getReal(outputs))
+        fmu.terminate()
+        fmu.freeInstance()
+        result = np.array(result)
+        assert result.shape[0] == len(reference)
+        for column, name in enumerate(reference.dtype.names[1:]):
+            peak = np.max(np.abs(reference[name]))
+            error = np.max(np.abs(result[:, column] - reference[name])) / peak
+            assert error <= 1e-12, f"{model}: {name} {error:.3g}"

@@ -157,6 +157,25 @@ def test_each_archive_and_the_ssp_carry_both_platforms(fmu, ssp_path):
             f"the SSP's {name}.fmu is not target/fmu/{name}.fmu"
 
 
+def test_every_archive_carries_both_platforms_and_variants_share_their_models_binaries(
+        fmu_path):
+    """HalfCarExternalRoad.fmu and SkyhookController.fmu are their models' binaries under
+    another model identifier, beside a model description of their own."""
+    folder = os.path.dirname(fmu_path)
+    models = {"HalfCar": "HalfCar", "HalfCarExternalRoad": "HalfCar",
+              "SuspensionController": "SuspensionController",
+              "SkyhookController": "SuspensionController"}
+    assert sorted(f[:-4] for f in os.listdir(folder) if f.endswith(".fmu")) == sorted(models)
+    for name, model in models.items():
+        with zipfile.ZipFile(os.path.join(folder, f"{name}.fmu")) as z, \
+                zipfile.ZipFile(os.path.join(folder, f"{model}.fmu")) as own:
+            md = read_model_description(os.path.join(folder, f"{name}.fmu"))
+            assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier == name
+            for platform, extension in (("linux64", "so"), ("win64", "dll")):
+                assert (z.read(f"binaries/{platform}/{name}.{extension}")
+                        == own.read(f"binaries/{platform}/{model}.{extension}"))
+
+
 def test_wine_cosimulation_equals_linux64(unpacked, importers, wine, tmp_path):
     """The default co-simulation, 5 s at 1 ms, every output: win64 within 1e-12 of each
     signal's peak of linux64 (only the C library's mathematics may differ). The controller,

@@ -19,8 +19,8 @@ use crate::platforms::PLATFORMS;
 const MAX_CSV_BYTES: usize = 1_000_000;
 const MAX_FMU_BYTES: usize = 10_000_000;
 
-/// The variables a reference holds: the rules recommend at most ten.
-const COMPARED: [&str; 10] = [
+/// The car's variables a reference holds: the rules recommend at most ten.
+const CAR_OUTPUTS: [&str; 10] = [
     "body.bounce",
     "body.pitch",
     "front.wheelDisplacement",
@@ -33,30 +33,101 @@ const COMPARED: [&str; 10] = [
     "rear.tireForce",
 ];
 
-/// One model of the bundle.
+/// The car's six inputs with the road under each axle taken from a run's road (the force
+/// inputs stay 0): the rules ask for every input of the model in `_in.csv`.
+const ROAD_INPUTS: [(Option<&str>, &str); 6] = [
+    (Some("front.roadElevation"), "front.roadElevationInput"),
+    (Some("rear.roadElevation"), "rear.roadElevationInput"),
+    (None, "front.actuatorForce"),
+    (None, "rear.actuatorForce"),
+    (None, "body.verticalForce"),
+    (None, "body.pitchMoment"),
+];
+
+/// The controller's inputs, the strut velocities of a run of the car.
+const VELOCITY_INPUTS: [(Option<&str>, &str); 4] = [
+    (Some("front.bodyVelocity"), "front.bodyVelocity"),
+    (Some("rear.bodyVelocity"), "rear.bodyVelocity"),
+    (Some("front.wheelVelocity"), "front.wheelVelocity"),
+    (Some("rear.wheelVelocity"), "rear.wheelVelocity"),
+];
+
+/// One model of the bundle. Its numbers come from `halfcar simulate` runs of the core:
+/// `_in.csv` from a run with `input_settings`, `_ref.csv` from a run with
+/// `reference_settings` (given `_in.csv` as `--inputs` when `reference_reads_inputs`).
 struct Model {
     /// The folder and file name (`<Model>`).
     name: &'static str,
-    /// The archive in `target/fmu/`.
-    fmu: &'static str,
     /// What ReadMe.txt says the model is.
     about: &'static str,
+    /// The communication step of the reference, s.
+    step: f64,
+    /// The reference keeps every `thinning`-th step (so that the CSV stays below 1 MB).
+    thinning: usize,
+    /// `--set` assignments of the run the inputs come from.
+    input_settings: &'static [&'static str],
+    /// `_in.csv`: (column of that run, or zeros; input name). Empty: no `_in.csv`.
+    inputs: &'static [(Option<&'static str>, &'static str)],
+    /// `--set` assignments of the reference run.
+    reference_settings: &'static [&'static str],
+    /// Whether the reference run reads `_in.csv` (`--inputs`).
+    reference_reads_inputs: bool,
+    /// The compared variables: columns of the reference run, named as the FMU names them.
+    compared: &'static [&'static str],
 }
 
-const MODELS: [Model; 1] = [Model {
-    name: "HalfCar",
-    fmu: "HalfCar.fmu",
-    about: "The planar half car (body bounce and pitch, front and rear wheel hop) with every \
-            parameter at its default: the default vehicle at 20 m/s on its default random road \
-            (Gillespie roughness, a 100 m profile from a fixed seed).",
-}];
+impl Model {
+    fn output_interval(&self) -> f64 {
+        self.step * self.thinning as f64
+    }
+}
 
-/// The simulation settings of every reference.
+const MODELS: [Model; 3] = [
+    Model {
+        name: "HalfCar",
+        about: "The planar half car (body bounce and pitch, front and rear wheel hop) with \
+                every parameter at its default: the default vehicle at 20 m/s on its default \
+                random road (Gillespie roughness, a 100 m profile from a fixed seed).",
+        step: 1e-3,
+        thinning: 10,
+        input_settings: &[],
+        inputs: &[],
+        reference_settings: &[],
+        reference_reads_inputs: false,
+        compared: &CAR_OUTPUTS,
+    },
+    Model {
+        name: "HalfCarExternalRoad",
+        about: "The same half car with road.source = external: the road under each axle is \
+                the inputs front.roadElevationInput and rear.roadElevationInput, here the \
+                default random road sampled every 10 ms (HalfCarExternalRoad_in.csv, joined \
+                linearly between rows as the rules say).",
+        step: 1e-2,
+        thinning: 1,
+        input_settings: &[],
+        inputs: &ROAD_INPUTS,
+        reference_settings: &["road.source=external"],
+        reference_reads_inputs: true,
+        compared: &CAR_OUTPUTS,
+    },
+    Model {
+        name: "SkyhookController",
+        about: "The suspension controller with control.law = skyhook, active: the force \
+                -c_sky*v_b on each axle from the body velocity at the strut. The inputs are \
+                the strut velocities of the default car under that control, every 10 ms \
+                (SkyhookController_in.csv); the reference is the core's force at each row.",
+        step: 1e-2,
+        thinning: 1,
+        input_settings: &["control.law=skyhook"],
+        inputs: &VELOCITY_INPUTS,
+        reference_settings: &["control.law=skyhook"],
+        reference_reads_inputs: false,
+        compared: &["front.actuatorForce", "rear.actuatorForce"],
+    },
+];
+
+/// The simulated time of every reference, s.
 const STOP_TIME: f64 = 5.0;
-const STEP_SIZE: f64 = 1e-3;
-/// The reference is written every 10 steps: 501 rows keep the CSV far below 1 MB.
-const OUTPUT_INTERVAL: f64 = 1e-2;
-const ROWS_PER_OUTPUT: usize = 10;
 
 /// Writes the bundle into `out` with the FMUs of `fmu_folder` and the `halfcar` binary.
 pub fn write(out: &Path, fmu_folder: &Path, halfcar: &Path) -> Result<(), String> {
@@ -64,8 +135,9 @@ pub fn write(out: &Path, fmu_folder: &Path, halfcar: &Path) -> Result<(), String
     if out.exists() {
         fs::remove_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     }
+    fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     for model in &MODELS {
-        let fmu_path = fmu_folder.join(model.fmu);
+        let fmu_path = fmu_folder.join(format!("{}.fmu", model.name));
         let fmu = fs::read(&fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))?;
         if fmu.len() > MAX_FMU_BYTES {
             return Err(format!(
@@ -74,14 +146,50 @@ pub fn write(out: &Path, fmu_folder: &Path, halfcar: &Path) -> Result<(), String
                 fmu.len()
             ));
         }
-        let reference = reference_csv(halfcar)?;
-        if reference.len() > MAX_CSV_BYTES {
+        let assignments = |settings: &[&str]| -> Vec<String> {
+            settings
+                .iter()
+                .flat_map(|s| ["--set".to_string(), (*s).to_string()])
+                .collect()
+        };
+        let mut files = Vec::new();
+        let mut reference_arguments = assignments(model.reference_settings);
+        if !model.inputs.is_empty() {
+            let run = simulate(halfcar, model.step, &assignments(model.input_settings))?;
+            let inputs = table(&run, model.inputs, 1)?;
+            if model.reference_reads_inputs {
+                let path = out.join(format!("{}_in.csv", model.name));
+                fs::write(&path, &inputs).map_err(|e| format!("{}: {e}", path.display()))?;
+                reference_arguments.push("--inputs".into());
+                reference_arguments.push(path.display().to_string());
+            }
+            files.push((format!("{}_in.csv", model.name), inputs));
+        }
+        let run = simulate(halfcar, model.step, &reference_arguments)?;
+        let columns: Vec<(Option<&str>, &str)> =
+            model.compared.iter().map(|n| (Some(*n), *n)).collect();
+        let reference = table(&run, &columns, model.thinning)?;
+        let expected = (STOP_TIME / model.output_interval()).round() as usize + 2;
+        if reference.lines().count() != expected {
             return Err(format!(
-                "the reference of {} is {} bytes, more than the cross-check's limit of \
-                 {MAX_CSV_BYTES}",
+                "the reference of {} has {} rows, {} expected (0 to {STOP_TIME} s every {} s)",
                 model.name,
-                reference.len()
+                reference.lines().count() - 1,
+                expected - 1,
+                model.output_interval()
             ));
+        }
+        files.push((format!("{}_ref.csv", model.name), reference));
+        files.push((format!("{}_ref.opt", model.name), options(model)));
+        files.push((format!("{}_cmp.csv", model.name), compared(model)));
+        for (name, text) in &files {
+            if Path::new(name).extension().is_some_and(|e| e == "csv") && text.len() > MAX_CSV_BYTES
+            {
+                return Err(format!(
+                    "{name} is {} bytes, more than the cross-check's limit of {MAX_CSV_BYTES}",
+                    text.len()
+                ));
+            }
         }
         for interface in ["cs", "me"] {
             for platform in PLATFORMS {
@@ -97,37 +205,37 @@ pub fn write(out: &Path, fmu_folder: &Path, halfcar: &Path) -> Result<(), String
                 .iter()
                 .collect();
                 fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
-                let files = [
-                    (format!("{}.fmu", model.name), fmu.clone()),
-                    (
-                        format!("{}_ref.csv", model.name),
-                        reference.clone().into_bytes(),
-                    ),
-                    (format!("{}_ref.opt", model.name), options().into_bytes()),
-                    (format!("{}_cmp.csv", model.name), compared().into_bytes()),
-                    (
-                        "ReadMe.txt".to_string(),
-                        read_me(model, interface, platform.fmi_folder).into_bytes(),
-                    ),
-                ];
-                for (name, bytes) in files {
+                let write = |name: &str, bytes: &[u8]| {
                     let path = folder.join(name);
-                    fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+                    fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))
+                };
+                write(&format!("{}.fmu", model.name), &fmu)?;
+                for (name, text) in &files {
+                    write(name, text.as_bytes())?;
                 }
+                write(
+                    "ReadMe.txt",
+                    read_me(model, interface, platform.fmi_folder).as_bytes(),
+                )?;
             }
+        }
+        if model.reference_reads_inputs {
+            let path = out.join(format!("{}_in.csv", model.name));
+            fs::remove_file(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         }
     }
     Ok(())
 }
 
-/// The reference: `halfcar simulate` of the defaults from rest (as the FMU starts), at
-/// the step the options give, every tenth row, the compared variables only, names quoted.
-fn reference_csv(halfcar: &Path) -> Result<String, String> {
+/// `halfcar simulate --csv` from rest (as the FMU starts) at `step` for [`STOP_TIME`],
+/// with `extra` arguments.
+fn simulate(halfcar: &Path, step: f64, extra: &[String]) -> Result<String, String> {
     let output = Command::new(halfcar)
         .args(["simulate", "--csv", "--start", "rest", "--dt"])
-        .arg(STEP_SIZE.to_string())
+        .arg(step.to_string())
         .arg("--duration")
         .arg(STOP_TIME.to_string())
+        .args(extra)
         .output()
         .map_err(|e| format!("{}: {e}", halfcar.display()))?;
     if !output.status.success() {
@@ -136,57 +244,61 @@ fn reference_csv(halfcar: &Path) -> Result<String, String> {
             String::from_utf8_lossy(&output.stderr)
         ));
     }
-    let text = String::from_utf8(output.stdout).map_err(|e| format!("halfcar simulate: {e}"))?;
-    let mut lines = text.lines();
+    String::from_utf8(output.stdout).map_err(|e| format!("halfcar simulate: {e}"))
+}
+
+/// A cross-check CSV from the CSV `run`: time, then each `(column, name)` renamed (a
+/// column of zeros for `None`), every `thinning`-th row, names in double quotes (rules,
+/// appendix B).
+fn table(run: &str, columns: &[(Option<&str>, &str)], thinning: usize) -> Result<String, String> {
+    let mut lines = run.lines();
     let header: Vec<&str> = lines
         .next()
         .ok_or("halfcar simulate printed nothing")?
         .split(',')
         .collect();
-    let mut columns = vec![0];
-    for name in COMPARED {
-        columns.push(
-            header
-                .iter()
-                .position(|h| *h == name)
-                .ok_or_else(|| format!("halfcar simulate has no column {name}"))?,
-        );
+    let mut indices = vec![Some(0)];
+    let mut csv = String::from("\"time\"");
+    for (column, name) in columns {
+        indices.push(match column {
+            None => None,
+            Some(column) => Some(
+                header
+                    .iter()
+                    .position(|h| h == column)
+                    .ok_or_else(|| format!("halfcar simulate has no column {column}"))?,
+            ),
+        });
+        csv.push_str(",\"");
+        csv.push_str(name);
+        csv.push('"');
     }
-    let mut csv = columns
-        .iter()
-        .map(|&c| format!("\"{}\"", header[c]))
-        .collect::<Vec<_>>()
-        .join(",");
     csv.push('\n');
-    let mut rows = 0;
-    for line in lines.step_by(ROWS_PER_OUTPUT) {
+    for line in lines.step_by(thinning) {
         let cells: Vec<&str> = line.split(',').collect();
-        let row: Vec<&str> = columns.iter().map(|&c| cells[c]).collect();
+        let row: Vec<&str> = indices
+            .iter()
+            .map(|c| c.map_or("0", |c| cells[c]))
+            .collect();
         csv.push_str(&row.join(","));
         csv.push('\n');
-        rows += 1;
-    }
-    let expected = (STOP_TIME / OUTPUT_INTERVAL).round() as usize + 1;
-    if rows != expected {
-        return Err(format!(
-            "the reference has {rows} rows, {expected} expected (0 to {STOP_TIME} s every \
-             {OUTPUT_INTERVAL} s)"
-        ));
     }
     Ok(csv)
 }
 
 /// `<Model>_ref.opt`: the settings of the reference (rules 9.1.4).
-fn options() -> String {
+fn options(model: &Model) -> String {
     format!(
-        "StartTime, 0.0\nStopTime, {STOP_TIME:?}\nStepSize, {STEP_SIZE:?}\nRelTol, 1e-06\n\
-         OutputIntervalLength, {OUTPUT_INTERVAL:?}\n"
+        "StartTime, 0.0\nStopTime, {STOP_TIME:?}\nStepSize, {:?}\nRelTol, 1e-06\n\
+         OutputIntervalLength, {:?}\n",
+        model.step,
+        model.output_interval()
     )
 }
 
 /// `<Model>_cmp.csv`: the variables to compare, one per line.
-fn compared() -> String {
-    COMPARED.iter().fold(String::new(), |mut text, name| {
+fn compared(model: &Model) -> String {
+    model.compared.iter().fold(String::new(), |mut text, name| {
         text.push('"');
         text.push_str(name);
         text.push_str("\"\n");
@@ -195,9 +307,29 @@ fn compared() -> String {
 }
 
 fn read_me(model: &Model, interface: &str, platform: &str) -> String {
+    let mut command = String::new();
+    for setting in model.reference_settings {
+        command.push_str(" --set ");
+        command.push_str(setting);
+    }
+    if model.reference_reads_inputs {
+        command.push_str(" --inputs ");
+        command.push_str(model.name);
+        command.push_str("_in.csv");
+    }
+    let inputs = if model.inputs.is_empty() {
+        format!("{command}`;\nthe model's inputs keep their start values (0)")
+    } else if model.reference_reads_inputs {
+        format!("{command}`;\nthe inputs are in {}_in.csv", model.name)
+    } else {
+        format!(
+            "{command}`;\nthe inputs ({}_in.csv) are columns of the same run",
+            model.name
+        )
+    };
     let kind = if interface == "cs" {
-        "co-simulation: the FMU steps itself exactly (a matrix exponential per road sample), \
-         so a master with communication step StepSize reproduces the reference to rounding"
+        "co-simulation: the FMU steps itself exactly, so a master with communication step \
+         StepSize that joins the input rows linearly reproduces the reference to rounding"
     } else {
         "model exchange: the reference is the exact solution; an integrator with relative \
          tolerance RelTol reproduces it within the cross-check's band"
@@ -212,11 +344,13 @@ fn read_me(model: &Model, interface: &str, platform: &str) -> String {
          (Windows 10 or later); it needs no licence and no file outside it.\n\
          \n\
          Reference: {name}_ref.csv is computed by the HalfCar core, not by the FMU:\n\
-         `halfcar simulate --csv --start rest --dt {STEP_SIZE} --duration {STOP_TIME}`,\n\
-         every {ROWS_PER_OUTPUT}th row, the variables of {name}_cmp.csv. The settings are in\n\
-         {name}_ref.opt; the model has no inputs that the reference drives.\n",
+         `halfcar simulate --csv --start rest --dt {step} --duration {STOP_TIME}{inputs}.\n\
+         It keeps one step in {thinning} and the variables of {name}_cmp.csv; the settings\n\
+         are in {name}_ref.opt.\n",
         name = model.name,
         about = model.about,
+        step = model.step,
+        thinning = model.thinning,
         version = env!("CARGO_PKG_VERSION"),
     )
 }

@@ -129,6 +129,34 @@ const HALFCAR: Fmu = Fmu {
     documentation: "fmu/halfcar/documentation/index.html",
 };
 
+/// HalfCar.fmu's variant with the external road from the start (`fmu/halfcar/src/variants.rs`):
+/// the same binary under its own model identifier.
+const HALFCAR_EXTERNAL_ROAD: Fmu = Fmu {
+    identifier: "HalfCarExternalRoad",
+    package: "halfcar-fmu",
+    crate_library: "halfcar_fmu",
+    model_description: "modelDescription/HalfCarExternalRoad.xml",
+    documentation: "fmu/halfcar/documentation/variants/HalfCarExternalRoad/index.html",
+};
+
+/// SuspensionController.fmu's variant with the skyhook law from the start
+/// (`fmu/controller/src/variants.rs`).
+const SKYHOOK_CONTROLLER: Fmu = Fmu {
+    identifier: "SkyhookController",
+    package: "suspension-controller-fmu",
+    crate_library: "suspension_controller_fmu",
+    model_description: "modelDescription/SkyhookController.xml",
+    documentation: "fmu/controller/documentation/variants/SkyhookController/index.html",
+};
+
+/// Every archive `cargo xtask fmu` writes.
+const FMUS: [&Fmu; 4] = [
+    &CONTROLLER,
+    &SKYHOOK_CONTROLLER,
+    &HALFCAR,
+    &HALFCAR_EXTERNAL_ROAD,
+];
+
 const CONTROLLER: Fmu = Fmu {
     identifier: "SuspensionController",
     package: "suspension-controller-fmu",
@@ -176,22 +204,25 @@ fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
 }
 
 /// Builds the release libraries of every FMU for every platform and writes
-/// SuspensionController.fmu, HalfCar.fmu and ActiveHalfCar.ssp; returns the path of
+/// SuspensionController.fmu, HalfCar.fmu, its variants and ActiveHalfCar.ssp; returns the path of
 /// HalfCar.fmu. A platform whose toolchain cannot be installed fails the task.
 fn fmu() -> Result<PathBuf, String> {
     let toolchains = Toolchains::ensure()?;
-    let fmus = [&CONTROLLER, &HALFCAR];
-    let packages: Vec<&str> = fmus.iter().map(|f| f.package).collect();
+    let mut packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
+    packages.sort_unstable();
+    packages.dedup();
     for platform in PLATFORMS {
         toolchains.build(platform, &packages)?;
     }
     let target = target_dir()?;
     let folder = target.join("fmu");
     fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
-    let controller = package(&CONTROLLER, &target, &folder)?;
-    eprintln!("xtask: wrote {}", controller.display());
-    let path = package(&HALFCAR, &target, &folder)?;
-    eprintln!("xtask: wrote {}", path.display());
+    for fmu in FMUS {
+        let path = package(fmu, &target, &folder)?;
+        eprintln!("xtask: wrote {}", path.display());
+    }
+    let controller = folder.join(format!("{}.fmu", CONTROLLER.identifier));
+    let path = folder.join(format!("{}.fmu", HALFCAR.identifier));
     // ActiveHalfCar.ssp: the car in a closed loop with the controller.
     let ssp = folder.join("ActiveHalfCar.ssp");
     write_ssp(&ssp, &path, &controller)?;
@@ -337,6 +368,30 @@ fn fmu_test() -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every committed model description is packaged, from its own files.
+    #[test]
+    fn every_model_description_has_an_archive() {
+        let mut committed: Vec<String> = fs::read_dir(root().join("modelDescription"))
+            .expect("modelDescription/")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .filter(|n| Path::new(n).extension().is_some_and(|e| e == "xml"))
+            .collect();
+        committed.sort();
+        let mut packaged: Vec<String> = FMUS
+            .iter()
+            .map(|f| {
+                assert_eq!(
+                    f.model_description,
+                    format!("modelDescription/{}.xml", f.identifier)
+                );
+                assert!(root().join(f.documentation).exists(), "{}", f.documentation);
+                format!("{}.xml", f.identifier)
+            })
+            .collect();
+        packaged.sort();
+        assert_eq!(committed, packaged);
+    }
 
     /// The SSP's view of the controller (its enumeration, its connectors) is the committed
     /// modelDescription of SuspensionController.fmu.

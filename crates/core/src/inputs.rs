@@ -42,8 +42,8 @@ pub struct InputSeries {
 }
 
 impl InputSeries {
-    /// Reads CSV text: a header `time,KEY,…`, then rows of numbers. Blank lines and lines
-    /// starting with `#` are skipped.
+    /// Reads CSV text: a header `time,KEY,…` (names bare or in double quotes), then rows
+    /// of numbers. Blank lines and lines starting with `#` are skipped.
     #[allow(clippy::too_many_lines)] // one check per way a file can be wrong, in file order
     pub fn from_csv_str(text: &str) -> Result<Self, InputSeriesError> {
         let at = |line: usize, message: String| InputSeriesError {
@@ -61,7 +61,16 @@ impl InputSeries {
                       two rows"
                 .into(),
         })?;
-        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+        // A name may be in double quotes, as the FMI Cross-Check's CSV rules write them.
+        let names: Vec<&str> = header
+            .split(',')
+            .map(|name| {
+                let name = name.trim();
+                name.strip_prefix('"')
+                    .and_then(|n| n.strip_suffix('"'))
+                    .unwrap_or(name)
+            })
+            .collect();
         if names[0] != "time" {
             return Err(at(
                 header_line,
@@ -201,6 +210,21 @@ mod tests {
         // Held outside the rows.
         assert_eq!(s.value_at(0, -1.0), 0.0);
         assert_eq!(s.value_at(0, 10.0), -100.0);
+    }
+
+    #[test]
+    fn quoted_names_read_as_bare_ones() {
+        let bare = InputSeries::from_csv_str("time,body.verticalForce\n0,1\n1,3\n").unwrap();
+        let quoted =
+            InputSeries::from_csv_str("\"time\", \"body.verticalForce\"\n0,1\n1,3\n").unwrap();
+        assert_eq!(quoted.columns, bare.columns);
+        assert_eq!(quoted.value_at(0, 0.25), 1.5);
+        // A quote that does not close is part of the name, and the name is unknown.
+        let error = InputSeries::from_csv_str("time,\"body.verticalForce\n0,1\n1,3\n").unwrap_err();
+        assert!(
+            error.to_string().contains("unknown input column"),
+            "{error}"
+        );
     }
 
     #[test]

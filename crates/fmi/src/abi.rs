@@ -208,12 +208,26 @@ pub unsafe fn instantiate<M: Model>(
         }
         let expected = M::guid();
         // SAFETY: as above.
-        match unsafe { text(guid) } {
-            Some(g) if g == expected => {}
+        let given = unsafe { text(guid) };
+        let mut variants = 0;
+        let mut chosen = None;
+        while let Some(variant_guid) = M::variant_guid(variants) {
+            if given.as_deref() == Some(variant_guid) {
+                chosen = Some(variants);
+            }
+            variants += 1;
+        }
+        let variant = match given {
+            Some(g) if g == expected => None,
+            Some(_) if chosen.is_some() => chosen,
             Some(g) => {
+                let variants = match variants {
+                    0 => String::new(),
+                    n => format!(" (nor that of any of its {n} variants)"),
+                };
                 return fail(&format!(
-                    "the GUID \"{g}\" does not match this FMU's GUID \"{expected}\": the \
-                     modelDescription.xml and the binary come from different builds"
+                    "the GUID \"{g}\" does not match this FMU's GUID \"{expected}\"{variants}: \
+                     the modelDescription.xml and the binary come from different builds"
                 ));
             }
             None => {
@@ -221,7 +235,7 @@ pub unsafe fn instantiate<M: Model>(
                     "fmuGUID is NULL; this FMU's GUID is \"{expected}\""
                 ));
             }
-        }
+        };
         let interface = match fmu_type {
             0 => Interface::ModelExchange,
             1 => Interface::CoSimulation,
@@ -233,7 +247,7 @@ pub unsafe fn instantiate<M: Model>(
         };
         let on = logging_on != FMI2_FALSE;
         let logger = Logger::new(callbacks.logger, callbacks.componentEnvironment, &name, on);
-        let instance = Instance::<M>::new(interface, logger, on);
+        let instance = Instance::<M>::new(interface, logger, on, variant);
         instance.log_event(&format!("instantiated for {interface:?}"));
         Box::into_raw(Box::new(instance)).cast()
     });

@@ -148,6 +148,9 @@ pub struct Instance<M: Model> {
     /// The importer's logger.
     pub logger: Logger,
     logging_on_at_start: bool,
+    /// The variant of [`Model::variant_guid`] fmi2Instantiate chose, `None` for the
+    /// library's own model description.
+    variant: Option<usize>,
     description: ModelDescription,
     /// Value reference and base type to the variable's index in `description`, built once.
     index: VariableIndex,
@@ -245,8 +248,19 @@ pub fn communication_point_tolerance(time: f64, current: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
-    /// A new instance at its start values.
-    pub fn new(interface: Interface, logger: Logger, logging_on: bool) -> Self {
+    /// A new instance at its start values: those of the library's own model description,
+    /// or of one of its variants (an index of [`Model::variant_guid`]).
+    ///
+    /// # Panics
+    /// If `variant` is not an index of [`Model::variant_guid`] (fmi2Instantiate only
+    /// passes indices it found there).
+    pub fn new(
+        interface: Interface,
+        logger: Logger,
+        logging_on: bool,
+        variant: Option<usize>,
+    ) -> Self {
+        assert!(variant.is_none_or(|i| M::variant_guid(i).is_some()));
         let description = M::description();
         Self {
             magic: INSTANCE_MAGIC,
@@ -254,11 +268,26 @@ impl<M: Model> Instance<M> {
             mode: Mode::Instantiated,
             logger,
             logging_on_at_start: logging_on,
+            variant,
             index: VariableIndex::new(&description),
             description,
-            model: M::new(interface),
+            model: Self::fresh_model(interface, variant),
             saved: HashMap::new(),
         }
+    }
+
+    fn fresh_model(interface: Interface, variant: Option<usize>) -> M {
+        match variant {
+            None => M::new(interface),
+            Some(index) => M::new_variant(interface, index),
+        }
+    }
+
+    /// The GUID of the model description this instance was created for.
+    pub fn guid(&self) -> &'static str {
+        self.variant
+            .and_then(M::variant_guid)
+            .unwrap_or_else(M::guid)
     }
 
     /// Whether the magic number is intact.
@@ -426,7 +455,7 @@ impl<M: Model> Instance<M> {
     /// left them. Saved states stay valid (they belong to the importer until freed).
     pub fn reset(&mut self) -> Result<(), Failure> {
         self.require("fmi2Reset", allowed::ANY)?;
-        self.model = M::new(self.interface);
+        self.model = Self::fresh_model(self.interface, self.variant);
         self.mode = Mode::Instantiated;
         self.logger
             .set_debug_logging(self.logging_on_at_start, &[])
@@ -658,13 +687,13 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| Self::not_ours(handle, "fmi2FreeFMUstate"))
     }
 
-    fn serialize_state(state: &SavedState<M>) -> Vec<u8> {
+    fn serialize_state(&self, state: &SavedState<M>) -> Vec<u8> {
         let mut payload = Vec::new();
         state.model.serialize(&mut payload);
         let mut out = Vec::with_capacity(payload.len() + 64);
         out.extend_from_slice(STATE_TAG);
         out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
-        let guid = M::guid().as_bytes();
+        let guid = self.guid().as_bytes();
         out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
         out.extend_from_slice(guid);
         out.push(state.mode as u8);
@@ -676,14 +705,14 @@ impl<M: Model> Instance<M> {
     /// fmi2SerializedFMUstateSize / fmi2SerializeFMUstate: the bytes of a saved state.
     pub fn serialized(&self, handle: usize, function: &str) -> Result<Vec<u8>, Failure> {
         self.require(function, allowed::ANY)?;
-        Ok(Self::serialize_state(self.owned(handle, function)?))
+        Ok(self.serialize_state(self.owned(handle, function)?))
     }
 
     /// fmi2DeSerializeFMUstate: checks tag, format version, GUID, mode and length before
     /// the model reads its own fields.
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<usize, Failure> {
         self.require("fmi2DeSerializeFMUstate", allowed::ANY)?;
-        let state = parse_state::<M>(bytes).map_err(|why| {
+        let state = parse_state::<M>(bytes, self.guid()).map_err(|why| {
             Failure::error(format!(
                 "the {} bytes are not a serialized state of this FMU: {why}",
                 bytes.len()
@@ -861,7 +890,7 @@ impl<M: Model> Instance<M> {
     }
 }
 
-fn parse_state<M: Model>(bytes: &[u8]) -> Result<SavedState<M>, String> {
+fn parse_state<M: Model>(bytes: &[u8], expected_guid: &str) -> Result<SavedState<M>, String> {
     let mut reader = Reader { bytes, at: 0 };
     if reader.take(8)? != STATE_TAG {
         return Err("the tag FMI2STAT is missing".into());
@@ -874,11 +903,10 @@ fn parse_state<M: Model>(bytes: &[u8]) -> Result<SavedState<M>, String> {
     }
     let guid_length = reader.u32()? as usize;
     let guid = reader.take(guid_length)?;
-    if guid != M::guid().as_bytes() {
+    if guid != expected_guid.as_bytes() {
         return Err(format!(
-            "it was saved by the FMU with GUID {}, this is {}",
+            "it was saved by the FMU with GUID {}, this is {expected_guid}",
             String::from_utf8_lossy(guid),
-            M::guid()
         ));
     }
     let mode = Mode::from_byte(reader.take(1)?[0]).ok_or("the mode byte is invalid")?;

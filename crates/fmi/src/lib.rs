@@ -24,6 +24,9 @@
 //!   fmi2SetRealInputDerivatives on Real inputs and fmi2GetRealOutputDerivatives on Real
 //!   outputs, as far as the model implements them.
 //! - fmi2DoStep from the FMU's own time, up to rounding (16 ulps, at least 1e-12 s).
+//! - Variants ([`variant`]): one library served under several model descriptions that
+//!   differ in start values only, chosen by the GUID at fmi2Instantiate and kept through
+//!   fmi2Reset and saved states.
 //!
 //! ## What it does not (each such call returns fmi2Error with a log message)
 //! - No event indicators and no state or time events: `numberOfEventIndicators="0"`,
@@ -46,6 +49,7 @@ pub mod instance;
 pub mod logging;
 pub mod model;
 pub mod types;
+pub mod variant;
 
 pub use description::ModelDescription;
 pub use model::{Interface, Model};

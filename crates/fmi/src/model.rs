@@ -49,8 +49,26 @@ pub trait Model: Clone + Send + 'static {
     /// The GUID of the `modelDescription.xml` shipped with this library.
     fn guid() -> &'static str;
 
+    /// The GUID of variant `index` of the variants the library also serves, `None` past
+    /// the last: model descriptions with the same variables as [`Model::description`]
+    /// that differ in start values only (and in the model identifier they are packaged
+    /// under), so that one binary ships as several preconfigured FMUs. fmi2Instantiate
+    /// picks the variant by its GUID. None by default.
+    fn variant_guid(index: usize) -> Option<&'static str> {
+        let _ = index;
+        None
+    }
+
     /// A new instance with every start value, at time 0.
     fn new(interface: Interface) -> Self;
+
+    /// A new instance of variant `index` of [`Model::variant_guid`] with its start
+    /// values, at time 0. The layer calls it only with an index of that list, so a model
+    /// without variants keeps this default, which is never called.
+    fn new_variant(interface: Interface, index: usize) -> Self {
+        let _ = index;
+        Self::new(interface)
+    }
 
     /// fmi2SetupExperiment: the start time and, if given, the stop time, s.
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>);

@@ -112,10 +112,21 @@ impl Model for Toy {
     fn guid() -> &'static str {
         "{toy}"
     }
+    fn variant_guid(index: usize) -> Option<&'static str> {
+        (index == 0).then_some("{toy with k = 2}")
+    }
     fn new(_: Interface) -> Self {
         Toy {
             x: 1.0,
             k: 1.0,
+            time: 0.0,
+        }
+    }
+    fn new_variant(_: Interface, index: usize) -> Self {
+        assert_eq!(index, 0, "the toy has one variant");
+        Toy {
+            x: 1.0,
+            k: 2.0,
             time: 0.0,
         }
     }
@@ -359,4 +370,162 @@ fn a_model_without_booleans_refuses_them_with_a_message_not_a_panic() {
         error.contains("does not implement Model::set_boolean"),
         "{error}"
     );
+}
+
+/// Instantiates the toy for co-simulation with `guid`, logging into `log`.
+unsafe fn toy_instance(
+    guid: &str,
+    callbacks: &fmi2CallbackFunctions,
+) -> fmi2_export::types::fmi2Component {
+    let name = CString::new("toy").unwrap();
+    let guid = CString::new(guid).unwrap();
+    unsafe {
+        abi::instantiate::<Toy>(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            std::ptr::null(),
+            callbacks,
+            0,
+            0,
+        )
+    }
+}
+
+/// Initializes `c` and steps it by 0.5 s; returns x.
+unsafe fn step_half_a_second(c: fmi2_export::types::fmi2Component) -> f64 {
+    unsafe {
+        assert_eq!(
+            abi::setup_experiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status::fmi2OK
+        );
+        for (name, call) in [
+            (
+                "fmi2EnterInitializationMode",
+                fmi2_export::instance::Instance::enter_initialization_mode
+                    as fn(&mut fmi2_export::instance::Instance<Toy>) -> _,
+            ),
+            (
+                "fmi2ExitInitializationMode",
+                fmi2_export::instance::Instance::exit_initialization_mode,
+            ),
+        ] {
+            assert_eq!(abi::simple::<Toy>(c, name, call), fmi2Status::fmi2OK);
+        }
+        assert_eq!(abi::do_step::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
+        let mut x = [0.0];
+        assert_eq!(
+            abi::get_real::<Toy>(c, [1u32].as_ptr(), 1, x.as_mut_ptr()),
+            fmi2Status::fmi2OK
+        );
+        x[0]
+    }
+}
+
+#[test]
+fn a_variant_guid_chooses_its_start_values_through_reset_and_saved_states() {
+    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
+    let callbacks = fmi2CallbackFunctions {
+        // SAFETY: see `record`.
+        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
+        allocateMemory: Some(allocate),
+        freeMemory: Some(release),
+        stepFinished: None,
+        componentEnvironment: (&raw mut log).cast(),
+    };
+    unsafe {
+        let own = toy_instance("{toy}", &callbacks);
+        let variant = toy_instance("{toy with k = 2}", &callbacks);
+        assert!(!own.is_null() && !variant.is_null());
+        assert_eq!(step_half_a_second(own), (-0.5f64).exp());
+        assert_eq!(step_half_a_second(variant), (-1.0f64).exp());
+
+        // A state saved by the variant is the variant's: the own model refuses it.
+        let mut state: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            abi::get_fmu_state::<Toy>(variant, &raw mut state),
+            fmi2Status::fmi2OK
+        );
+        let mut size = 0;
+        assert_eq!(
+            abi::serialized_size::<Toy>(variant, state, &raw mut size),
+            fmi2Status::fmi2OK
+        );
+        let mut bytes = vec![0; size];
+        assert_eq!(
+            abi::serialize::<Toy>(variant, state, bytes.as_mut_ptr(), size),
+            fmi2Status::fmi2OK
+        );
+        let mut restored: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            abi::deserialize::<Toy>(own, bytes.as_ptr(), size, &raw mut restored),
+            fmi2Status::fmi2Error
+        );
+        assert!(
+            log.last()
+                .unwrap()
+                .2
+                .contains("saved by the FMU with GUID {toy with k = 2}, this is {toy}"),
+            "{:?}",
+            log.last()
+        );
+        assert_eq!(
+            abi::free_fmu_state::<Toy>(variant, &raw mut state),
+            fmi2Status::fmi2OK
+        );
+
+        // fmi2Reset returns to the variant's start values, not the own model's.
+        assert_eq!(
+            abi::simple::<Toy>(variant, "fmi2Reset", fmi2_export::instance::Instance::reset),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(step_half_a_second(variant), (-1.0f64).exp());
+        abi::free_instance::<Toy>(own);
+        abi::free_instance::<Toy>(variant);
+
+        // A GUID of neither is refused, and the message counts the variants.
+        assert!(toy_instance("{other}", &callbacks).is_null());
+        let message = &log.last().unwrap().2;
+        assert!(
+            message.contains(
+                "the GUID \"{other}\" does not match this FMU's GUID \"{toy}\" (nor that of \
+                 any of its 1 variants)"
+            ),
+            "{message}"
+        );
+    }
+}
+
+#[test]
+fn a_variant_may_differ_in_the_start_values_it_sets_and_nothing_else() {
+    use fmi2_export::variant::Variant;
+    let own = Toy::description();
+    let variant = Variant {
+        identifier: "ToyFast",
+        summary: "k = 2",
+        settings: &[("k", "2")],
+        model_description: "",
+    };
+    let mut description = Toy::description();
+    description.model_identifier = "ToyFast".into();
+    description.variables[2].kind = real(Some(2.0), None);
+    assert_eq!(variant.check(&own, &description), Ok(()));
+
+    // Another start value than the settings name, a setting that changes nothing, a
+    // changed causality and the wrong identifier are each reported.
+    let mut wrong = Toy::description();
+    wrong.variables[0].kind = real(Some(3.0), None);
+    wrong.variables[1].causality = Causality::Output;
+    let problems = variant.check(&own, &wrong).unwrap_err();
+    for needle in [
+        "the model identifier is Toy, the variant is ToyFast",
+        "x: its start value differs but the variant does not set it",
+        "k: the variant sets it to its own start value",
+        "variable der(x) is not the model's der(x)",
+    ] {
+        assert!(
+            problems.iter().any(|p| p == needle),
+            "{needle}: {problems:?}"
+        );
+    }
 }

@@ -50,6 +50,18 @@ fn consistent(control: Control) -> Result<(), String> {
 }
 
 impl SuspensionController {
+    /// A new instance whose parameters start at `params` (the model description's start
+    /// values of SuspensionController or of a variant).
+    fn starting_from(params: Parameters) -> Self {
+        Self {
+            control: params.control,
+            params,
+            built: false,
+            inputs: [0.0; INPUTS],
+            time: 0.0,
+        }
+    }
+
     /// The controller in use: the one built at the end of initialization, or before it the
     /// parameters set so far when they are consistent.
     pub fn control(&self) -> Control {
@@ -135,15 +147,18 @@ impl Model for SuspensionController {
         crate::guid()
     }
 
+    fn variant_guid(index: usize) -> Option<&'static str> {
+        crate::variants::VARIANTS
+            .get(index)
+            .map(fmi2_export::variant::Variant::guid)
+    }
+
     fn new(_interface: Interface) -> Self {
-        let params = Parameters::default();
-        Self {
-            control: params.control,
-            params,
-            built: false,
-            inputs: [0.0; INPUTS],
-            time: 0.0,
-        }
+        Self::starting_from(Parameters::default())
+    }
+
+    fn new_variant(_interface: Interface, index: usize) -> Self {
+        Self::starting_from(crate::variants::defaults(&crate::variants::VARIANTS[index]))
     }
 
     fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>) {

@@ -18,6 +18,7 @@
 pub mod controller;
 pub mod documentation;
 pub mod variables;
+pub mod variants;
 
 pub use controller::SuspensionController;
 

@@ -143,9 +143,8 @@ fn units() -> Vec<Unit> {
     ]
 }
 
-/// The scalar variables: inputs, outputs, parameters.
-fn variables() -> Vec<ScalarVariable> {
-    let defaults = Parameters::default();
+/// The scalar variables: inputs, outputs, parameters starting at `defaults`.
+fn variables(defaults: &Parameters) -> Vec<ScalarVariable> {
     let mut variables = Vec::new();
     for (j, name) in INPUT_NAMES.iter().enumerate() {
         let (axle, what) = (AXLES[j % OUTPUTS], ["body", "wheel"][j / OUTPUTS]);
@@ -183,7 +182,7 @@ fn variables() -> Vec<ScalarVariable> {
         } else {
             format!(" ({})", spec.symbol)
         };
-        let kind = match (spec.rule, spec.get(&defaults)) {
+        let kind = match (spec.rule, spec.get(defaults)) {
             (Rule::OneOf(_), Value::Text(t)) => VariableType::Enumeration {
                 declared_type: CONTROL_LAW_TYPE.into(),
                 start: Some(law_value(
@@ -207,8 +206,19 @@ fn variables() -> Vec<ScalarVariable> {
     variables
 }
 
-/// The model's interface.
+/// The model's interface: SuspensionController.fmu's, every parameter at the core's default.
 pub fn model_description() -> ModelDescription {
+    model_description_of("SuspensionController", "", &Parameters::default())
+}
+
+/// The interface of the model packaged as `identifier` (SuspensionController, or a variant
+/// of [`crate::variants`]) with the start values of `defaults`; `summary` says how the
+/// variant differs ("" for SuspensionController itself).
+pub fn model_description_of(
+    identifier: &str,
+    summary: &str,
+    defaults: &Parameters,
+) -> ModelDescription {
     // Each force depends on its own axle's velocities only. Not "fixed": the semi-active
     // clamp makes the force nonlinear in them for some parameter values, and the
     // declaration must hold for every value.
@@ -235,12 +245,16 @@ pub fn model_description() -> ModelDescription {
         })
         .collect();
 
+    let mut description = "Active and semi-active suspension control of a half car (skyhook, \
+                           groundhook, hybrid), the same law on both axles; no states"
+        .to_string();
+    if !summary.is_empty() {
+        description = format!("{description}. {summary}");
+    }
     ModelDescription {
-        model_name: "SuspensionController".into(),
-        model_identifier: "SuspensionController".into(),
-        description: "Active and semi-active suspension control of a half car (skyhook, \
-                      groundhook, hybrid), the same law on both axles; no states"
-            .into(),
+        model_name: identifier.into(),
+        model_identifier: identifier.into(),
+        description,
         version: env!("CARGO_PKG_VERSION").into(),
         generation_tool: format!("suspension-controller-fmu {}", env!("CARGO_PKG_VERSION")),
         capabilities: Capabilities {
@@ -266,7 +280,7 @@ pub fn model_description() -> ModelDescription {
             stop_time: 5.0,
             step_size: 1e-3,
         },
-        variables: variables(),
+        variables: variables(defaults),
         outputs,
         derivatives: vec![],
         initial_unknowns,

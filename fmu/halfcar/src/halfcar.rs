@@ -152,6 +152,21 @@ struct Undo {
     stepper_state: Option<State>,
 }
 
+impl HalfCar {
+    /// A new instance whose parameters start at `params` (the model description's start
+    /// values of HalfCar or of a variant).
+    fn starting_from(_interface: Interface, params: Parameters) -> Self {
+        Self {
+            params,
+            sample_interval: DEFAULT_SAMPLE_INTERVAL,
+            start_time: 0.0,
+            start_state: State::zeros(),
+            inputs: [Line::default(); INPUTS],
+            stepper: RefCell::new(None),
+        }
+    }
+}
+
 impl Model for HalfCar {
     fn description() -> ModelDescription {
         crate::variables::model_description()
@@ -161,15 +176,21 @@ impl Model for HalfCar {
         crate::guid()
     }
 
-    fn new(_interface: Interface) -> Self {
-        Self {
-            params: Parameters::default(),
-            sample_interval: DEFAULT_SAMPLE_INTERVAL,
-            start_time: 0.0,
-            start_state: State::zeros(),
-            inputs: [Line::default(); INPUTS],
-            stepper: RefCell::new(None),
-        }
+    fn variant_guid(index: usize) -> Option<&'static str> {
+        crate::variants::VARIANTS
+            .get(index)
+            .map(fmi2_export::variant::Variant::guid)
+    }
+
+    fn new(interface: Interface) -> Self {
+        Self::starting_from(interface, Parameters::default())
+    }
+
+    fn new_variant(interface: Interface, index: usize) -> Self {
+        Self::starting_from(
+            interface,
+            crate::variants::defaults(&crate::variants::VARIANTS[index]),
+        )
     }
 
     fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>) {

@@ -12,6 +12,7 @@
 pub mod documentation;
 pub mod halfcar;
 pub mod variables;
+pub mod variants;
 
 pub use halfcar::HalfCar;
 

@@ -432,10 +432,20 @@ fn row_dependencies(
     deps
 }
 
-/// The model's interface.
-#[allow(clippy::too_many_lines)]
+/// The model's interface: HalfCar.fmu's, every parameter at the core's default.
 pub fn model_description() -> ModelDescription {
-    let defaults = Parameters::default();
+    model_description_of("HalfCar", "", &Parameters::default())
+}
+
+/// The interface of the model packaged as `identifier` (HalfCar, or a variant of
+/// [`crate::variants`]) with the start values of `defaults`; `summary` says how the
+/// variant differs ("" for HalfCar itself).
+#[allow(clippy::too_many_lines)]
+pub fn model_description_of(
+    identifier: &str,
+    summary: &str,
+    defaults: &Parameters,
+) -> ModelDescription {
     let mut variables = vec![ScalarVariable {
         name: "time".into(),
         value_reference: TIME,
@@ -548,7 +558,7 @@ pub fn model_description() -> ModelDescription {
                     format!(" ({})", spec.symbol)
                 };
                 let description = format!("{}{symbol}; rule: {}", spec.description, spec.rule);
-                let value = spec.get(&defaults);
+                let value = spec.get(defaults);
                 let kind = match (kind, value) {
                     (Kind::Real, Value::Real(v)) => {
                         let min =
@@ -650,13 +660,18 @@ pub fn model_description() -> ModelDescription {
         })
         .collect();
 
+    let mut description = "Planar half-car ride model (bounce, pitch, front and rear wheel hop) \
+                           driven by a road profile and four force inputs (strut actuators, \
+                           body force and moment), with an optional built-in controller; exact \
+                           stepping"
+        .to_string();
+    if !summary.is_empty() {
+        description = format!("{description}. {summary}");
+    }
     ModelDescription {
-        model_name: "HalfCar".into(),
-        model_identifier: "HalfCar".into(),
-        description: "Planar half-car ride model (bounce, pitch, front and rear wheel hop) \
-                      driven by a road profile and four force inputs (strut actuators, body \
-                      force and moment), with an optional built-in controller; exact stepping"
-            .into(),
+        model_name: identifier.into(),
+        model_identifier: identifier.into(),
+        description,
         version: env!("CARGO_PKG_VERSION").into(),
         generation_tool: format!("halfcar-fmu {}", env!("CARGO_PKG_VERSION")),
         capabilities: Capabilities {

@@ -53,3 +53,50 @@ fn the_readme_lists_every_variable() {
         assert!(readme.contains(&row), "fmu/README.md has no row {row}");
     }
 }
+
+/// Each variant's committed modelDescription.xml and documentation are the ones its start
+/// values generate, its GUID is the library's for that variant, and it differs from
+/// HalfCar's only in the identifier, the description text, the default experiment and the
+/// start values of its settings.
+#[test]
+fn every_variant_is_fresh_and_differs_only_in_its_start_values() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let own = HalfCar::description();
+    for (index, variant) in halfcar_fmu::variants::VARIANTS.iter().enumerate() {
+        let description = halfcar_fmu::variants::description(variant);
+        if let Err(problems) = description.validate() {
+            panic!("{}: {}", variant.identifier, problems.join("\n"));
+        }
+        let generated = description.to_xml();
+        let page = halfcar_fmu::documentation::index_html(&description);
+        let xml_path = root.join(format!("modelDescription/{}.xml", variant.identifier));
+        let page_path = root.join(format!(
+            "fmu/halfcar/documentation/variants/{}/index.html",
+            variant.identifier
+        ));
+        if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+            std::fs::create_dir_all(page_path.parent().unwrap()).expect("documentation folder");
+            std::fs::write(&xml_path, &generated).expect("write the variant's XML");
+            std::fs::write(&page_path, &page).expect("write the variant's page");
+            continue;
+        }
+        assert!(
+            std::fs::read_to_string(&xml_path).unwrap_or_default() == generated,
+            "{} is stale. Refresh it with\n    {REFRESH}",
+            xml_path.display()
+        );
+        assert!(
+            std::fs::read_to_string(&page_path).unwrap_or_default() == page,
+            "{} is stale. Refresh it with\n    {REFRESH}",
+            page_path.display()
+        );
+        assert_eq!(
+            HalfCar::variant_guid(index),
+            fmi2_export::description::guid_of(&generated)
+        );
+        assert_ne!(HalfCar::variant_guid(index), Some(HalfCar::guid()));
+        if let Err(problems) = variant.check(&own, &description) {
+            panic!("{}:\n{}", variant.identifier, problems.join("\n"));
+        }
+    }
+}
