@@ -121,7 +121,10 @@ impl Toolchains {
             build.arg("build");
             build
         };
+        // The shipped library keeps its exported functions and nothing else: no symbol
+        // table (a quarter of the DLL), no debug information.
         command.args(["--release", "--lib", "--target", platform.build_target]);
+        command.args(["--config", "profile.release.strip=\"symbols\""]);
         for package in packages {
             command.args(["-p", package]);
         }
