@@ -1038,6 +1038,17 @@ impl Parameters {
         self.set(key, &value)
     }
 
+    /// The defaults with each `(key, text)` of `settings` set as [`Parameters::set_from_text`]
+    /// takes it, then validated as a set: a preset such as an FMU variant's start values.
+    pub fn defaults_with(settings: &[(&str, &str)]) -> Result<Parameters, ParameterError> {
+        let mut params = Parameters::default();
+        for (key, text) in settings {
+            params.set_from_text(key, text)?;
+        }
+        params.validate()?;
+        Ok(params)
+    }
+
     /// Applies a `KEY=VALUE` assignment.
     pub fn apply_assignment(&mut self, assignment: &str) -> Result<(), ParameterError> {
         let Some((key, value)) = assignment.split_once('=') else {
@@ -1071,6 +1082,25 @@ impl Parameters {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn defaults_with_sets_each_key_and_refuses_a_bad_set() {
+        let p = Parameters::defaults_with(&[("road.source", "external"), ("body.mass", "1650")])
+            .unwrap();
+        assert_eq!(p.road.source, RoadSource::External);
+        assert_eq!(p.get("body.mass").unwrap(), Value::Real(1650.0));
+        let mut expected = Parameters::default();
+        expected.set_from_text("road.source", "external").unwrap();
+        expected.set_from_text("body.mass", "1650").unwrap();
+        assert_eq!(format!("{p:?}"), format!("{expected:?}"));
+        assert!(Parameters::defaults_with(&[("body.mass", "-1")]).is_err());
+        assert!(
+            Parameters::defaults_with(&[("control.minDamping", "9000")])
+                .unwrap_err()
+                .to_string()
+                .contains("control.maxDamping")
+        );
+    }
     use super::*;
 
     #[test]

@@ -24,13 +24,8 @@ pub const VARIANTS: [Variant; 1] = [Variant {
 /// # Panics
 /// If a setting is not a valid value of its key (a test checks every variant).
 pub fn defaults(variant: &Variant) -> Parameters {
-    let mut params = Parameters::default();
-    for (key, text) in variant.settings {
-        params
-            .set_from_text(key, text)
-            .unwrap_or_else(|e| panic!("variant {}: {e}", variant.identifier));
-    }
-    params
+    Parameters::defaults_with(variant.settings)
+        .unwrap_or_else(|e| panic!("variant {}: {e}", variant.identifier))
 }
 
 /// The interface of `variant`, as its modelDescription.xml is written from.
