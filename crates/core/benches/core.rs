@@ -6,8 +6,13 @@
 //!   evaluated every step); `simulate_with_force_input` with a constant actuator force.
 //! - `analysis/whole_default`: modes + statics + 400-point FRF + 5 s simulation + metrics.
 //! - `road/synthesis_1km_1cm_1000_harmonics`: synthesis and 100 001 samples.
+//! - `sweep/one_design`: one `Analysis::ride` (modes, statics, spectral metrics) of the
+//!   defaults, the in-run baseline of `sweep/damping_50x50`: 2,500 designs of front and
+//!   rear damping (100…3000 N·s/m each) on every core; its throughput line is designs/s,
+//!   its time / 2500 the wall-clock µs per design.
 
 use std::hint::black_box;
+use std::sync::atomic::{AtomicBool, AtomicUsize};
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
@@ -19,6 +24,7 @@ use halfcar_core::road::{HarmonicRoad, Road, RoadPsd};
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::statics::StaticEquilibrium;
 use halfcar_core::stepper::Discretization;
+use halfcar_core::sweep::{Profiles, Sweep, SweepOptions};
 use halfcar_core::{Analysis, AnalysisOptions, ControlLaw, HalfCarModel, Parameters};
 
 fn step(c: &mut Criterion) {
@@ -145,5 +151,40 @@ fn road(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, step, analysis, road);
+fn sweep(c: &mut Criterion) {
+    let p = Parameters::default();
+    let options = SweepOptions::default();
+    let mut group = c.benchmark_group("sweep");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(1));
+    group.bench_function("one_design", |b| {
+        b.iter(|| Analysis::ride(black_box(&p), None, &options.analysis, false).unwrap());
+    });
+    let study = Sweep::parse(
+        p.clone(),
+        &["front.damping=100:3000:50", "rear.damping=100:3000:50"],
+    )
+    .unwrap();
+    group.throughput(Throughput::Elements(study.len() as u64));
+    group.bench_function("damping_50x50", |b| {
+        b.iter(|| {
+            let mut rows = 0;
+            study.run(
+                0..study.len(),
+                &Profiles::new(),
+                &options,
+                &AtomicBool::new(false),
+                &AtomicUsize::new(0),
+                |r| {
+                    assert!(r.ride.is_ok());
+                    rows += 1;
+                },
+            );
+            assert_eq!(rows, 2500);
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, step, analysis, road, sweep);
 criterion_main!(benches);

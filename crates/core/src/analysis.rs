@@ -271,76 +271,180 @@ impl Analysis {
         profile: Option<ProfileRoad>,
         options: &AnalysisOptions,
     ) -> Result<Self, AnalysisError> {
-        parameters.validate().map_err(AnalysisError::Parameter)?;
-        options.validate()?;
-        let vehicle = &parameters.vehicle;
-        let speed = parameters.road.speed;
-        let wheelbase = vehicle.wheelbase();
-        let model = HalfCarModel::new(vehicle, &parameters.control);
-        let statics = StaticEquilibrium::new(vehicle);
+        let base = Base::new(parameters, profile, options)?;
         let grid = log_grid(
             options.frequency_min_hz,
             options.frequency_max_hz,
             options.frequency_points,
         )
         .map_err(AnalysisError::Options)?;
-        let road = Road::from_parameters(&parameters.road, profile).map_err(AnalysisError::Road)?;
         let linear = if parameters.control.is_linear() {
-            let modes = modes(&model).map_err(AnalysisError::Modes)?;
+            let modes = modes(&base.model).map_err(AnalysisError::Modes)?;
             let frequency_response = FrequencyResponse::compute(
-                &model,
+                &base.model,
                 Excitation::Road {
-                    delay: wheelbase / speed,
+                    delay: parameters.vehicle.wheelbase() / parameters.road.speed,
                 },
                 &grid,
             );
-            let spectral_metrics = match &road {
-                Road::Harmonic(h) => Some(spectral_metrics(
-                    &model,
-                    &statics,
-                    &h.psd,
-                    speed,
-                    wheelbase,
-                    (h.band.0 * speed, h.band.1 * speed),
-                )),
-                _ => None,
-            };
             Ok(LinearAnalysis {
                 modes,
                 frequency_response,
-                spectral_metrics,
+                spectral_metrics: base.spectral_metrics(),
             })
         } else {
             Err(NotLinear)
         };
+        let (initial, time_response) = base.time_response(options)?;
+        let time_metrics = time_metrics(&time_response, &base.statics);
+        Ok(Self {
+            parameters: parameters.clone(),
+            model: base.model,
+            statics: base.statics,
+            linear,
+            road: base.road,
+            initial,
+            time_response,
+            time_metrics,
+        })
+    }
+
+    /// The ride of one parameter set without the frequency response and, unless `time`,
+    /// without the time response: what a design study reads (modes, statics, spectral
+    /// metrics; time metrics on request). Each part comes from the same code as in
+    /// [`Analysis::run`], so its numbers are those of `run`, bit for bit, and it fails where
+    /// `run` fails (except on the time response when `time` is false).
+    pub fn ride(
+        parameters: &Parameters,
+        profile: Option<ProfileRoad>,
+        options: &AnalysisOptions,
+        time: bool,
+    ) -> Result<RideAnalysis, AnalysisError> {
+        let base = Base::new(parameters, profile, options)?;
+        let (modes, spectral_metrics) = if parameters.control.is_linear() {
+            let modes = modes(&base.model).map_err(AnalysisError::Modes)?;
+            (Ok(modes), Ok(base.spectral_metrics()))
+        } else {
+            (Err(NotLinear), Err(NotLinear))
+        };
+        let time = if time {
+            let (initial, response) = base.time_response(options)?;
+            // The samples themselves are dropped: a study of thousands of designs keeps
+            // only their metrics.
+            Some(TimeRide {
+                initial,
+                duration: response.time.last().copied().unwrap_or(0.0),
+                metrics: time_metrics(&response, &base.statics),
+            })
+        } else {
+            None
+        };
+        Ok(RideAnalysis {
+            parameters: parameters.clone(),
+            statics: base.statics,
+            modes,
+            spectral_metrics,
+            time,
+        })
+    }
+}
+
+/// The part of an analysis a design study reads ([`Analysis::ride`]).
+#[derive(Debug, Clone)]
+pub struct RideAnalysis {
+    /// The parameters analysed.
+    pub parameters: Parameters,
+    /// Static equilibrium (the static tyre loads the relative loads refer to).
+    pub statics: StaticEquilibrium,
+    /// The four modes by frequency, or why a semi-active car has none.
+    pub modes: Result<Vec<Mode>, NotLinear>,
+    /// Ride metrics from the response PSD: `Ok(None)` on roads that are not random.
+    pub spectral_metrics: Result<Option<RideMetrics>, NotLinear>,
+    /// Ride metrics of the time response, when they were asked for.
+    pub time: Option<TimeRide>,
+}
+
+/// The time-domain ride of one design, without its samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeRide {
+    /// How the time response started.
+    pub initial: InitialState,
+    /// Time of the last sample, s.
+    pub duration: f64,
+    /// Ride metrics of the time response.
+    pub metrics: RideMetrics,
+}
+
+/// What every analysis of one parameter set starts from: the checked parameters and
+/// options, the model, the statics and the road.
+struct Base<'a> {
+    parameters: &'a Parameters,
+    model: HalfCarModel,
+    statics: StaticEquilibrium,
+    road: Road,
+}
+
+impl<'a> Base<'a> {
+    fn new(
+        parameters: &'a Parameters,
+        profile: Option<ProfileRoad>,
+        options: &AnalysisOptions,
+    ) -> Result<Self, AnalysisError> {
+        parameters.validate().map_err(AnalysisError::Parameter)?;
+        options.validate()?;
+        let model = HalfCarModel::new(&parameters.vehicle, &parameters.control);
+        let statics = StaticEquilibrium::new(&parameters.vehicle);
+        let road = Road::from_parameters(&parameters.road, profile).map_err(AnalysisError::Road)?;
+        Ok(Self {
+            parameters,
+            model,
+            statics,
+            road,
+        })
+    }
+
+    /// Spectral metrics of a linear car: `None` unless the road is random.
+    fn spectral_metrics(&self) -> Option<RideMetrics> {
+        let speed = self.parameters.road.speed;
+        match &self.road {
+            Road::Harmonic(h) => Some(spectral_metrics(
+                &self.model,
+                &self.statics,
+                &h.psd,
+                speed,
+                self.parameters.vehicle.wheelbase(),
+                (h.band.0 * speed, h.band.1 * speed),
+            )),
+            _ => None,
+        }
+    }
+
+    /// The time response with the options' start and duration.
+    fn time_response(
+        &self,
+        options: &AnalysisOptions,
+    ) -> Result<(InitialState, TimeResponse), AnalysisError> {
+        let speed = self.parameters.road.speed;
         let initial = options
             .initial
-            .unwrap_or_else(|| InitialState::default_for(&road));
+            .unwrap_or_else(|| InitialState::default_for(&self.road));
         // One road period counted once: the last sample would repeat the first, and a whole
         // period keeps the DFT weighting of the metrics exact.
         let duration = options.duration.unwrap_or_else(|| {
-            let samples = (road.length() / speed / options.time_step).round().max(1.0);
+            let samples = (self.road.length() / speed / options.time_step)
+                .round()
+                .max(1.0);
             (samples - 1.0) * options.time_step
         });
-        let time_response = simulate(
-            parameters,
-            &road,
+        let response = simulate(
+            self.parameters,
+            &self.road,
             options.time_step,
             duration,
             initial,
             None,
         )
         .map_err(AnalysisError::Simulation)?;
-        let time_metrics = time_metrics(&time_response, &statics);
-        Ok(Self {
-            parameters: parameters.clone(),
-            model,
-            statics,
-            linear,
-            road,
-            initial,
-            time_response,
-            time_metrics,
-        })
+        Ok((initial, response))
     }
 }

@@ -32,8 +32,9 @@ pub mod road;
 pub mod simulation;
 pub mod statics;
 pub mod stepper;
+pub mod sweep;
 
-pub use analysis::{Analysis, AnalysisError, AnalysisOptions, RoadSummary};
+pub use analysis::{Analysis, AnalysisError, AnalysisOptions, RideAnalysis, RoadSummary};
 pub use control::{Control, ControlLaw};
 pub use model::{HalfCarModel, InputKind, Signal};
 pub use params::{Parameters, Value};
