@@ -245,6 +245,9 @@ pub enum Command {
         #[arg(long)]
         duration: Option<f64>,
     },
+    /// A design study: every combination of 1 to 3 varied keys, one row per design (its
+    /// index, the varied values, the modes and the ride metrics), streamed in order.
+    Sweep(SweepArgs),
     /// The parameter set as TOML (a starting point for --params), or every key with its
     /// symbol, unit, rule and value as JSON.
     Params {
@@ -252,4 +255,40 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// Options of `halfcar sweep`.
+#[derive(Debug, Args, Clone)]
+pub struct SweepArgs {
+    /// A varied key: KEY=FROM:TO:N (N values in equal steps), KEY=log:FROM:TO:N (equal
+    /// ratios) or KEY=V1,V2,… (any values the key takes, words and booleans too).
+    /// Repeat for 2 or 3 keys; designs are their product, the last key fastest.
+    #[arg(long = "vary", value_name = "KEY=VALUES", required = true)]
+    pub vary: Vec<String>,
+    /// The ride metrics to write, comma-separated, named as in `halfcar metrics --json`
+    /// (weighted_acceleration_rms_m_s2, front_tire_force_rms_n, …, rms or rms.SIGNAL)
+    /// [default: all].
+    #[arg(long, value_name = "LIST")]
+    pub metrics: Option<String>,
+    /// Also simulate each design and write its time-domain metrics.
+    #[arg(long)]
+    pub time: bool,
+    /// Time step of the simulation with --time, s.
+    #[arg(long, default_value_t = 0.001)]
+    pub dt: f64,
+    /// Simulated time with --time, s [default: one road period, L/V less one step].
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Mark the designs on the Pareto front of minimising two metrics, M1,M2 (names as in
+    /// --metrics; time_domain.NAME for a time-domain one, with --time). The rows are then
+    /// written when every design is done.
+    #[arg(long, value_name = "M1,M2")]
+    pub pareto: Option<String>,
+    /// Evaluate only the K-th of N equal slices of consecutive designs (1 ≤ K ≤ N); rows
+    /// keep their index in the whole study, so the shards' rows concatenated in K order are
+    /// the rows of the whole study.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    #[command(flatten)]
+    pub format: FormatArgs,
 }

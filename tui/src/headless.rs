@@ -144,7 +144,8 @@ pub fn modes_command(ctx: &Context, format: Format) -> Result<String, String> {
     }
 }
 
-fn mode_json(m: &Mode) -> Json {
+/// One mode as `halfcar modes --json` writes it.
+pub fn mode_json(m: &Mode) -> Json {
     let mut shape = Map::new();
     let mut energy = Map::new();
     for (i, key) in COORDINATE_KEYS.iter().enumerate() {
@@ -417,7 +418,8 @@ fn print_warnings(warnings: &[String]) {
     }
 }
 
-fn start_name(start: InitialState) -> &'static str {
+/// The name of a start in documents.
+pub fn start_name(start: InitialState) -> &'static str {
     match start {
         InitialState::Rest => "rest",
         InitialState::SteadyState => "steady-state",
@@ -501,7 +503,28 @@ pub fn simulate_command(
     })
 }
 
-fn metrics_json(m: &RideMetrics) -> Json {
+/// The fields of one domain's metrics in [`metrics_json`], in the order CSV columns take
+/// them; `rms` holds the RMS of every signal by key.
+pub const METRIC_NAMES: [&str; 14] = [
+    "body_acceleration_rms_m_s2",
+    "weighted_acceleration_rms_m_s2",
+    "comfort",
+    "front_suspension_travel_rms_m",
+    "rear_suspension_travel_rms_m",
+    "front_tire_force_rms_n",
+    "rear_tire_force_rms_n",
+    "front_relative_tire_load",
+    "rear_relative_tire_load",
+    "front_lift_off",
+    "rear_lift_off",
+    "front_first_lift_off_s",
+    "rear_first_lift_off_s",
+    "rms",
+];
+
+/// One domain's metrics as `halfcar metrics --json` writes them; [`METRIC_NAMES`] are its
+/// fields.
+pub fn metrics_json(m: &RideMetrics) -> Json {
     let rms: Map<String, Json> = Signal::ALL
         .iter()
         .map(|s| (s.key().to_string(), json!(m.rms_of(*s))))
@@ -564,18 +587,8 @@ pub fn metrics_report(
 
 impl From<Analysis> for MetricsReport {
     fn from(a: Analysis) -> Self {
-        let (spectral, spectral_note) = match a.spectral_metrics() {
-            Ok(Some(m)) => (Some(m.clone()), None),
-            Ok(None) => (
-                None,
-                Some(format!(
-                    "no response PSD: road.source = {} is not a random road (gillespie or \
-                     iso8608)",
-                    a.parameters.road.source.key()
-                )),
-            ),
-            Err(e) => (None, Some(e.to_string())),
-        };
+        let (spectral, spectral_note) =
+            spectral_or_note(a.spectral_metrics(), a.parameters.road.source);
         Self {
             duration: a.time_response.time.last().copied().unwrap_or(0.0),
             spectral,
@@ -587,6 +600,78 @@ impl From<Analysis> for MetricsReport {
     }
 }
 
+/// The spectral metrics, or the note that says why there are none.
+pub fn spectral_or_note(
+    spectral: Result<Option<&RideMetrics>, NotLinear>,
+    source: RoadSource,
+) -> (Option<RideMetrics>, Option<String>) {
+    match spectral {
+        Ok(Some(m)) => (Some(m.clone()), None),
+        Ok(None) => (
+            None,
+            Some(format!(
+                "no response PSD: road.source = {} is not a random road (gillespie or \
+                 iso8608)",
+                source.key()
+            )),
+        ),
+        Err(e) => (None, Some(e.to_string())),
+    }
+}
+
+/// Refuses metrics that are not finite, as every document does (`what` and the number
+/// named in the message).
+pub fn check_metrics<'a>(metrics: impl IntoIterator<Item = &'a RideMetrics>) -> Result<(), String> {
+    for m in metrics {
+        refuse_non_finite_numbers("ride metric", metric_numbers(m))?;
+    }
+    Ok(())
+}
+
+/// The fields of `halfcar metrics --json`: the static tyre loads, the spectral metrics
+/// (or the note why there are none) and, when given, the time-domain metrics and how
+/// their run went (start, duration, step). `halfcar sweep` writes the same fields in each
+/// row, so that a row equals the metrics document of its design.
+pub fn metrics_fields(
+    statics: &StaticEquilibrium,
+    spectral: Option<&RideMetrics>,
+    spectral_note: Option<&str>,
+    time: Option<TimeDomain<'_>>,
+) -> Map<String, Json> {
+    let mut fields = Map::new();
+    fields.insert(
+        "static_tire_load_n".into(),
+        json!({ "front": statics.front_tire_load, "rear": statics.rear_tire_load }),
+    );
+    fields.insert("frequency_domain".into(), json!(spectral.map(metrics_json)));
+    fields.insert("frequency_domain_note".into(), json!(spectral_note));
+    if let Some(t) = time {
+        fields.insert("time_domain".into(), metrics_json(t.metrics));
+        fields.insert(
+            "time_domain_run".into(),
+            json!({
+                "start": start_name(t.start),
+                "duration_s": t.duration,
+                "time_step_s": t.time_step,
+            }),
+        );
+    }
+    fields
+}
+
+/// The time-domain part of [`metrics_fields`].
+#[derive(Clone, Copy)]
+pub struct TimeDomain<'a> {
+    /// Metrics of the time response.
+    pub metrics: &'a RideMetrics,
+    /// How it started.
+    pub start: InitialState,
+    /// Time of its last sample, s.
+    pub duration: f64,
+    /// Its step, s.
+    pub time_step: f64,
+}
+
 /// `halfcar metrics`
 pub fn metrics_command(
     ctx: &Context,
@@ -595,21 +680,19 @@ pub fn metrics_command(
     format: Format,
 ) -> Result<String, String> {
     let report = metrics_report(ctx, dt, duration)?;
-    for m in report.spectral.iter().chain([&report.time]) {
-        refuse_non_finite_numbers("ride metric", metric_numbers(m))?;
-    }
+    check_metrics(report.spectral.iter().chain([&report.time]))?;
     match format {
-        Format::Json => Ok(pretty(&json!({
-            "static_tire_load_n": { "front": report.statics.front_tire_load, "rear": report.statics.rear_tire_load },
-            "frequency_domain": report.spectral.as_ref().map(metrics_json),
-            "frequency_domain_note": report.spectral_note,
-            "time_domain": metrics_json(&report.time),
-            "time_domain_run": {
-                "start": start_name(report.start),
-                "duration_s": report.duration,
-                "time_step_s": dt,
-            },
-        }))),
+        Format::Json => Ok(pretty(&Json::Object(metrics_fields(
+            &report.statics,
+            report.spectral.as_ref(),
+            report.spectral_note.as_deref(),
+            Some(TimeDomain {
+                metrics: &report.time,
+                start: report.start,
+                duration: report.duration,
+                time_step: dt,
+            }),
+        )))),
         Format::Csv => {
             let mut out = String::from("domain,signal,rms\n");
             let mut rows = |domain: &str, m: &RideMetrics| {

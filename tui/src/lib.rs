@@ -8,4 +8,5 @@
 pub mod cli;
 pub mod headless;
 pub mod load;
+pub mod sweep;
 pub mod ui;

@@ -25,6 +25,10 @@ fn main() -> ExitCode {
         eprintln!("halfcar: error: redirect it to a file, or to /dev/null to discard it");
         return ExitCode::FAILURE;
     }
+    // A study streams its rows as they finish, instead of printing one document at the end.
+    if let Some(Command::Sweep(args)) = &cli.command {
+        return halfcar::sweep::main(&cli.parameters, args);
+    }
     match run(&cli).and_then(headless::refuse_non_finite) {
         Ok(output) => {
             let mut stdout = std::io::stdout().lock();
@@ -147,6 +151,7 @@ fn run(cli: &Cli) -> Result<String, String> {
         // JSON is the only format of the matrices; `--json` is accepted for symmetry.
         Some(Command::Statespace { json: _ }) => Ok(headless::statespace_command(&ctx)),
         Some(Command::Params { json }) => Ok(headless::params_command(&ctx, *json)),
+        Some(Command::Sweep(_)) => unreachable!("main runs the sweep, which streams its rows"),
     }
 }
 

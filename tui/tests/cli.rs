@@ -1318,3 +1318,434 @@ fn json_documents_refuse_non_finite_numbers() {
         assert!(err.contains("not finite"), "{args:?}: {err}");
     }
 }
+
+// ---- halfcar sweep ----
+
+/// Splits CSV text into rows of cells (RFC 4180 quotes: a quoted cell may hold commas).
+fn csv_rows(text: &str) -> Vec<Vec<String>> {
+    text.lines()
+        .map(|line| {
+            let mut cells = vec![String::new()];
+            let mut quoted = false;
+            let mut chars = line.chars().peekable();
+            while let Some(c) = chars.next() {
+                match c {
+                    '"' if quoted && chars.peek() == Some(&'"') => {
+                        chars.next();
+                        cells.last_mut().unwrap().push('"');
+                    }
+                    '"' => quoted = !quoted,
+                    ',' if !quoted => cells.push(String::new()),
+                    _ => cells.last_mut().unwrap().push(c),
+                }
+            }
+            cells
+        })
+        .collect()
+}
+
+/// The rows of a `sweep --json` document.
+fn sweep_rows(args: &[&str]) -> Vec<Value> {
+    let doc = json(&with(&["sweep", "--json"], args));
+    assert_eq!(doc["complete"], true);
+    doc["rows"].as_array().unwrap().clone()
+}
+
+/// A parameter value of a row as `--set` text: numbers in the shortest form that reads
+/// back to the same number.
+fn set_text(value: &Value) -> String {
+    match value {
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+#[test]
+fn sweep_rows_equal_halfcar_metrics_of_the_same_design() {
+    // Linear, geometric and listed values, a word key, and a road that is not the default.
+    let study = [
+        "--set",
+        "road.source=iso8608",
+        "--set",
+        "road.isoClass=C",
+        "--vary",
+        "front.damping=300:1500:3",
+        "--vary",
+        "rear.springStiffness=log:2e4:4.5e4:2",
+        "--vary",
+        "control.law=passive,hybrid",
+        "--time",
+        "--dt",
+        "0.002",
+    ];
+    let rows = sweep_rows(&study);
+    assert_eq!(rows.len(), 12);
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row["design"], i);
+        assert_eq!(row["error"], Value::Null);
+        let mut args = vec![
+            "metrics".to_string(),
+            "--json".into(),
+            "--dt".into(),
+            "0.002".into(),
+            "--set".into(),
+            "road.source=iso8608".into(),
+            "--set".into(),
+            "road.isoClass=C".into(),
+        ];
+        for (key, value) in row["parameters"].as_object().unwrap() {
+            args.push("--set".into());
+            args.push(format!("{key}={}", set_text(value)));
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let metrics = json(&args);
+        let fields = metrics.as_object().unwrap();
+        assert_eq!(fields.len(), 5, "{fields:?}");
+        for (field, value) in fields {
+            assert_eq!(&row[field], value, "design {i}, field {field}");
+        }
+        // The modes: the same numbers as `halfcar modes --json`.
+        let mut modes_args = args.clone();
+        modes_args.splice(0..4, ["modes", "--json"]);
+        let modes = json(&modes_args);
+        let modes = modes["modes"].as_array().unwrap();
+        let row_modes = row["modes"].as_array().unwrap();
+        assert_eq!(row_modes.len(), modes.len());
+        for (a, b) in row_modes.iter().zip(modes) {
+            for field in [
+                "label",
+                "frequency_hz",
+                "damped_frequency_hz",
+                "damping_ratio",
+            ] {
+                assert_eq!(a[field], b[field], "design {i}, mode {field}");
+            }
+        }
+    }
+    assert_csv_has_the_rows(&study, &rows);
+}
+
+/// The CSV of the same study carries the same numbers as its JSON rows, in the named
+/// columns.
+fn assert_csv_has_the_rows(study: &[&str], rows: &[Value]) {
+    let csv = stdout(&with(&["sweep", "--csv"], study));
+    let table = csv_rows(&csv);
+    let header = &table[0];
+    assert_eq!(table.len(), rows.len() + 1);
+    let column = |name: &str| {
+        header
+            .iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+    };
+    for (cells, row) in table[1..].iter().zip(rows) {
+        assert_eq!(cells.len(), header.len());
+        let number = |name: &str| cells[column(name)].parse::<f64>().unwrap();
+        assert_eq!(
+            number("time_domain.weighted_acceleration_rms_m_s2"),
+            row["time_domain"]["weighted_acceleration_rms_m_s2"]
+                .as_f64()
+                .unwrap()
+        );
+        assert_eq!(
+            number("frequency_domain.rms.front.tireForce"),
+            row["frequency_domain"]["rms"]["front.tireForce"]
+                .as_f64()
+                .unwrap()
+        );
+        assert_eq!(
+            number("modes.pitch.damping_ratio"),
+            row["modes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|m| m["label"] == "pitch")
+                .unwrap()["damping_ratio"]
+                .as_f64()
+                .unwrap()
+        );
+        assert_eq!(
+            cells[column("control.law")],
+            row["parameters"]["control.law"]
+        );
+        assert_eq!(
+            cells[column("frequency_domain.comfort")],
+            row["frequency_domain"]["comfort"]
+        );
+    }
+}
+
+#[test]
+fn sweep_pareto_marks_equal_a_brute_force_check() {
+    let (m1, m2) = ("weighted_acceleration_rms_m_s2", "front_relative_tire_load");
+    let rows = sweep_rows(&[
+        "--vary",
+        "front.damping=-100,200,600,1000,1400,1800,2200,2600,3000",
+        "--vary",
+        "rear.damping=200:3000:8",
+        "--pareto",
+        &format!("{m1},{m2}"),
+        "--metrics",
+        "comfort",
+    ]);
+    assert_eq!(rows.len(), 9 * 8);
+    assert_eq!(rows[8]["parameters"]["front.damping"], 200.0);
+    // The objectives are not in --metrics: read them from the same designs unfiltered.
+    let all = sweep_rows(&[
+        "--vary",
+        "front.damping=-100,200,600,1000,1400,1800,2200,2600,3000",
+        "--vary",
+        "rear.damping=200:3000:8",
+    ]);
+    let point = |row: &Value| -> Option<(f64, f64)> {
+        let m = &row["frequency_domain"];
+        Some((m[m1].as_f64()?, m[m2].as_f64()?))
+    };
+    let points: Vec<Option<(f64, f64)>> = all.iter().map(point).collect();
+    let mut on_front = 0;
+    for (i, row) in rows.iter().enumerate() {
+        let expected = points[i].is_some_and(|(x, y)| {
+            !points
+                .iter()
+                .flatten()
+                .any(|&(qx, qy)| qx <= x && qy <= y && (qx < x || qy < y))
+        });
+        assert_eq!(row["pareto"], expected, "design {i}: {:?}", points[i]);
+        on_front += usize::from(expected);
+        if row["error"].is_null() {
+            // Only the selected metric is written.
+            assert_eq!(row["frequency_domain"].as_object().unwrap().len(), 1);
+        }
+    }
+    // The negative damping rows are errors and off the front; a real trade-off remains.
+    assert!(
+        rows[..8]
+            .iter()
+            .all(|r| r["error"].is_string() && r["pareto"] == false)
+    );
+    assert!(on_front >= 2, "{on_front} designs on the front");
+}
+
+#[test]
+fn sweep_shards_merge_to_the_single_run() {
+    let study = [
+        "--vary",
+        "front.damping=300:1500:5",
+        "--vary",
+        "road.speed=10,20,30",
+    ];
+    let whole = stdout(&with(&["sweep", "--csv"], &study));
+    let mut merged = String::new();
+    for k in 1..=4 {
+        let shard = format!("{k}/4");
+        let part = stdout(&with(&["sweep", "--csv", "--shard", &shard], &study));
+        let (header, rows) = part.split_once('\n').unwrap();
+        if k == 1 {
+            merged.push_str(header);
+            merged.push('\n');
+        }
+        merged.push_str(rows);
+    }
+    assert_eq!(merged, whole);
+    assert_eq!(whole.lines().count(), 16);
+    // JSON shards say which slice they are and keep the global index.
+    let doc = json(&with(&["sweep", "--json", "--shard", "4/4"], &study));
+    assert_eq!(
+        doc["shard"],
+        serde_json::json!({"index": 4, "count": 4, "first": 11, "end": 15})
+    );
+    let indices: Vec<u64> = doc["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["design"].as_u64().unwrap())
+        .collect();
+    assert_eq!(indices, [11, 12, 13, 14]);
+    assert!(failure(&with(&["sweep", "--shard", "0/4"], &study)).contains("1 ≤ K ≤ N"));
+    assert!(
+        failure(&with(
+            &["sweep", "--shard", "1/4", "--pareto", "comfort,comfort"],
+            &study
+        ))
+        .contains("not a number")
+    );
+}
+
+#[test]
+fn sweep_range_edge_cases() {
+    // N = 1 is FROM alone; FROM = TO repeats it.
+    let rows = sweep_rows(&["--vary", "front.damping=700:900:1"]);
+    assert_eq!(rows.len(), 1);
+    assert_eq!(rows[0]["parameters"]["front.damping"], 700.0);
+    let rows = sweep_rows(&["--vary", "front.damping=log:800:800:2"]);
+    assert_eq!(rows.len(), 2);
+    assert_eq!(rows[0]["frequency_domain"], rows[1]["frequency_domain"]);
+    assert_eq!(rows[1]["parameters"]["front.damping"], 800.0);
+    for (vary, words) in [
+        ("front.damping=100:900:0", "`front.damping`: N = 0"),
+        (
+            "front.damping=log:0:900:3",
+            "`front.damping`: a geometric range",
+        ),
+        (
+            "front.damping=log:-100:900:3",
+            "greater than 0, got -100 and 900",
+        ),
+        ("front.damping=100:900", "a range is FROM:TO:N"),
+        ("front.dampng=1,2", "unknown parameter `front.dampng`"),
+        ("control.law=1:2:3", "`control.law` takes words"),
+    ] {
+        let e = failure(&["sweep", "--vary", vary]);
+        assert!(e.contains(words), "{vary}: {e}");
+    }
+    let e = failure(&[
+        "sweep",
+        "--vary",
+        "front.damping=1,2",
+        "--vary",
+        "rear.damping=1,2",
+        "--vary",
+        "body.mass=1,2",
+        "--vary",
+        "road.speed=1,2",
+    ]);
+    assert!(e.contains("4 keys vary"), "{e}");
+    let e = failure(&["sweep", "--vary", "front.damping=1,2", "--metrics", "a_w"]);
+    assert!(e.contains("`a_w` is not a ride metric"), "{e}");
+}
+
+#[test]
+fn sweep_rows_with_errors_carry_the_message_of_the_vocabulary() {
+    let rows = sweep_rows(&[
+        "--vary",
+        "front.damping=-5,800",
+        "--vary",
+        "control.law=skyhook,sky",
+    ]);
+    let refused = failure(&["metrics", "--set", "front.damping=-5"]);
+    let message = rows[0]["error"].as_str().unwrap();
+    assert!(refused.contains(message), "{refused} / {message}");
+    assert_eq!(rows[0]["modes"], Value::Null);
+    assert_eq!(rows[0]["frequency_domain"], Value::Null);
+    assert!(rows[2]["error"].is_null());
+    assert!(rows[3]["error"].as_str().unwrap().contains("`control.law`"));
+    // A semi-active design has no modes and no spectral metrics, and says why.
+    let rows = sweep_rows(&[
+        "--set",
+        "control.law=skyhook",
+        "--vary",
+        "control.semiActive=true",
+        "--time",
+    ]);
+    assert!(rows[0]["error"].is_null());
+    assert_eq!(rows[0]["modes"], Value::Null);
+    assert!(
+        rows[0]["frequency_domain_note"]
+            .as_str()
+            .unwrap()
+            .contains("semi-active")
+    );
+    assert!(
+        rows[0]["time_domain"]["weighted_acceleration_rms_m_s2"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    // No suspension damping at all: the metrics are infinite, so the row is the error
+    // `halfcar metrics` gives.
+    let rows = sweep_rows(&["--set", "rear.damping=0", "--vary", "front.damping=0"]);
+    let refused = failure(&[
+        "metrics",
+        "--set",
+        "rear.damping=0",
+        "--set",
+        "front.damping=0",
+    ]);
+    let message = rows[0]["error"].as_str().unwrap();
+    assert!(refused.contains(message), "{refused} / {message}");
+}
+
+/// Starts a long study, reads `rows` rows, sends SIGINT and returns the whole output, the
+/// stderr and the exit code.
+#[cfg(unix)]
+fn interrupted(format: &str, rows: usize) -> (String, String, Option<i32>) {
+    use std::io::{BufRead as _, BufReader, Read as _};
+    use std::process::Stdio;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args([
+            "sweep",
+            format,
+            "--vary",
+            "front.damping=100:3000:300",
+            "--vary",
+            "rear.damping=100:3000:300",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut out = BufReader::new(child.stdout.take().unwrap());
+    let mut text = String::new();
+    let mut lines = 0;
+    while lines < rows {
+        assert_ne!(
+            out.read_line(&mut text).unwrap(),
+            0,
+            "the study ended early: {text}"
+        );
+        lines += 1;
+    }
+    let status = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    out.read_to_string(&mut text).unwrap();
+    let mut stderr = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
+    let code = child.wait().unwrap().code();
+    (text, stderr, code)
+}
+
+#[cfg(unix)]
+#[test]
+fn sweep_ctrl_c_leaves_complete_csv_rows_and_exit_130() {
+    let (text, stderr, code) = interrupted("--csv", 5);
+    assert_eq!(code, Some(130), "{stderr}");
+    assert!(text.ends_with('\n'));
+    let table = csv_rows(&text);
+    let written = table.len() - 1;
+    assert!((4..90_000).contains(&written), "{written} rows");
+    for (i, cells) in table[1..].iter().enumerate() {
+        assert_eq!(cells.len(), table[0].len(), "row {i}");
+        assert_eq!(cells[0], i.to_string());
+    }
+    assert!(
+        stderr.contains(&format!("interrupted: {written} of 90000 designs written")),
+        "{stderr}"
+    );
+    // stderr is not a terminal: no progress bar.
+    assert!(!stderr.contains("designs,"), "{stderr}");
+}
+
+#[cfg(unix)]
+#[test]
+fn sweep_ctrl_c_closes_the_json_document() {
+    // The opening (7 lines) and a few rows.
+    let (text, stderr, code) = interrupted("--json", 10);
+    assert_eq!(code, Some(130), "{stderr}");
+    let doc: Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"));
+    assert_eq!(doc["complete"], false);
+    assert_eq!(doc["designs"], 90_000);
+    let rows = doc["rows"].as_array().unwrap();
+    assert!(rows.len() >= 3 && rows.len() < 90_000);
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row["design"], i);
+        assert!(row["frequency_domain"]["weighted_acceleration_rms_m_s2"].is_f64());
+    }
+}

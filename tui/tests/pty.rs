@@ -1,5 +1,6 @@
 //! End to end: the real `halfcar` binary in a pseudo-terminal (portable-pty), its screen
-//! read back through a vt100 parser: switch screens, edit a value, read the results, quit.
+//! read back through a vt100 parser: switch screens, edit a value, read the results, quit;
+//! and `halfcar sweep`'s progress bar on a terminal's stderr.
 
 use std::io::{Read, Write};
 use std::sync::mpsc;
@@ -44,14 +45,6 @@ type Child = Box<dyn portable_pty::Child + Send + Sync>;
 
 /// Starts `halfcar` (no arguments) in an 80×24 pseudo-terminal.
 fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Write + Send>) {
-    let pair = native_pty_system()
-        .openpty(PtySize {
-            rows: 24,
-            cols: 80,
-            pixel_width: 0,
-            pixel_height: 0,
-        })
-        .expect("a pseudo-terminal");
     let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
     command.env("TERM", "xterm");
     if no_color {
@@ -60,6 +53,19 @@ fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Wr
         command.env_remove("NO_COLOR");
     }
     command.cwd(folder);
+    spawn(command)
+}
+
+/// Runs `command` in an 80×24 pseudo-terminal.
+fn spawn(command: CommandBuilder) -> (Child, Screen, Box<dyn Write + Send>) {
+    let pair = native_pty_system()
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .expect("a pseudo-terminal");
     let child = pair.slave.spawn_command(command).expect("halfcar starts");
     drop(pair.slave);
     let mut reader = pair.master.try_clone_reader().unwrap();
@@ -170,4 +176,64 @@ fn the_ui_runs_in_a_real_terminal() {
     press("q");
     let status = exit_status(&mut child, wait);
     assert!(status.success(), "exit status {status:?}");
+}
+
+/// `halfcar sweep ARGS > rows.csv` in a pseudo-terminal: stderr is the terminal, stdout a
+/// file.
+#[cfg(unix)]
+fn sweep_on_a_terminal(args: &str, folder: &std::path::Path) -> (Child, Screen) {
+    let mut command = CommandBuilder::new("/bin/sh");
+    command.arg("-c");
+    command.arg(format!(
+        "exec '{}' sweep {args} > rows.csv",
+        env!("CARGO_BIN_EXE_halfcar")
+    ));
+    command.env("TERM", "xterm");
+    command.cwd(folder);
+    let (child, screen, _keys) = spawn(command);
+    (child, screen)
+}
+
+#[cfg(unix)]
+#[test]
+fn a_long_sweep_shows_progress_on_a_terminal_and_clears_it() {
+    let dir = tempfile::tempdir().unwrap();
+    // 3,600 designs with their time responses: several seconds on two cores.
+    let (mut child, mut screen) = sweep_on_a_terminal(
+        "--vary front.damping=100:3000:60 --vary rear.damping=100:3000:60 --time --csv",
+        dir.path(),
+    );
+    let wait = Duration::from_secs(120);
+    let bar = screen.wait_for("/3600 designs", wait);
+    assert!(bar.contains(" left"), "{bar}");
+    let status = exit_status(&mut child, wait);
+    assert!(status.success(), "{status:?}");
+    // Every row was written, and the bar does not stay behind.
+    let rows = std::fs::read_to_string(dir.path().join("rows.csv")).unwrap();
+    assert_eq!(rows.lines().count(), 3601);
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while screen.parser.screen().contents().contains("designs") && Instant::now() < deadline {
+        if let Ok(bytes) = screen.output.recv_timeout(Duration::from_millis(100)) {
+            screen.parser.process(&bytes);
+        }
+    }
+    assert!(!screen.parser.screen().contents().contains("designs"));
+}
+
+#[cfg(unix)]
+#[test]
+fn a_short_sweep_shows_no_progress() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut child, mut screen) =
+        sweep_on_a_terminal("--vary front.damping=400,800 --csv", dir.path());
+    let status = exit_status(&mut child, Duration::from_secs(60));
+    assert!(status.success(), "{status:?}");
+    while let Ok(bytes) = screen.output.recv_timeout(Duration::from_millis(200)) {
+        screen.raw.extend_from_slice(&bytes);
+    }
+    // Nothing but the line ending the terminal gives the finished job.
+    let raw = String::from_utf8_lossy(&screen.raw);
+    assert!(raw.trim().is_empty(), "{raw:?}");
+    let rows = std::fs::read_to_string(dir.path().join("rows.csv")).unwrap();
+    assert_eq!(rows.lines().count(), 3);
 }

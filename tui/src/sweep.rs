@@ -1,0 +1,790 @@
+//! `halfcar sweep`: a design study on the core's sweep engine, written as CSV or JSON.
+//!
+//! Unlike the other subcommands it does not build one document and print it: rows are
+//! written in design order as soon as every design before them is done, so that a long
+//! study shows its results as it goes and an interrupted one leaves every finished row.
+//! Ctrl-C stops it (the designs in flight finish): the output then ends after the last
+//! complete row, a JSON document is closed with `"complete": false`, and the exit status
+//! is 130. A progress bar is drawn on stderr when stderr is a terminal and the study has
+//! run for a second. The numbers of a row are those of `halfcar metrics --json` for the
+//! same design: the same core code computes them and [`headless::metrics_fields`] writes
+//! them.
+
+use std::fmt::Write as _;
+use std::io::{IsTerminal as _, Write};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use halfcar_core::modes::ModeLabel;
+use halfcar_core::params::{RoadSource, Value};
+use halfcar_core::sweep::{
+    Completion, DesignResult, Level, Profiles, Shard, Sweep, SweepOptions, non_dominated,
+};
+use halfcar_core::{AnalysisOptions, Parameters, Signal};
+use serde_json::{Map, Value as Json, json};
+
+use crate::cli::{Format, ParameterArgs, SweepArgs};
+use crate::headless::{self, METRIC_NAMES, TimeDomain};
+use crate::load;
+
+/// Set by Ctrl-C: no design starts after it.
+static CANCEL: AtomicBool = AtomicBool::new(false);
+/// Ctrl-C presses so far: the second one ends the program at once.
+static INTERRUPTS: AtomicUsize = AtomicUsize::new(0);
+
+/// Exit status after Ctrl-C: 128 + SIGINT, as shells report it.
+const INTERRUPTED: u8 = 130;
+
+/// How long a study runs before its progress bar appears.
+const PROGRESS_DELAY: Duration = Duration::from_secs(1);
+
+/// The two domains a row has metrics in, by their field names.
+const FREQUENCY: &str = "frequency_domain";
+const TIME: &str = "time_domain";
+
+/// The modes, by label, in the order CSV columns take them.
+const MODE_LABELS: [ModeLabel; 4] = [
+    ModeLabel::Bounce,
+    ModeLabel::Pitch,
+    ModeLabel::FrontWheelHop,
+    ModeLabel::RearWheelHop,
+];
+/// The fields of a mode a row carries, as `halfcar modes --json` names them.
+const MODE_FIELDS: [&str; 3] = ["frequency_hz", "damped_frequency_hz", "damping_ratio"];
+
+/// Runs `halfcar sweep`; errors are printed, the exit status returned.
+pub fn main(parameters: &ParameterArgs, args: &SweepArgs) -> ExitCode {
+    let plan = match Plan::new(parameters, args) {
+        Ok(plan) => plan,
+        Err(message) => {
+            eprintln!("halfcar: error: {message}");
+            return ExitCode::FAILURE;
+        }
+    };
+    if let Err(e) = ctrlc::set_handler(|| {
+        if INTERRUPTS.fetch_add(1, Ordering::SeqCst) > 0 {
+            // A second Ctrl-C: the user does not want to wait for the designs in flight.
+            std::process::exit(i32::from(INTERRUPTED));
+        }
+        CANCEL.store(true, Ordering::SeqCst);
+    }) {
+        eprintln!("halfcar: error: cannot catch Ctrl-C: {e}");
+        return ExitCode::FAILURE;
+    }
+    let stdout = std::io::stdout().lock();
+    let outcome = plan.run(stdout, &CANCEL);
+    match outcome {
+        Ok(Ending::Complete | Ending::ReaderGone) => ExitCode::SUCCESS,
+        Ok(Ending::Interrupted { written }) => {
+            eprintln!(
+                "halfcar: interrupted: {written} of {} designs written",
+                plan.range.len()
+            );
+            ExitCode::from(INTERRUPTED)
+        }
+        Err(message) => {
+            eprintln!("halfcar: error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ending {
+    /// Every design of the range was written.
+    Complete,
+    /// The cancel flag stopped it after `written` rows.
+    Interrupted {
+        /// Rows written.
+        written: usize,
+    },
+    /// The reader closed the pipe (`halfcar sweep … | head`): its choice, not an error.
+    ReaderGone,
+}
+
+/// Which metrics of a domain are written.
+#[derive(Debug, Clone, PartialEq)]
+struct Selection {
+    /// Field names of [`METRIC_NAMES`], with `rms` split into `rms.SIGNAL`, in column order.
+    names: Vec<String>,
+}
+
+impl Selection {
+    fn all() -> Self {
+        Self {
+            names: METRIC_NAMES.iter().flat_map(|n| expand(n)).collect(),
+        }
+    }
+
+    fn parse(list: &str) -> Result<Self, String> {
+        let mut names = Vec::new();
+        for name in list.split(',').map(str::trim) {
+            if !is_metric(name) {
+                return Err(unknown_metric(name, "--metrics"));
+            }
+            for n in expand(name) {
+                if !names.contains(&n) {
+                    names.push(n);
+                }
+            }
+        }
+        Ok(Self { names })
+    }
+}
+
+/// `rms` stands for the RMS of every signal.
+fn expand(name: &str) -> Vec<String> {
+    if name == "rms" {
+        Signal::ALL
+            .iter()
+            .map(|s| format!("rms.{}", s.key()))
+            .collect()
+    } else {
+        vec![name.to_string()]
+    }
+}
+
+fn is_metric(name: &str) -> bool {
+    METRIC_NAMES.contains(&name)
+        || name
+            .strip_prefix("rms.")
+            .is_some_and(|key| Signal::ALL.iter().any(|s| s.key() == key))
+}
+
+fn unknown_metric(name: &str, option: &str) -> String {
+    format!(
+        "{option}: `{name}` is not a ride metric; the metrics are those of `halfcar metrics \
+         --json`: {}, rms (every signal) or rms.SIGNAL (one signal's RMS, e.g. \
+         rms.body.pitchAcceleration)",
+        METRIC_NAMES.join(", ")
+    )
+}
+
+/// One objective of `--pareto`: a domain and a numeric metric of it.
+#[derive(Debug, Clone, PartialEq)]
+struct Objective {
+    domain: &'static str,
+    name: String,
+}
+
+impl Objective {
+    fn parse(text: &str, time: bool) -> Result<Self, String> {
+        let (domain, name) = if let Some(name) = text.strip_prefix("time_domain.") {
+            if !time {
+                return Err(format!(
+                    "--pareto: `{text}` is a time-domain metric: add --time to simulate each \
+                     design"
+                ));
+            }
+            (TIME, name)
+        } else {
+            (
+                FREQUENCY,
+                text.strip_prefix("frequency_domain.").unwrap_or(text),
+            )
+        };
+        if !is_metric(name) {
+            return Err(unknown_metric(name, "--pareto"));
+        }
+        let words = [
+            "comfort",
+            "rms",
+            "front_first_lift_off_s",
+            "rear_first_lift_off_s",
+        ];
+        if words.contains(&name) {
+            return Err(format!(
+                "--pareto: `{name}` is not a number of every design; use a numeric metric such \
+                 as weighted_acceleration_rms_m_s2 or front_relative_tire_load"
+            ));
+        }
+        Ok(Self {
+            domain,
+            name: name.to_string(),
+        })
+    }
+
+    /// Its value in a row, when the row has it.
+    fn value(&self, row: &Map<String, Json>) -> Option<f64> {
+        let metrics = row.get(self.domain)?;
+        match self.name.strip_prefix("rms.") {
+            Some(signal) => metrics.get("rms")?.get(signal)?.as_f64(),
+            None => metrics.get(&self.name)?.as_f64(),
+        }
+    }
+}
+
+/// Everything `halfcar sweep` was asked for, checked before any design runs.
+pub struct Plan {
+    sweep: Sweep,
+    profiles: Profiles,
+    options: SweepOptions,
+    selection: Selection,
+    pareto: Option<[Objective; 2]>,
+    shard: Option<Shard>,
+    range: std::ops::Range<usize>,
+    format: Format,
+}
+
+impl Plan {
+    /// Reads the parameters and profile files and checks every option.
+    pub fn new(parameters: &ParameterArgs, args: &SweepArgs) -> Result<Self, String> {
+        let base = load::parameters(parameters)?;
+        base.validate().map_err(|e| e.to_string())?;
+        let varied: Vec<&str> = args.vary.iter().map(String::as_str).collect();
+        let sweep = Sweep::parse(base, &varied).map_err(|e| format!("--vary: {e}"))?;
+        let profiles = profiles(&sweep)?;
+        let options = SweepOptions {
+            analysis: AnalysisOptions {
+                time_step: args.dt,
+                duration: args.duration,
+                ..AnalysisOptions::default()
+            },
+            time: args.time,
+        };
+        options.analysis.validate().map_err(|e| e.to_string())?;
+        let selection = match &args.metrics {
+            Some(list) => Selection::parse(list)?,
+            None => Selection::all(),
+        };
+        let pareto = match &args.pareto {
+            None => None,
+            Some(list) => {
+                let names: Vec<&str> = list.split(',').map(str::trim).collect();
+                let [a, b] = names[..] else {
+                    return Err(format!(
+                        "--pareto {list}: give two metrics to minimise, M1,M2, e.g. \
+                         weighted_acceleration_rms_m_s2,front_relative_tire_load"
+                    ));
+                };
+                Some([
+                    Objective::parse(a, args.time)?,
+                    Objective::parse(b, args.time)?,
+                ])
+            }
+        };
+        let shard = args
+            .shard
+            .as_deref()
+            .map(Shard::parse)
+            .transpose()
+            .map_err(|e| format!("--shard: {e}"))?;
+        if shard.is_some() && pareto.is_some() {
+            return Err(
+                "--pareto needs every design of the study, and --shard runs a slice: run the \
+                 shards without --pareto and mark the front of the merged rows"
+                    .into(),
+            );
+        }
+        let range = shard.map_or(0..sweep.len(), |s| s.range(sweep.len()));
+        Ok(Self {
+            sweep,
+            profiles,
+            options,
+            selection,
+            pareto,
+            shard,
+            range,
+            format: args.format.or(Format::Csv),
+        })
+    }
+
+    /// Runs the study and writes it to `out`, stopping when `cancel` is set.
+    pub fn run(&self, mut out: impl Write, cancel: &AtomicBool) -> Result<Ending, String> {
+        let mut writer = RowWriter {
+            plan: self,
+            out: &mut out,
+            written: 0,
+            failure: None,
+        };
+        writer.write(&self.head());
+        let done = AtomicUsize::new(0);
+        let finished = AtomicBool::new(false);
+        let mut buffered = Vec::new();
+        let completion = std::thread::scope(|scope| {
+            if std::io::stderr().is_terminal() {
+                scope.spawn(|| show_progress(&done, self.range.len(), &finished));
+            }
+            let completion = self.sweep.run(
+                self.range.clone(),
+                &self.profiles,
+                &self.options,
+                cancel,
+                &done,
+                |result| {
+                    let row = self.row(&result);
+                    if self.pareto.is_some() {
+                        buffered.push(row);
+                    } else if writer.failure.is_none() && writer.row(row).is_err() {
+                        // Nobody reads the rest: start no more designs.
+                        cancel.store(true, Ordering::SeqCst);
+                    }
+                },
+            );
+            finished.store(true, Ordering::SeqCst);
+            completion
+        });
+        if let Some(objectives) = &self.pareto {
+            // The marks are among the rows written: all of them, or the finished ones
+            // after Ctrl-C.
+            let points: Vec<Option<(f64, f64)>> = buffered
+                .iter()
+                .map(|row| Some((objectives[0].value(row)?, objectives[1].value(row)?)))
+                .collect();
+            for (mut row, front) in buffered.into_iter().zip(non_dominated(&points)) {
+                row.insert("pareto".into(), json!(front));
+                if writer.row(row).is_err() {
+                    break;
+                }
+            }
+        }
+        let complete = completion == Completion::Complete;
+        // After a failed write nothing more is written, the tail included.
+        writer.write(&self.tail(complete));
+        match writer.failure.take() {
+            Some(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Ending::ReaderGone),
+            Some(e) => Err(format!("cannot write the output: {e}")),
+            None if complete => Ok(Ending::Complete),
+            None => Ok(Ending::Interrupted {
+                written: writer.written,
+            }),
+        }
+    }
+
+    /// The row of one design, with every metric (the selection applies when it is written).
+    fn row(&self, result: &DesignResult) -> Map<String, Json> {
+        let mut row = Map::new();
+        row.insert("design".into(), json!(result.index));
+        let values: Map<String, Json> = self
+            .sweep
+            .varied()
+            .iter()
+            .zip(&result.values)
+            .map(|(vary, value)| (vary.key.to_string(), value_json(value)))
+            .collect();
+        row.insert("parameters".into(), Json::Object(values));
+        let ride = result
+            .ride
+            .as_ref()
+            .map_err(ToString::to_string)
+            .and_then(|ride| {
+                let (spectral, note) = headless::spectral_or_note(
+                    ride.spectral_metrics
+                        .as_ref()
+                        .map(Option::as_ref)
+                        .map_err(|e| *e),
+                    ride.parameters.road.source,
+                );
+                // The check of `halfcar metrics`: a design whose metrics are not finite is an
+                // error, with the same message.
+                headless::check_metrics(
+                    spectral
+                        .iter()
+                        .chain(ride.time.as_ref().map(|t| &t.metrics)),
+                )?;
+                Ok((ride, spectral, note))
+            });
+        match ride {
+            Ok((ride, spectral, note)) => {
+                row.insert("error".into(), Json::Null);
+                let modes = ride.modes.as_ref().ok().map(|modes| {
+                    modes
+                        .iter()
+                        .map(|m| {
+                            let full = headless::mode_json(m);
+                            let mut mode = Map::new();
+                            for field in ["label"].into_iter().chain(MODE_FIELDS) {
+                                mode.insert(field.into(), full[field].clone());
+                            }
+                            Json::Object(mode)
+                        })
+                        .collect::<Vec<_>>()
+                });
+                row.insert("modes".into(), json!(modes));
+                let time = ride.time.as_ref().map(|t| TimeDomain {
+                    metrics: &t.metrics,
+                    start: t.initial,
+                    duration: t.duration,
+                    time_step: self.options.analysis.time_step,
+                });
+                row.extend(headless::metrics_fields(
+                    &ride.statics,
+                    spectral.as_ref(),
+                    note.as_deref(),
+                    time,
+                ));
+            }
+            Err(message) => {
+                row.insert("error".into(), json!(message));
+                row.insert("modes".into(), Json::Null);
+                for field in ["static_tire_load_n", FREQUENCY, "frequency_domain_note"] {
+                    row.insert(field.into(), Json::Null);
+                }
+                if self.options.time {
+                    row.insert(TIME.into(), Json::Null);
+                    row.insert("time_domain_run".into(), Json::Null);
+                }
+            }
+        }
+        row
+    }
+
+    /// Keeps the selected metrics of each domain, in column order.
+    fn select(&self, mut row: Map<String, Json>) -> Map<String, Json> {
+        for domain in [FREQUENCY, TIME] {
+            if let Some(Json::Object(metrics)) = row.get(domain) {
+                let mut kept = Map::new();
+                let mut rms = Map::new();
+                for name in &self.selection.names {
+                    match name.strip_prefix("rms.") {
+                        Some(signal) => {
+                            rms.insert(signal.into(), metrics["rms"][signal].clone());
+                        }
+                        None => {
+                            kept.insert(name.clone(), metrics[name.as_str()].clone());
+                        }
+                    }
+                }
+                if !rms.is_empty() {
+                    kept.insert("rms".into(), Json::Object(rms));
+                }
+                row.insert(domain.into(), Json::Object(kept));
+            }
+        }
+        row
+    }
+
+    /// The CSV column names.
+    fn columns(&self) -> Vec<String> {
+        let mut columns = vec!["design".to_string()];
+        columns.extend(self.sweep.varied().iter().map(|v| v.key.to_string()));
+        columns.push("error".into());
+        for label in MODE_LABELS {
+            for field in MODE_FIELDS {
+                columns.push(format!("modes.{}.{field}", label.key()));
+            }
+        }
+        columns.extend([
+            "static_tire_load_n.front".into(),
+            "static_tire_load_n.rear".into(),
+        ]);
+        let domain = |columns: &mut Vec<String>, domain: &str| {
+            columns.extend(self.selection.names.iter().map(|n| format!("{domain}.{n}")));
+        };
+        domain(&mut columns, FREQUENCY);
+        columns.push("frequency_domain_note".into());
+        if self.options.time {
+            domain(&mut columns, TIME);
+            for field in ["start", "duration_s", "time_step_s"] {
+                columns.push(format!("time_domain_run.{field}"));
+            }
+        }
+        if self.pareto.is_some() {
+            columns.push("pareto".into());
+        }
+        columns
+    }
+
+    /// The CSV cells of a row, in [`Plan::columns`] order.
+    fn cells(&self, row: &Map<String, Json>) -> Vec<String> {
+        let null = Json::Null;
+        let at = |value: Option<&Json>| csv_cell(value.unwrap_or(&null));
+        let mut cells = vec![at(row.get("design"))];
+        for vary in self.sweep.varied() {
+            cells.push(at(row["parameters"].get(vary.key)));
+        }
+        cells.push(at(row.get("error")));
+        let modes = row["modes"].as_array();
+        for label in MODE_LABELS {
+            let mode = modes.and_then(|m| m.iter().find(|m| m["label"] == label.key()));
+            for field in MODE_FIELDS {
+                cells.push(at(mode.and_then(|m| m.get(field))));
+            }
+        }
+        for axle in ["front", "rear"] {
+            cells.push(at(row["static_tire_load_n"].get(axle)));
+        }
+        let domain = |cells: &mut Vec<String>, domain: &str| {
+            for name in &self.selection.names {
+                let value = match name.strip_prefix("rms.") {
+                    Some(signal) => row[domain].get("rms").and_then(|r| r.get(signal)),
+                    None => row[domain].get(name.as_str()),
+                };
+                cells.push(at(value));
+            }
+        };
+        domain(&mut cells, FREQUENCY);
+        cells.push(at(row.get("frequency_domain_note")));
+        if self.options.time {
+            domain(&mut cells, TIME);
+            for field in ["start", "duration_s", "time_step_s"] {
+                cells.push(at(row["time_domain_run"].get(field)));
+            }
+        }
+        if self.pareto.is_some() {
+            cells.push(at(row.get("pareto")));
+        }
+        cells
+    }
+
+    /// What comes before the rows: the CSV header, or the JSON document's opening.
+    fn head(&self) -> String {
+        match self.format {
+            Format::Csv => {
+                let columns: Vec<String> = self.columns().iter().map(|c| csv_text(c)).collect();
+                format!("{}\n", columns.join(","))
+            }
+            Format::Json => {
+                let varied: Vec<Json> = self
+                    .sweep
+                    .varied()
+                    .iter()
+                    .map(|v| {
+                        let values: Vec<Json> = v
+                            .levels
+                            .iter()
+                            .map(|l| level_json(self.sweep.base(), v.key, l))
+                            .collect();
+                        json!({ "key": v.key, "values": values })
+                    })
+                    .collect();
+                let shard = self.shard.map(|s| {
+                    json!({ "index": s.index, "count": s.count, "first": self.range.start, "end": self.range.end })
+                });
+                let pareto = self.pareto.as_ref().map(|o| {
+                    o.iter()
+                        .map(|o| format!("{}.{}", o.domain, o.name))
+                        .collect::<Vec<_>>()
+                });
+                let mut head = String::from("{\n");
+                let fields = [
+                    ("varied", json!(varied)),
+                    ("designs", json!(self.sweep.len())),
+                    ("shard", json!(shard)),
+                    ("time", json!(self.options.time)),
+                    ("pareto", json!(pareto)),
+                ];
+                for (name, value) in fields {
+                    let _ = writeln!(head, "  {}: {},", json!(name), value);
+                }
+                head.push_str("  \"rows\": [\n");
+                head
+            }
+        }
+    }
+
+    /// What closes the output after the last row.
+    fn tail(&self, complete: bool) -> String {
+        match self.format {
+            Format::Csv => String::new(),
+            Format::Json => format!("\n  ],\n  \"complete\": {complete}\n}}\n"),
+        }
+    }
+}
+
+/// Writes rows as they come; the first write error stops it.
+struct RowWriter<'a, W: Write> {
+    plan: &'a Plan,
+    out: &'a mut W,
+    written: usize,
+    failure: Option<std::io::Error>,
+}
+
+impl<W: Write> RowWriter<'_, W> {
+    fn write(&mut self, text: &str) {
+        if self.failure.is_none()
+            && let Err(e) = self
+                .out
+                .write_all(text.as_bytes())
+                .and_then(|()| self.out.flush())
+        {
+            self.failure = Some(e);
+        }
+    }
+
+    /// One whole row, flushed, so that an interrupted run ends after a complete row.
+    fn row(&mut self, row: Map<String, Json>) -> Result<(), ()> {
+        let row = self.plan.select(row);
+        let text = match self.plan.format {
+            Format::Csv => {
+                let mut line = self.plan.cells(&row).join(",");
+                line.push('\n');
+                line
+            }
+            Format::Json => {
+                let separator = if self.written == 0 { "    " } else { ",\n    " };
+                format!("{separator}{}", Json::Object(row))
+            }
+        };
+        self.write(&text);
+        if self.failure.is_some() {
+            return Err(());
+        }
+        self.written += 1;
+        Ok(())
+    }
+}
+
+/// A parameter value as JSON: numbers, words, booleans.
+fn value_json(value: &Value) -> Json {
+    match value {
+        Value::Real(x) => json!(x),
+        Value::Integer(i) => json!(i),
+        Value::Text(t) => json!(t),
+        Value::Boolean(b) => json!(b),
+    }
+}
+
+/// A value of a varied key as the vocabulary reads it (`1e3` is 1000, `Skyhook` is
+/// `skyhook`), or as given when the vocabulary refuses it.
+fn level_json(base: &Parameters, key: &str, level: &Level) -> Json {
+    match level {
+        Level::Number(x) => json!(x),
+        Level::Text(t) => {
+            let mut params = base.clone();
+            match params.set_from_text(key, t).and_then(|()| params.get(key)) {
+                Ok(value) => value_json(&value),
+                Err(_) => json!(t),
+            }
+        }
+    }
+}
+
+/// A JSON value as one CSV cell: numbers as JSON writes them (the shortest text that reads
+/// back to the same number), null as an empty cell.
+fn csv_cell(value: &Json) -> String {
+    match value {
+        Json::Null => String::new(),
+        Json::String(s) => csv_text(s),
+        other => other.to_string(),
+    }
+}
+
+/// Text quoted when it holds a comma, a quote or a line break (RFC 4180).
+fn csv_text(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
+/// Draws the progress bar once the study has run for [`PROGRESS_DELAY`]; clears it when
+/// `finished` is set.
+fn show_progress(done: &AtomicUsize, total: usize, finished: &AtomicBool) {
+    let start = Instant::now();
+    let mut bar: Option<indicatif::ProgressBar> = None;
+    while !finished.load(Ordering::SeqCst) {
+        std::thread::sleep(Duration::from_millis(50));
+        if bar.is_none() && start.elapsed() >= PROGRESS_DELAY {
+            let b = indicatif::ProgressBar::with_draw_target(
+                Some(total as u64),
+                indicatif::ProgressDrawTarget::stderr(),
+            );
+            b.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{bar:30} {pos}/{len} designs, {per_sec}, {eta} left",
+                )
+                .expect("a valid template"),
+            );
+            bar = Some(b);
+        }
+        if let Some(b) = &bar {
+            b.set_position(done.load(Ordering::Relaxed) as u64);
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+}
+
+/// The samples of every profile road a design may drive: the base's file and each file a
+/// varied `road.profileFile` lists (paths as given, relative to the working folder).
+fn profiles(sweep: &Sweep) -> Result<Profiles, String> {
+    let mut profiles = Profiles::new();
+    let base = sweep.base();
+    if let Some(samples) = load::profile(base)? {
+        profiles.insert(base.road.profile_file.clone(), samples);
+    }
+    for vary in sweep
+        .varied()
+        .iter()
+        .filter(|v| v.key == "road.profileFile")
+    {
+        for level in &vary.levels {
+            let file = level.to_string();
+            if profiles.contains_key(&file) {
+                continue;
+            }
+            let mut params = Parameters::default();
+            params.road.source = RoadSource::Profile;
+            params.road.profile_file.clone_from(&file);
+            if let Some(samples) = load::profile(&params)? {
+                profiles.insert(file, samples);
+            }
+        }
+    }
+    Ok(profiles)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_metric_names_are_the_fields_of_the_metrics_document() {
+        let report = {
+            let p = Parameters::default();
+            halfcar_core::Analysis::run(&p, None, &AnalysisOptions::default()).unwrap()
+        };
+        let fields = headless::metrics_json(&report.time_metrics);
+        let mut names: Vec<&str> = fields
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(String::as_str)
+            .collect();
+        names.sort_unstable();
+        let mut expected = METRIC_NAMES.to_vec();
+        expected.sort_unstable();
+        assert_eq!(names, expected);
+    }
+
+    #[test]
+    fn csv_text_is_quoted_only_when_it_must_be() {
+        assert_eq!(csv_text("plain"), "plain");
+        assert_eq!(csv_text("a, b"), "\"a, b\"");
+        assert_eq!(csv_text("say \"no\""), "\"say \"\"no\"\"\"");
+        assert_eq!(csv_cell(&json!(0.1)), "0.1");
+        assert_eq!(csv_cell(&Json::Null), "");
+        assert_eq!(csv_cell(&json!(true)), "true");
+    }
+
+    #[test]
+    fn metrics_and_objectives_are_checked_by_name() {
+        let s = Selection::parse("weighted_acceleration_rms_m_s2, rms.body.pitch").unwrap();
+        assert_eq!(
+            s.names,
+            ["weighted_acceleration_rms_m_s2", "rms.body.pitch"]
+        );
+        assert_eq!(Selection::parse("rms").unwrap().names.len(), 22);
+        let e = Selection::parse("a_w").unwrap_err();
+        assert!(e.contains("`a_w` is not a ride metric"), "{e}");
+        assert!(Selection::parse("rms.body.nothing").is_err());
+        let o = Objective::parse("time_domain.front_relative_tire_load", true).unwrap();
+        assert_eq!(
+            (o.domain, o.name.as_str()),
+            (TIME, "front_relative_tire_load")
+        );
+        assert!(Objective::parse("time_domain.front_relative_tire_load", false).is_err());
+        assert!(
+            Objective::parse("comfort", false)
+                .unwrap_err()
+                .contains("not a number")
+        );
+        let o = Objective::parse("frequency_domain.rms.body.pitch", false).unwrap();
+        assert_eq!((o.domain, o.name.as_str()), (FREQUENCY, "rms.body.pitch"));
+    }
+}
