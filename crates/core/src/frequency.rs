@@ -53,17 +53,67 @@ pub fn state_response(
     let omega = std::f64::consts::TAU * frequency_hz;
     let u = excitation.input(omega);
     let jw = Complex::new(0.0, omega);
-    let elastic = model.stiffness - model.mass * (omega * omega);
-    let dynamic = elastic.zip_map(&model.damping, |k, c| Complex::new(k, c * omega));
-    let force = model.input_forces.map(Complex::from) * u;
-    let q = dynamic
-        .lu()
-        .solve(&force)
-        .unwrap_or_else(|| SVector::from_element(Complex::new(f64::NAN, f64::NAN)));
+    let dynamic: [[Complex<f64>; DOF]; DOF] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            Complex::new(
+                model.stiffness[(i, j)] - model.mass[(i, j)] * (omega * omega),
+                model.damping[(i, j)] * omega,
+            )
+        })
+    });
+    // Only the inputs that are not zero contribute (the road's two, or the one input).
+    let force: [Complex<f64>; DOF] = std::array::from_fn(|i| {
+        u.iter()
+            .enumerate()
+            .filter(|(_, uj)| **uj != Complex::new(0.0, 0.0))
+            .map(|(j, uj)| uj * model.input_forces[(i, j)])
+            .sum()
+    });
+    let q = solve_dof(dynamic, force).map_or_else(
+        || SVector::from_element(Complex::new(f64::NAN, f64::NAN)),
+        SVector::from,
+    );
     let mut x = SVector::<Complex<f64>, STATES>::zeros();
     x.fixed_rows_mut::<DOF>(0).copy_from(&q);
     x.fixed_rows_mut::<DOF>(DOF).copy_from(&(q * jw));
     x
+}
+
+/// Solves A·q = b for the 4×4 dynamic stiffness by Gaussian elimination with partial
+/// pivoting; `None` when A is singular. Written out because a spectral integral solves it
+/// about a thousand times, and nalgebra's general LU took a third of that time.
+fn solve_dof(
+    mut a: [[Complex<f64>; DOF]; DOF],
+    mut b: [Complex<f64>; DOF],
+) -> Option<[Complex<f64>; DOF]> {
+    for k in 0..DOF {
+        let pivot = (k..DOF)
+            .max_by(|&i, &j| a[i][k].norm_sqr().total_cmp(&a[j][k].norm_sqr()))
+            .expect("a row at or below the diagonal");
+        if a[pivot][k] == Complex::new(0.0, 0.0) {
+            return None;
+        }
+        a.swap(k, pivot);
+        b.swap(k, pivot);
+        let (upper, lower) = a.split_at_mut(k + 1);
+        let row_k = &upper[k];
+        for (offset, row) in lower.iter_mut().enumerate() {
+            let factor = row[k] / row_k[k];
+            for (x, above) in row[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
+                *x -= factor * above;
+            }
+            b[k + 1 + offset] -= factor * b[k];
+        }
+    }
+    let mut q = [Complex::new(0.0, 0.0); DOF];
+    for k in (0..DOF).rev() {
+        let mut sum = b[k];
+        for (x, qj) in a[k][k + 1..].iter().zip(&q[k + 1..]) {
+            sum -= x * qj;
+        }
+        q[k] = sum / a[k][k];
+    }
+    Some(q)
 }
 
 /// The complex response of every signal (rows in [`Signal::ALL`] order) per metre of road.
@@ -76,8 +126,16 @@ pub fn response_at(
     let u = excitation.input(std::f64::consts::TAU * frequency_hz);
     // Real matrices times complex vectors, as two real products each: a quarter of the
     // multiplications of promoting C and D to complex.
-    let re = model.c * x.map(|v| v.re) + model.d * u.map(|v| v.re);
-    let im = model.c * x.map(|v| v.im) + model.d * u.map(|v| v.im);
+    let mut re = model.c * x.map(|v| v.re);
+    let mut im = model.c * x.map(|v| v.im);
+    // Feedthrough of the inputs that are not zero only (two of six for a road).
+    for (j, uj) in u.iter().enumerate() {
+        if *uj != Complex::new(0.0, 0.0) {
+            let column = model.d.column(j);
+            re += column * uj.re;
+            im += column * uj.im;
+        }
+    }
     re.zip_map(&im, Complex::new)
 }
 
@@ -187,6 +245,38 @@ pub fn unwrap_degrees(wrapped: impl IntoIterator<Item = f64>) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_dof_solve_equals_a_general_lu() {
+        // The dynamic stiffness of the defaults from 0.01 to 100 Hz, and a matrix that
+        // needs row exchanges.
+        let model = HalfCarModel::passive(&Vehicle::default());
+        let mut cases: Vec<SMatrix<Complex<f64>, DOF, DOF>> = [0.01, 0.9, 1.1, 9.1, 100.0]
+            .iter()
+            .map(|f| {
+                let omega = std::f64::consts::TAU * f;
+                (model.stiffness - model.mass * (omega * omega))
+                    .zip_map(&model.damping, |k, c| Complex::new(k, c * omega))
+            })
+            .collect();
+        cases.push(SMatrix::from_fn(|i, j| {
+            Complex::new(((i * 3 + j * 5) % 7) as f64 - 3.0, (i + j) as f64 * 0.25)
+        }));
+        let b = SVector::<Complex<f64>, DOF>::from_fn(|i, _| Complex::new(1.0 + i as f64, -0.5));
+        for a in cases {
+            let expected = a.lu().solve(&b).unwrap();
+            let rows: [[Complex<f64>; DOF]; DOF] =
+                std::array::from_fn(|i| std::array::from_fn(|j| a[(i, j)]));
+            let got = SVector::from(solve_dof(rows, b.into()).unwrap());
+            assert!(
+                (got - expected).norm() <= 1e-12 * expected.norm(),
+                "{got} vs {expected}"
+            );
+            assert!((a * got - b).norm() <= 1e-12 * b.norm() * a.norm());
+        }
+        let singular = [[Complex::new(1.0, 0.0); DOF]; DOF];
+        assert!(solve_dof(singular, [Complex::new(1.0, 0.0); DOF]).is_none());
+    }
     use crate::params::Vehicle;
     use std::f64::consts::TAU;
 
