@@ -5,10 +5,10 @@
 //! study shows its results as it goes and an interrupted one leaves every finished row.
 //! Ctrl-C stops it (the designs in flight finish): the output then ends after the last
 //! complete row, a JSON document is closed with `"complete": false`, and the exit status
-//! is 130. A progress bar is drawn on stderr when stderr is a terminal and the study has
-//! run for a second. The numbers of a row are those of `halfcar metrics --json` for the
-//! same design: the same core code computes them and [`headless::metrics_fields`] writes
-//! them.
+//! is 130. A progress bar is drawn on stderr when stderr is a terminal (and stdout is not)
+//! and the study has run for a second. The numbers of a row are those of `halfcar metrics
+//! --json` for the same design: the same core code computes them and
+//! [`headless::metrics_fields`] writes them.
 
 use std::fmt::Write as _;
 use std::io::{IsTerminal as _, Write};
@@ -304,7 +304,9 @@ impl Plan {
         let finished = AtomicBool::new(false);
         let mut buffered = Vec::new();
         let completion = std::thread::scope(|scope| {
-            if std::io::stderr().is_terminal() {
+            // Rows written to the same terminal would be overdrawn by the bar, and show
+            // the progress themselves.
+            if std::io::stderr().is_terminal() && !std::io::stdout().is_terminal() {
                 scope.spawn(|| show_progress(&done, self.range.len(), &finished));
             }
             let completion = self.sweep.run(

@@ -222,6 +222,33 @@ fn a_long_sweep_shows_progress_on_a_terminal_and_clears_it() {
 
 #[cfg(unix)]
 #[test]
+fn a_sweep_writing_its_rows_to_the_terminal_shows_no_bar_over_them() {
+    let dir = tempfile::tempdir().unwrap();
+    // The study of the test above, which runs long enough for a bar, rows on the terminal.
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    for arg in "sweep --vary front.damping=100:3000:60 --vary rear.damping=100:3000:60 --time --csv"
+        .split(' ')
+    {
+        command.arg(arg);
+    }
+    command.env("TERM", "xterm");
+    command.cwd(dir.path());
+    let (mut child, mut screen, _keys) = spawn(command);
+    let status = exit_status(&mut child, Duration::from_secs(120));
+    assert!(status.success(), "{status:?}");
+    while let Ok(bytes) = screen.output.recv_timeout(Duration::from_millis(200)) {
+        screen.raw.extend_from_slice(&bytes);
+    }
+    let raw = String::from_utf8_lossy(&screen.raw);
+    assert!(
+        raw.contains("\n3599,3000.0,3000.0,"),
+        "the last row is missing"
+    );
+    assert!(!raw.contains("designs,"), "a progress bar was drawn");
+}
+
+#[cfg(unix)]
+#[test]
 fn a_short_sweep_shows_no_progress() {
     let dir = tempfile::tempdir().unwrap();
     let (mut child, mut screen) =
