@@ -125,18 +125,26 @@ pub fn response_at(
     let x = state_response(model, excitation, frequency_hz);
     let u = excitation.input(std::f64::consts::TAU * frequency_hz);
     // Real matrices times complex vectors, as two real products each: a quarter of the
-    // multiplications of promoting C and D to complex.
-    let mut re = model.c * x.map(|v| v.re);
-    let mut im = model.c * x.map(|v| v.im);
-    // Feedthrough of the inputs that are not zero only (two of six for a road).
-    for (j, uj) in u.iter().enumerate() {
-        if *uj != Complex::new(0.0, 0.0) {
-            let column = model.d.column(j);
-            re += column * uj.re;
-            im += column * uj.im;
+    // multiplications of promoting C and D to complex. Column by column over the
+    // matrices' contiguous storage (column-major), which the compiler vectorises; only
+    // the inputs that are not zero (two of six for a road) add feedthrough.
+    let mut re = [0.0; SIGNALS];
+    let mut im = [0.0; SIGNALS];
+    let mut add = |column: &[f64], v: Complex<f64>| {
+        for ((r, i), c) in re.iter_mut().zip(im.iter_mut()).zip(column) {
+            *r += c * v.re;
+            *i += c * v.im;
+        }
+    };
+    for (column, v) in model.c.as_slice().chunks_exact(SIGNALS).zip(x.iter()) {
+        add(column, *v);
+    }
+    for (column, v) in model.d.as_slice().chunks_exact(SIGNALS).zip(u.iter()) {
+        if *v != Complex::new(0.0, 0.0) {
+            add(column, *v);
         }
     }
-    re.zip_map(&im, Complex::new)
+    SVector::from_fn(|i, _| Complex::new(re[i], im[i]))
 }
 
 /// Most points a frequency grid may have.
