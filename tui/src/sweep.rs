@@ -317,8 +317,11 @@ impl Plan {
                 &done,
                 |result| {
                     let row = self.row(&result);
-                    if self.pareto.is_some() {
-                        buffered.push(row);
+                    if let Some(objectives) = &self.pareto {
+                        // Held until the end: keep the objectives and the selected metrics
+                        // only.
+                        let point = objectives[0].value(&row).zip(objectives[1].value(&row));
+                        buffered.push((self.select(row), point));
                     } else if writer.failure.is_none() && writer.row(row).is_err() {
                         // Nobody reads the rest: start no more designs.
                         cancel.store(true, Ordering::SeqCst);
@@ -328,14 +331,11 @@ impl Plan {
             finished.store(true, Ordering::SeqCst);
             completion
         });
-        if let Some(objectives) = &self.pareto {
+        if self.pareto.is_some() {
             // The marks are among the rows written: all of them, or the finished ones
             // after Ctrl-C.
-            let points: Vec<Option<(f64, f64)>> = buffered
-                .iter()
-                .map(|row| Some((objectives[0].value(row)?, objectives[1].value(row)?)))
-                .collect();
-            for (mut row, front) in buffered.into_iter().zip(non_dominated(&points)) {
+            let points: Vec<Option<(f64, f64)>> = buffered.iter().map(|(_, p)| *p).collect();
+            for ((mut row, _), front) in buffered.into_iter().zip(non_dominated(&points)) {
                 row.insert("pareto".into(), json!(front));
                 if writer.row(row).is_err() {
                     break;
