@@ -9,10 +9,12 @@
 //! - `sweep/one_design`: one `Analysis::ride` (modes, statics, spectral metrics) of the
 //!   defaults, the in-run baseline of `sweep/damping_50x50`: 2,500 designs of front and
 //!   rear damping (100…3000 N·s/m each) on every core; its throughput line is designs/s,
-//!   its time / 2500 the wall-clock µs per design.
+//!   its time / 2500 the wall-clock µs per design. A last line prints both, best of a few
+//!   runs: designs/s, µs per design, the single design and the speed-up.
 
 use std::hint::black_box;
 use std::sync::atomic::{AtomicBool, AtomicUsize};
+use std::time::Instant;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
@@ -184,6 +186,43 @@ fn sweep(c: &mut Criterion) {
         });
     });
     group.finish();
+    // The figures the issue asks for, in one line: the best of a few runs of each, taken
+    // back to back (criterion's lines above give the spread).
+    let best = |runs: usize, work: &dyn Fn()| {
+        (0..runs)
+            .map(|_| {
+                let start = Instant::now();
+                work();
+                start.elapsed().as_secs_f64()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let one = best(200, &|| {
+        black_box(Analysis::ride(&p, None, &options.analysis, false).unwrap());
+    });
+    let whole = best(3, &|| {
+        study.run(
+            0..study.len(),
+            &Profiles::new(),
+            &options,
+            &AtomicBool::new(false),
+            &AtomicUsize::new(0),
+            |r| {
+                black_box(r);
+            },
+        );
+    });
+    let per_design = whole / study.len() as f64;
+    println!(
+        "sweep/damping_50x50 on {} threads: {:.3} s, {:.0} designs/s, {:.0} µs per design; one \
+         design alone {:.0} µs (speed-up per design {:.2})",
+        rayon::current_num_threads(),
+        whole,
+        1.0 / per_design,
+        per_design * 1e6,
+        one * 1e6,
+        one / per_design
+    );
 }
 
 criterion_group!(benches, step, analysis, road, sweep);
