@@ -619,8 +619,8 @@ pub fn spectral_or_note(
     }
 }
 
-/// Refuses metrics that are not finite, as every document does (`what` and the number
-/// named in the message).
+/// Refuses metrics that are not finite, as every document does; the message names the
+/// number.
 pub fn check_metrics<'a>(metrics: impl IntoIterator<Item = &'a RideMetrics>) -> Result<(), String> {
     for m in metrics {
         refuse_non_finite_numbers("ride metric", metric_numbers(m))?;
