@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{4fe9be29-e6a6-8779-1d1a-8fc4c2d57b15}" description="Planar half-car ride model (bounce, pitch, front and rear wheel hop) driven by a road profile and four force inputs (strut actuators, body force and moment), with an optional built-in controller; exact stepping" version="0.1.0" generationTool="halfcar-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCar" guid="{39ac53e2-c116-7a10-47a2-8e220599b611}" description="Planar half-car ride model (bounce, pitch, front and rear wheel hop) driven by a road profile and four force inputs (strut actuators, body force and moment), with an optional built-in controller; exact stepping" version="0.1.0" generationTool="halfcar-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCar" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="HalfCar" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1"/>
   <UnitDefinitions>
@@ -60,7 +60,7 @@
   <TypeDefinitions>
     <SimpleType name="RoadSource" description="where the road elevation under the tyres comes from">
       <Enumeration>
-        <Item name="Gillespie" value="1" description="random road from the Gillespie PSD (road.G0, road.nu0)"/>
+        <Item name="Gillespie" value="1" description="random road from the Gillespie PSD (road.G0, road.nu0, road.nuMin)"/>
         <Item name="ISO8608" value="2" description="random road of an ISO 8608 class (road.isoClass)"/>
         <Item name="Bump" value="3" description="a single bump (road.event*)"/>
         <Item name="Pothole" value="4" description="a single pothole (road.event*)"/>
@@ -367,6 +367,10 @@
     <!-- index 66 -->
     <ScalarVariable name="control.maxDamping" valueReference="130" description="largest damping of the semi-active damper (at least control.minDamping) (c_max); rule: must be a finite number greater than or equal to 0" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0.0" start="5000.0"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="road.nuMin" valueReference="131" description="lowest wavenumber of a Gillespie road, cycles/m: lower lines are left out (nu_min); rule: must be a finite number greater than 0" causality="parameter" variability="fixed">
+      <Real unit="1/m" min="0.0" start="0.01"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

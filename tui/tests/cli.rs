@@ -237,6 +237,36 @@ fn road_csv_covers_one_length_and_json_reports_the_band() {
     assert_eq!(iso["nu_max"].as_f64(), Some(2.83));
 }
 
+/// Issue 10: a 1 km road of 1000 harmonics had 2.6 m RMS elevation (hills); road.nuMin
+/// (0.01 cycles/m by default) keeps it a road, and the old road is one --set away.
+#[test]
+fn a_long_road_stays_a_road_and_the_floor_is_a_parameter() {
+    let long = [
+        "road",
+        "--json",
+        "--set",
+        "road.length=1000",
+        "--set",
+        "road.harmonics=1000",
+    ];
+    let v = json(&long);
+    let rms = v["rms_m"].as_f64().unwrap();
+    assert!(rms > 0.03 && rms < 0.033, "{rms}");
+    // The band starts half a line below the first line at or above 0.01 cycles/m.
+    assert!((v["nu_min"].as_f64().unwrap() - 0.0095).abs() < 1e-12);
+    let hills = json(&with(&long, &["--set", "road.nuMin=0.0001"]));
+    assert!(hills["rms_m"].as_f64().unwrap() > 2.6);
+    // A floor above the top line leaves no road: refused, naming both keys.
+    let err = failure(&["road", "--set", "road.nuMin=0.6"]);
+    assert!(
+        err.contains("`road.nuMin` = 0.6") && err.contains("`road.harmonics`/`road.length`"),
+        "{err}"
+    );
+    let params = json(&["params", "--json"]);
+    let listed = params.to_string();
+    assert!(listed.contains("road.nuMin"), "{listed}");
+}
+
 #[test]
 fn simulate_csv_has_time_then_every_signal() {
     let csv = stdout(&["simulate", "--csv", "--dt", "0.01", "--duration", "2"]);

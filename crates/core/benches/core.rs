@@ -139,7 +139,7 @@ fn road(c: &mut Criterion) {
     };
     c.bench_function("road/synthesis_1km_1cm_1000_harmonics", |b| {
         b.iter(|| {
-            let road = HarmonicRoad::synthesize(psd, 1000.0, 1000, black_box(1));
+            let road = HarmonicRoad::synthesize(psd, 1000.0, 1000, black_box(1), 0.0);
             road.sample(0.0, 0.01, 100_001)
         });
     });

@@ -11,6 +11,7 @@ use std::fmt;
 pub use toml_file::TomlError;
 
 use crate::control::{Control, ControlLaw};
+use crate::road::synthesis::{harmonic_wavenumber, is_above_floor};
 
 /// Standard gravity used for every static quantity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -73,7 +74,7 @@ impl Default for Vehicle {
 /// Where the road elevation under the tyres comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RoadSource {
-    /// Random road from the Gillespie PSD (road.G0, road.nu0).
+    /// Random road from the Gillespie PSD (road.G0, road.nu0, road.nuMin).
     Gillespie,
     /// Random road from an ISO 8608 class (road.isoClass).
     Iso8608,
@@ -192,6 +193,9 @@ pub struct RoadParameters {
     pub roughness_magnitude: f64,
     /// Gillespie cutoff wavenumber ν_0, cycles/m.
     pub cutoff_wavenumber: f64,
+    /// Lowest wavenumber ν_min of a Gillespie road, cycles/m: harmonics below it are silent,
+    /// so that a long road does not turn into hills (the PSD grows like ν⁻⁴ below ν_0).
+    pub lowest_wavenumber: f64,
     /// Length L_r of the generated road, m; the random road repeats with this period.
     pub length: f64,
     /// Number N of harmonic components of the random road.
@@ -220,6 +224,9 @@ impl Default for RoadParameters {
             source: RoadSource::Gillespie,
             roughness_magnitude: 3.8e-6,
             cutoff_wavenumber: 0.164,
+            // A 100 m wavelength: the first line of the default 100 m road, which so stays
+            // the road of the paper bit for bit.
+            lowest_wavenumber: 0.01,
             length: 100.0,
             harmonics: 50,
             seed: 1,
@@ -813,6 +820,15 @@ pub static PARAMETERS: &[ParameterSpec] = &[
         road.cutoff_wavenumber
     ),
     real_parameter!(
+        "road.nuMin",
+        "nu_min",
+        "1/m",
+        Rule::Positive,
+        limits::WAVENUMBER,
+        "lowest wavenumber of a Gillespie road, cycles/m: lower lines are left out",
+        road.lowest_wavenumber
+    ),
+    real_parameter!(
         "road.length",
         "L_r",
         "m",
@@ -1054,6 +1070,24 @@ impl Parameters {
         for spec in PARAMETERS {
             spec.check(&spec.get(self))?;
         }
+        let road = &self.road;
+        if road.source == RoadSource::Gillespie {
+            let top = harmonic_wavenumber(road.harmonics as usize, road.length);
+            if !is_above_floor(top, road.lowest_wavenumber) {
+                return Err(ParameterError::Inconsistent {
+                    keys: ["road.nuMin", "road.harmonics"],
+                    message: format!(
+                        "`road.nuMin` = {} cycles/m lies above the top line of the road, \
+                         `road.harmonics`/`road.length` = {}/{} m = {} cycles/m: no harmonic \
+                         would be left; lower road.nuMin or raise road.harmonics",
+                        short_number(road.lowest_wavenumber),
+                        road.harmonics,
+                        short_number(road.length),
+                        short_number(top)
+                    ),
+                });
+            }
+        }
         let control = &self.control;
         if control.min_damping > control.max_damping {
             return Err(ParameterError::Inconsistent {
@@ -1223,6 +1257,39 @@ mod tests {
         p.validate().unwrap();
         p.set_from_text("control.semiActive", "TRUE").unwrap();
         assert!(p.control.semi_active);
+    }
+
+    #[test]
+    fn the_lowest_wavenumber_must_lie_below_the_top_line_of_a_gillespie_road() {
+        let mut p = Parameters::default();
+        assert_eq!(p.get("road.nuMin").unwrap(), Value::Real(0.01));
+        // 50 lines over 100 m reach 0.5 cycles/m: the top line itself is allowed.
+        p.set_from_text("road.nuMin", "0.5").unwrap();
+        p.validate().unwrap();
+        p.set_from_text("road.nuMin", "0.6").unwrap();
+        let err = p.validate().unwrap_err();
+        let message = err.to_string();
+        assert!(
+            matches!(err, ParameterError::Inconsistent { keys, .. } if keys[0] == "road.nuMin"),
+            "{err:?}"
+        );
+        assert!(message.contains("`road.nuMin` = 0.6 cycles/m"), "{message}");
+        assert!(
+            message.contains("`road.harmonics`/`road.length` = 50/100 m = 0.5 cycles/m"),
+            "{message}"
+        );
+        // More harmonics reach it; so does another source, which has no floor.
+        p.set_from_text("road.harmonics", "60").unwrap();
+        p.validate().unwrap();
+        p.set_from_text("road.harmonics", "50").unwrap();
+        p.set_from_text("road.source", "iso8608").unwrap();
+        p.validate().unwrap();
+        // The rule and the limits of a wavenumber.
+        for text in ["0", "-0.01", "NaN", "1e-5", "1000"] {
+            let message = p.set_from_text("road.nuMin", text).unwrap_err().to_string();
+            assert!(message.contains("road.nuMin"), "{message}");
+            assert!(message.contains(&format!("value {text} ")), "{message}");
+        }
     }
 
     #[test]

@@ -69,6 +69,7 @@ impl Road {
                     params.length,
                     params.harmonics as usize,
                     params.seed,
+                    lowest_wavenumber(params),
                 ))
             }
             RoadSource::Profile => Road::Profile(profile.ok_or_else(|| {
@@ -154,6 +155,16 @@ impl Road {
     }
 }
 
+/// The lowest wavenumber a random road keeps, cycles/m: `road.nuMin` for the Gillespie
+/// PSD, which grows like ν⁻⁴ below ν_0 without end; 0 for ISO 8608, whose band
+/// (0.011…2.83 cycles/m) already bounds it (docs/model.md §4.2).
+pub fn lowest_wavenumber(params: &RoadParameters) -> f64 {
+    match params.source {
+        RoadSource::Gillespie => params.lowest_wavenumber,
+        _ => 0.0,
+    }
+}
+
 /// The PSD a random source uses, if any.
 pub fn psd_of(params: &RoadParameters) -> Option<RoadPsd> {
     match params.source {
@@ -165,5 +176,93 @@ pub fn psd_of(params: &RoadParameters) -> Option<RoadPsd> {
             class: params.iso_class,
         }),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::RoadSummary;
+
+    /// FNV-1a 64 of the little-endian bytes of each value: one number for a whole profile.
+    fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {
+        let mut hash = 0xcbf2_9ce4_8422_2325_u64;
+        for byte in values.into_iter().flat_map(f64::to_le_bytes) {
+            hash = (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        hash
+    }
+
+    /// `road.nuMin` (0.01 by default) must leave the paper's default road exactly as it
+    /// was. The figures are those of `halfcar road --csv` and `--json` at commit aa13f67,
+    /// before road.nuMin existed: three samples, the variances, and the fingerprint of all
+    /// 1001 elevations of the CSV (each printed in Rust's shortest round-trip form, so the
+    /// file holds the exact bits).
+    #[test]
+    fn the_default_road_is_the_one_from_before_the_floor_bit_for_bit() {
+        let road = Road::from_parameters(&RoadParameters::default(), None).unwrap();
+        let summary = RoadSummary::of(&road);
+        let z: Vec<f64> = summary.samples.iter().map(|s| s.1).collect();
+        assert_eq!(z.len(), 1001);
+        assert_eq!(z[0].to_bits(), (-0.089_165_977_220_713_1_f64).to_bits());
+        assert_eq!(z[1].to_bits(), (-0.088_952_509_097_002_35_f64).to_bits());
+        assert_eq!(z[373].to_bits(), 0.130_418_347_270_024_22_f64.to_bits());
+        assert_eq!(
+            summary.sample_variance.to_bits(),
+            0.006_922_727_926_665_958_f64.to_bits()
+        );
+        assert_eq!(
+            summary.expected_variance.unwrap().to_bits(),
+            0.006_922_727_926_665_96_f64.to_bits()
+        );
+        assert_eq!(summary.band, Some((0.005, 0.505)));
+        assert_eq!(fingerprint(z), 0x4db2_867a_3b12_3dff);
+    }
+
+    /// Issue 10: without a floor the 1 km road of 1000 harmonics had 2.63 m RMS elevation
+    /// (hills, not roughness); with the default floor it keeps the wavelengths up to 100 m
+    /// and about 32 mm, the variance of ∫G dν over 0.0095…1.0005 cycles/m.
+    #[test]
+    fn a_long_road_stays_a_road() {
+        let mut params = RoadParameters {
+            length: 1000.0,
+            harmonics: 1000,
+            ..RoadParameters::default()
+        };
+        let rms = |params: &RoadParameters| {
+            let road = Road::from_parameters(params, None).unwrap();
+            RoadSummary::of(&road).sample_variance.sqrt()
+        };
+        let (g0, nu0) = (3.8e-6, 0.164);
+        let (a, b): (f64, f64) = (0.0095, 1.0005);
+        let closed_form = g0 / (2.0 * std::f64::consts::PI).powi(2)
+            * ((1.0 / a - 1.0 / b) + nu0 * nu0 * (1.0 / a.powi(3) - 1.0 / b.powi(3)) / 3.0);
+        let floored = rms(&params);
+        assert!((floored - closed_form.sqrt()).abs() < 1e-9, "{floored}");
+        assert!(floored > 0.03 && floored < 0.033, "{floored}");
+        params.lowest_wavenumber = 1e-4;
+        let unbounded = rms(&params);
+        assert!(unbounded > 2.6 && unbounded < 2.65, "{unbounded}");
+    }
+
+    /// The floor belongs to the Gillespie PSD only: ISO 8608 keeps its own band whatever
+    /// road.nuMin says.
+    #[test]
+    fn the_floor_applies_to_gillespie_roads_only() {
+        let mut params = RoadParameters {
+            length: 1000.0,
+            harmonics: 1000,
+            ..RoadParameters::default()
+        };
+        let Road::Harmonic(floored) = Road::from_parameters(&params, None).unwrap() else {
+            panic!("a random road");
+        };
+        // Lines 1..9 (0.001..0.009 cycles/m) lie below 0.01 and are silent; line 10 sounds.
+        assert!(floored.amplitudes[..9].iter().all(|a| *a == 0.0));
+        assert!(floored.amplitudes[9] > 0.0);
+        params.source = RoadSource::Iso8608;
+        let iso_default = Road::from_parameters(&params, None).unwrap();
+        params.lowest_wavenumber = 1.5;
+        assert_eq!(Road::from_parameters(&params, None).unwrap(), iso_default);
     }
 }

@@ -210,7 +210,7 @@ mod tests {
             roughness_magnitude: 3.8e-6,
             cutoff_wavenumber: 0.164,
         };
-        let road = HarmonicRoad::synthesize(psd, 40.0, 12, 3);
+        let road = HarmonicRoad::synthesize(psd, 40.0, 12, 3, 0.0);
         let (speed, wheelbase) = (p.road.speed, p.vehicle.wheelbase());
         let delay = wheelbase / speed;
         let dt = 2e-4;

@@ -139,7 +139,7 @@ pub const ENUMERATIONS: [Enumeration; 4] = [
             (
                 "Gillespie",
                 "gillespie",
-                "random road from the Gillespie PSD (road.G0, road.nu0)",
+                "random road from the Gillespie PSD (road.G0, road.nu0, road.nuMin)",
             ),
             (
                 "ISO8608",
@@ -254,11 +254,16 @@ pub struct FmuParameter {
     pub kind: Kind,
 }
 
+/// Parameters of the core that came after the control parameters: they take the value
+/// references after the last one, so that every earlier parameter keeps its own.
+const APPENDED: [&str; 1] = ["road.nuMin"];
+
 /// Every parameter of the FMU: the core's vocabulary except the text parameter
 /// `road.profileFile` (an FMU reads no files), with `road.sampleInterval` after the road
-/// parameters (so that the value references of the first FMU stay where they were).
+/// parameters (so that the value references of the first FMU stay where they were) and the
+/// [`APPENDED`] ones last.
 pub fn fmu_parameters() -> Vec<FmuParameter> {
-    let mut list: Vec<FmuParameter> = PARAMETERS
+    let (appended, mut list): (Vec<FmuParameter>, Vec<FmuParameter>) = PARAMETERS
         .iter()
         .filter_map(|spec| {
             let kind = match spec.rule {
@@ -282,7 +287,7 @@ pub fn fmu_parameters() -> Vec<FmuParameter> {
                 kind,
             })
         })
-        .collect();
+        .partition(|p| APPENDED.contains(&p.key));
     let after_road = list
         .iter()
         .rposition(|p| p.key.starts_with("road."))
@@ -295,6 +300,7 @@ pub fn fmu_parameters() -> Vec<FmuParameter> {
             kind: Kind::Real,
         },
     );
+    list.extend(appended);
     list
 }
 

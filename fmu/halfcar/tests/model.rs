@@ -204,6 +204,40 @@ fn the_damping_range_is_checked_when_initialization_ends() {
     m.exit_initialization().unwrap();
 }
 
+/// road.nuMin is a parameter of HalfCar.fmu (value reference 131, after every older one):
+/// the road under the tyres is the core's road with that floor, and a floor above the top
+/// line is refused when initialization ends, naming both keys.
+#[test]
+fn the_road_floor_is_a_parameter_checked_when_initialization_ends() {
+    assert_eq!(parameter("road.nuMin"), 131);
+    assert_eq!(parameter("control.maxDamping"), 130);
+    let mut m = HalfCar::new(Interface::CoSimulation);
+    m.set_real(parameter("road.nuMin"), 0.6).unwrap();
+    let error = m.exit_initialization().unwrap_err();
+    assert!(
+        error.contains("road.nuMin") && error.contains("road.harmonics"),
+        "{error}"
+    );
+    // A 1 km road of 1000 lines with the floor at 0.02 cycles/m: the core's road.
+    m.set_real(parameter("road.length"), 1000.0).unwrap();
+    m.set_integer(parameter("road.harmonics"), 1000).unwrap();
+    m.set_real(parameter("road.nuMin"), 0.02).unwrap();
+    m.setup_experiment(0.0, None);
+    m.exit_initialization().unwrap();
+    let mut p = Parameters::default();
+    p.road.length = 1000.0;
+    p.road.harmonics = 1000;
+    p.road.lowest_wavenumber = 0.02;
+    let road = Road::from_parameters(&p.road, None).unwrap();
+    let front = vr(Variable::Signal(Signal::FrontRoadElevation));
+    for k in 1..=50 {
+        m.do_step(f64::from(k - 1) * 0.01, 0.01).unwrap();
+        let x = p.road.speed * f64::from(k) * 0.01;
+        let z = m.real(front).unwrap();
+        assert!((z - road.elevation(x)).abs() < 1e-12, "x {x}: {z}");
+    }
+}
+
 #[test]
 fn a_failed_multi_value_set_changes_nothing() {
     let mut m = HalfCar::new(Interface::CoSimulation);

@@ -116,6 +116,7 @@ pub fn road_fields(params: &Parameters) -> Vec<Field> {
         RoadSource::Gillespie => {
             keys.push(Field::si("road.G0", "m/cycle"));
             keys.push(Field::si("road.nu0", "cycles/m"));
+            keys.push(Field::si("road.nuMin", "cycles/m"));
             keys.extend(random);
         }
         RoadSource::Iso8608 => {
@@ -357,8 +358,10 @@ pub fn render_form(
     let road = fields.first().is_some_and(|f| f.key.starts_with("road."));
     // The vehicle form's symbols (c_sky) and keys (control.groundhookDamping) are the
     // longest: its unit column is narrower than the road form's (m/cycle).
+    // The road form's symbols run to six characters (nu_min), its names to thirteen
+    // (eventPosition); a wider value (‹ gillespie ›) takes its room from the name.
     let (name_width, value_width, unit_width) = match (road, wide) {
-        (true, _) => (14, 13, 8),
+        (true, _) => (13, 12, 8),
         (false, true) => (51, 14, 6),
         (false, false) => (28, 10, 6),
     };
@@ -403,7 +406,7 @@ pub fn render_form(
         let name: String = name.chars().take(name_width).collect();
         let symbol = if spec.symbol == "-" { "" } else { spec.symbol };
         let symbol = if road {
-            format!(" {symbol:<5}")
+            format!(" {symbol:<6} ")
         } else {
             format!(" {symbol:<5} ")
         };

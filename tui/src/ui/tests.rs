@@ -538,10 +538,17 @@ fn decade_gridlines_are_drawn_where_the_decades_fall() {
 #[test]
 fn an_edit_that_would_freeze_the_ui_is_refused() {
     let mut app = app();
+    // The Road fields: source, profileFile, G0, nu0, nuMin, length, harmonics, seed, speed.
+    // 1e6 m (the longest road the limits allow; 1e8 is refused by the limit itself) needs
+    // more than 50 lines and a floor below 0.01 cycles/m to be a road at all.
+    keys(
+        &mut app,
+        "2jjjj<Enter><C-u>0.0001<Enter>jj<Enter><C-u>100<Enter>",
+    );
+    assert_eq!(app.params.road.lowest_wavenumber, 1e-4);
+    assert_eq!(app.params.road.harmonics, 100);
     let before = app.params.clone();
-    // road.length is the fifth Road field (source, profileFile, G0, nu0, length).
-    // 1e6 m (the longest road the limits allow; 1e8 is now refused by the limit itself).
-    keys(&mut app, "2jjjj<Enter><C-u>1000000<Enter>");
+    keys(&mut app, "k<Enter><C-u>1000000<Enter>");
     assert_eq!(app.params, before);
     let (text, kind) = app.status.clone().unwrap();
     assert_eq!(kind, StatusKind::Error);
@@ -551,9 +558,26 @@ fn an_edit_that_would_freeze_the_ui_is_refused() {
     assert_eq!(app.params.road.length, 2000.0);
     // 100000 harmonics over 2000 m would sum 1e10 terms: refused.
     keys(&mut app, "j<Enter><C-u>100000<Enter>");
-    assert_eq!(app.params.road.harmonics, 50);
+    assert_eq!(app.params.road.harmonics, 100);
     let (text, _) = app.status.clone().unwrap();
     assert!(text.contains("lower road.harmonics"), "{text}");
+}
+
+/// road.nuMin is edited on the Road screen; a floor above the top line of the road is
+/// refused in the field with the core's message, which names both keys.
+#[test]
+fn the_road_floor_is_edited_and_checked_against_the_top_line() {
+    let mut app = app();
+    keys(&mut app, "2jjjj<Enter><C-u>0.6<Enter>");
+    assert_eq!(app.params.road.lowest_wavenumber, 0.01);
+    let error = app.editor.as_ref().and_then(|e| e.error.clone()).unwrap();
+    assert!(
+        error.contains("`road.nuMin` = 0.6") && error.contains("`road.harmonics`"),
+        "{error}"
+    );
+    keys(&mut app, "<C-u>0.02<Enter>");
+    assert_eq!(app.params.road.lowest_wavenumber, 0.02);
+    assert_eq!(app.results.road.band.unwrap().0, 0.015);
 }
 
 #[test]

@@ -75,7 +75,7 @@ mod tests {
             cutoff_wavenumber: 0.164,
         };
         let length = 200.0;
-        let road = HarmonicRoad::synthesize(psd, length, 400, 9);
+        let road = HarmonicRoad::synthesize(psd, length, 400, 9, 0.0);
         let samples = 4096;
         let dx = length / f64::from(samples);
         let z: Vec<f64> = (0..samples)
@@ -109,7 +109,7 @@ mod tests {
             class: crate::params::IsoClass::C,
         };
         let length = 2000.0;
-        let road = HarmonicRoad::synthesize(psd, length, 4000, 21);
+        let road = HarmonicRoad::synthesize(psd, length, 4000, 21, 0.0);
         let dx = 0.1;
         let z: Vec<f64> = (0..20_000)
             .map(|k| road.elevation(f64::from(k) * dx))

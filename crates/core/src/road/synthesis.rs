@@ -3,7 +3,9 @@
 //! Harmonic i (1…N) sits at ν_i = i/L so the road repeats exactly with its length L, and
 //! stands for the band [(i − ½)/L, (i + ½)/L]. Its amplitude is A_i = √(2·∫ G dν) over that
 //! band: the mid-point value G(ν_i)·Δν would miss much of the variance where G falls like
-//! ν⁻⁴. Phases are uniform on [0, 2π) from ChaCha20 seeded with the road seed, whose output
+//! ν⁻⁴. A harmonic whose line lies below the lowest wavenumber ν_min is silent (A_i = 0):
+//! without that floor a long road would gather the ν⁻⁴ growth of the Gillespie PSD into
+//! hills. Phases are uniform on [0, 2π) from ChaCha20 seeded with the road seed, whose output
 //! is fixed by its specification, so a seed gives the same road on every platform.
 
 use std::f64::consts::TAU;
@@ -40,22 +42,61 @@ fn unit_interval(rng: &mut ChaCha20Rng) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
+/// ν_i = i/L, cycles/m, as every part of the synthesis computes it (the spacing 1/L rounded
+/// once, then multiplied), so that the floor test of [`is_above_floor`] sees the same number
+/// in the synthesis and in `Parameters::validate`.
+pub fn harmonic_wavenumber(i: usize, length: f64) -> f64 {
+    i as f64 * (1.0 / length)
+}
+
+/// Whether a harmonic line `nu` lies at or above the lowest wavenumber `floor`. A line that
+/// equals the floor in exact arithmetic may round to a few ulps below it (3·(1/300) is not
+/// 0.01): 1e-12 relative keeps it, since the user who writes 0.01 means that line.
+pub fn is_above_floor(nu: f64, floor: f64) -> bool {
+    nu >= floor * (1.0 - 1e-12)
+}
+
 impl HarmonicRoad {
-    /// Draws a road of `harmonics` components over `length` from `psd`.
-    pub fn synthesize(psd: RoadPsd, length: f64, harmonics: usize, seed: u64) -> Self {
+    /// Draws a road of `harmonics` components over `length` from `psd`; harmonics whose line
+    /// lies below `lowest_wavenumber` (cycles/m; 0 for none) are silent.
+    ///
+    /// A silent harmonic still draws its phase, so the phases of the others do not depend
+    /// on the floor, and a floor at or below the first line 1/L gives the road without a
+    /// floor bit for bit.
+    pub fn synthesize(
+        psd: RoadPsd,
+        length: f64,
+        harmonics: usize,
+        seed: u64,
+        lowest_wavenumber: f64,
+    ) -> Self {
         let mut rng = ChaCha20Rng::seed_from_u64(seed);
         let spacing = 1.0 / length;
-        let wavenumbers: Vec<f64> = (1..=harmonics).map(|i| i as f64 * spacing).collect();
+        let wavenumbers: Vec<f64> = (1..=harmonics)
+            .map(|i| harmonic_wavenumber(i, length))
+            .collect();
         let amplitudes = wavenumbers
             .iter()
-            .map(|nu| (2.0 * psd.band_integral(nu - spacing / 2.0, nu + spacing / 2.0)).sqrt())
+            .map(|&nu| {
+                if is_above_floor(nu, lowest_wavenumber) {
+                    (2.0 * psd.band_integral(nu - spacing / 2.0, nu + spacing / 2.0)).sqrt()
+                } else {
+                    0.0
+                }
+            })
             .collect();
         let phases = (0..harmonics)
             .map(|_| TAU * unit_interval(&mut rng))
             .collect();
         let (lo, hi) = psd.support();
+        // The first sounding harmonic's band starts half a spacing below its line. With no
+        // silent harmonic that is 0.5·spacing, the same number as before the floor existed.
+        let first = wavenumbers
+            .iter()
+            .position(|&nu| is_above_floor(nu, lowest_wavenumber))
+            .unwrap_or(harmonics);
         let band = (
-            (0.5 * spacing).max(lo),
+            ((first as f64 + 0.5) * spacing).max(lo),
             ((harmonics as f64 + 0.5) * spacing).min(hi),
         );
         Self {
@@ -268,9 +309,9 @@ mod tests {
 
     #[test]
     fn same_seed_same_road_other_seed_other_road() {
-        let a = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1);
-        let b = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1);
-        let c = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 2);
+        let a = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1, 0.0);
+        let b = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1, 0.0);
+        let c = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 2, 0.0);
         assert_eq!(a, b);
         assert_ne!(a.phases, c.phases);
         assert!(a.phases.iter().all(|p| (0.0..TAU).contains(p)));
@@ -287,7 +328,7 @@ mod tests {
         // A phase is the top 53 bits of one draw, scaled to [0, 2π).
         let mut rng = ChaCha20Rng::seed_from_u64(1);
         let first = rng.next_u64();
-        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 3, 1);
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 3, 1, 0.0);
         assert_eq!(
             road.phases[0],
             TAU * ((first >> 11) as f64 / (1u64 << 53) as f64)
@@ -301,7 +342,7 @@ mod tests {
             (gillespie(), 250.0, 2000),
             (RoadPsd::Iso8608 { class: IsoClass::D }, 400.0, 1000),
         ] {
-            let road = HarmonicRoad::synthesize(psd, length, n, 7);
+            let road = HarmonicRoad::synthesize(psd, length, n, 7, 0.0);
             let samples = 8 * n;
             let z: Vec<f64> = (0..samples)
                 .map(|k| road.elevation(length * k as f64 / samples as f64))
@@ -320,7 +361,7 @@ mod tests {
     /// Why band integrals: at the lowest wavenumbers the mid-point rule G(ν_i)·Δν is far off.
     #[test]
     fn midpoint_rule_would_miss_variance_at_low_wavenumbers() {
-        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1);
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1, 0.0);
         let dnu = 0.01;
         let midpoint = gillespie().density(road.wavenumbers[0]) * dnu;
         let band = road.amplitudes[0].powi(2) / 2.0;
@@ -330,13 +371,13 @@ mod tests {
     #[test]
     fn iso_band_is_clipped_and_outside_harmonics_are_silent() {
         let iso = RoadPsd::Iso8608 { class: IsoClass::B };
-        let road = HarmonicRoad::synthesize(iso, 100.0, 400, 3);
+        let road = HarmonicRoad::synthesize(iso, 100.0, 400, 3, 0.0);
         assert_eq!(road.band, (0.011, 2.83));
         // Harmonic 300 (2.995..3.005 cycles/m) lies above the ISO band.
         assert_eq!(road.amplitudes[299], 0.0);
         // At L = 200 m harmonic 1 covers 0.0025..0.0075 (outside), harmonic 2 covers
         // 0.0075..0.0125, of which 0.011..0.0125 is inside.
-        let road = HarmonicRoad::synthesize(iso, 200.0, 10, 3);
+        let road = HarmonicRoad::synthesize(iso, 200.0, 10, 3, 0.0);
         assert_eq!(road.amplitudes[0], 0.0);
         let inside = iso.band_integral(0.011, 0.0125);
         assert!((road.amplitudes[1] - (2.0 * inside).sqrt()).abs() < 1e-15);
@@ -347,7 +388,7 @@ mod tests {
         // 100 m / 0.02 m = 5000 samples a period; 3 periods and a bit; harmonics above
         // half the period (here up to 6000 > 2500) alias exactly as the samples do.
         for harmonics in [50, 6000] {
-            let road = HarmonicRoad::synthesize(gillespie(), 100.0, harmonics, 11);
+            let road = HarmonicRoad::synthesize(gillespie(), 100.0, harmonics, 11, 0.0);
             let (dx, wheelbase) = (0.02, 2.84);
             assert_eq!(road.samples_per_period(dx), Some(5000));
             let pairs = road.sample_pair(3.0, dx, 16_000, wheelbase);
@@ -364,7 +405,7 @@ mod tests {
 
     #[test]
     fn a_period_table_holds_every_sample_of_a_commensurate_walk() {
-        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 2);
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 2, 0.0);
         let table = road.periodic_pairs(0.02, 2.84, 10_000).unwrap();
         assert_eq!(table.len(), 5000);
         for k in [0usize, 1, 4999, 5000, 12_345] {
@@ -382,7 +423,7 @@ mod tests {
 
     #[test]
     fn rotating_phasors_equal_direct_evaluation() {
-        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 11);
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 11, 0.0);
         // 100 m / 0.0213 m is not whole: the phasor path.
         let (dx, wheelbase) = (0.0213, 2.84);
         assert_eq!(road.samples_per_period(dx), None);
@@ -396,7 +437,7 @@ mod tests {
 
     #[test]
     fn single_track_sampling_equals_direct_evaluation() {
-        let road = HarmonicRoad::synthesize(gillespie(), 1000.0, 1000, 4);
+        let road = HarmonicRoad::synthesize(gillespie(), 1000.0, 1000, 4, 0.0);
         let z = road.sample(-5.0, 0.01, 2000);
         let z_phasor = road.sample(-5.0, 0.010_000_1, 2000);
         for (k, v) in z_phasor.iter().enumerate().step_by(11) {
@@ -408,9 +449,47 @@ mod tests {
         }
     }
 
+    /// A floor at or below the first line changes nothing, bit for bit; a higher one
+    /// silences exactly the lines below it and leaves every other amplitude and every phase
+    /// as it was, and the band and the variance follow the lines that sound.
+    #[test]
+    fn the_lowest_wavenumber_silences_the_lines_below_it_and_nothing_else() {
+        let free = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1, 0.0);
+        for floor in [1e-4, 0.005, 0.01] {
+            assert_eq!(
+                HarmonicRoad::synthesize(gillespie(), 100.0, 50, 1, floor),
+                free,
+                "{floor}"
+            );
+        }
+        let free = HarmonicRoad::synthesize(gillespie(), 1000.0, 1000, 4, 0.0);
+        let floored = HarmonicRoad::synthesize(gillespie(), 1000.0, 1000, 4, 0.0105);
+        assert_eq!(floored.phases, free.phases);
+        assert_eq!(floored.wavenumbers, free.wavenumbers);
+        // Lines 0.001…0.010 lie below 0.0105; line 11 (0.011) is the first that sounds.
+        assert!(floored.amplitudes[..10].iter().all(|a| *a == 0.0));
+        assert_eq!(floored.amplitudes[10..], free.amplitudes[10..]);
+        // The band starts half a spacing below the first line that sounds.
+        assert_eq!(floored.band, (0.0105, 1.0005));
+        let expected = gillespie().band_integral(0.0105, 1.0005);
+        assert!((floored.variance() - expected).abs() < 1e-12 * expected);
+        assert_eq!(floored.expected_variance(), expected);
+    }
+
+    /// 17·(1/1700) rounds below 0.01; the floor 0.01 still keeps that line, as the user who
+    /// writes 0.01 on a 1700 m road means it.
+    #[test]
+    fn a_line_that_rounds_just_below_the_floor_is_kept() {
+        assert!(harmonic_wavenumber(17, 1700.0) < 0.01);
+        let road = HarmonicRoad::synthesize(gillespie(), 1700.0, 30, 2, 0.01);
+        assert_eq!(road.amplitudes[15], 0.0);
+        assert!(road.amplitudes[16] > 0.0);
+        assert!(!is_above_floor(0.01 * (1.0 - 1e-9), 0.01));
+    }
+
     #[test]
     fn profile_repeats_with_its_length() {
-        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 5);
+        let road = HarmonicRoad::synthesize(gillespie(), 100.0, 50, 5, 0.0);
         for x in [0.0, 13.7, 99.9] {
             assert!((road.elevation(x) - road.elevation(x + 1000.0)).abs() < 1e-14);
             assert!((road.elevation(x) - road.elevation(x - 100.0)).abs() < 1e-14);
