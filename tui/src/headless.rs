@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use halfcar_core::analysis::{NotLinear, RoadSummary};
+use halfcar_core::analysis::{NotLinear, RoadSummary, WheelHopOutOfReach};
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
 use halfcar_core::inputs::InputSeries;
 use halfcar_core::metrics::{RideMetrics, response_psd, road_psd_in_time, spectral_metrics};
@@ -288,6 +288,7 @@ fn closed_loop(params: &Parameters) -> bool {
 pub fn road_command(ctx: &Context, format: Format) -> Result<String, String> {
     let road = ctx.road()?;
     let summary = RoadSummary::within_budget(&road).map_err(|e| e.to_string())?;
+    let warnings = road_warnings(ctx, &road)?;
     refuse_non_finite_numbers(
         "road",
         summary
@@ -321,9 +322,18 @@ pub fn road_command(ctx: &Context, format: Format) -> Result<String, String> {
                 "sample_variance_m2": summary.sample_variance,
                 "rms_m": summary.sample_variance.sqrt(),
                 "iri_m_per_km": summary.iri,
+                "warnings": warnings,
             }))
         }
     })
+    .inspect(|_| print_warnings(&warnings))
+}
+
+/// What the road alone cannot show the car: a random road whose top line at the speed
+/// stays below a wheel hop (the core's [`WheelHopOutOfReach`]).
+fn road_warnings(ctx: &Context, road: &Road) -> Result<Vec<String>, String> {
+    let out_of_reach = WheelHopOutOfReach::of(&ctx.params, road).map_err(|e| e.to_string())?;
+    Ok(out_of_reach.iter().map(ToString::to_string).collect())
 }
 
 /// Options of `halfcar simulate`.
@@ -394,6 +404,9 @@ fn warnings(ctx: &Context, road: &Road, dt: f64, run: Run<'_>) -> Vec<String> {
             ));
         }
     }
+    // A car whose modes cannot be found gets no such warning: the analyses report that
+    // failure as their error, and simulate does not need the modes.
+    out.extend(road_warnings(ctx, road).unwrap_or_default());
     if let Some(series) = inputs {
         let closest = series
             .time

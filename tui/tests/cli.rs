@@ -267,6 +267,42 @@ fn a_long_road_stays_a_road_and_the_floor_is_a_parameter() {
     assert!(listed.contains("road.nuMin"), "{listed}");
 }
 
+/// Issue 10: a road whose top line at the speed stays below wheel hop cannot excite the
+/// wheels; `road` says so in its JSON and on stderr, the analyses on stderr, with both
+/// figures.
+#[test]
+fn a_road_below_wheel_hop_is_warned_about_with_both_figures() {
+    let v = json(&["road", "--json"]);
+    assert_eq!(v["warnings"], serde_json::json!([]));
+    let slow = ["road", "--json", "--set", "road.speed=18"];
+    let out = halfcar().args(slow).assert().success().get_output().clone();
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let warnings = v["warnings"].as_array().unwrap();
+    assert_eq!(warnings.len(), 1);
+    let text = warnings[0].as_str().unwrap();
+    assert!(text.contains("is 9.000 Hz"), "{text}");
+    assert!(text.contains("front wheel hop at 9.144 Hz"), "{text}");
+    assert!(text.contains("cannot excite the wheels"), "{text}");
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("halfcar: warning:") && err.contains(text),
+        "{err}"
+    );
+    for command in ["summary", "metrics", "simulate"] {
+        let out = halfcar()
+            .args([command, "--set", "road.speed=18"])
+            .assert()
+            .success()
+            .get_output()
+            .clone();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(err.contains("wheel hop at 9.144 Hz"), "{command}: {err}");
+    }
+    // More lines reach wheel hop again at the same speed.
+    let v = json(&with(&slow, &["--set", "road.harmonics=60"]));
+    assert_eq!(v["warnings"], serde_json::json!([]));
+}
+
 #[test]
 fn simulate_csv_has_time_then_every_signal() {
     let csv = stdout(&["simulate", "--csv", "--dt", "0.01", "--duration", "2"]);

@@ -9,7 +9,7 @@ use std::fmt;
 use crate::frequency::{Excitation, FrequencyResponse, log_grid};
 use crate::metrics::{RideMetrics, spectral_metrics, time_metrics};
 use crate::model::HalfCarModel;
-use crate::modes::{ModalError, Mode, modes};
+use crate::modes::{ModalError, Mode, ModeLabel, modes};
 use crate::params::short_number;
 use crate::params::{ParameterError, Parameters};
 use crate::road::{MAX_HARMONIC_WORK, MAX_ROAD_SAMPLES, ProfileRoad, Road, RoadError, iri};
@@ -196,6 +196,89 @@ impl RoadSummary {
     }
 }
 
+/// A random road whose highest line, driven at the speed, lies below a wheel-hop
+/// frequency: the road holds no roughness at that resonance, so the wheel and tyre metrics
+/// miss the motion that usually sets them (docs/model.md §4.2).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelHopOutOfReach {
+    /// The highest wavenumber that carries roughness, cycles/m.
+    pub top_wavenumber: f64,
+    /// The forward speed, m/s.
+    pub speed: f64,
+    /// The wheel-hop modes above the road's top frequency: label and natural frequency, Hz.
+    pub modes: Vec<(ModeLabel, f64)>,
+}
+
+impl WheelHopOutOfReach {
+    /// The road's top temporal frequency, top wavenumber × speed, Hz.
+    pub fn top_frequency_hz(&self) -> f64 {
+        self.top_wavenumber * self.speed
+    }
+
+    /// Checks a road against the modes of the car that drives it at `speed`. `None` when
+    /// the road is not random, or when its top line reaches every wheel-hop frequency.
+    pub fn check(road: &Road, speed: f64, modes: &[Mode]) -> Option<Self> {
+        let Road::Harmonic(h) = road else {
+            return None;
+        };
+        // Silent harmonics (below road.nuMin, outside the ISO band) carry nothing.
+        let top_wavenumber = h
+            .wavenumbers
+            .iter()
+            .zip(&h.amplitudes)
+            .rev()
+            .find(|(_, a)| **a > 0.0)
+            .map(|(nu, _)| *nu)?;
+        let top = top_wavenumber * speed;
+        let modes: Vec<(ModeLabel, f64)> = modes
+            .iter()
+            .filter(|m| matches!(m.label, ModeLabel::FrontWheelHop | ModeLabel::RearWheelHop))
+            .filter(|m| m.frequency_hz > top)
+            .map(|m| (m.label, m.frequency_hz))
+            .collect();
+        (!modes.is_empty()).then_some(Self {
+            top_wavenumber,
+            speed,
+            modes,
+        })
+    }
+
+    /// [`WheelHopOutOfReach::check`] with the modes of `parameters`' car: the closed loop
+    /// of an active controller, the passive plant of a semi-active one (whose damper moves
+    /// the damping, not the masses and springs that set the frequency).
+    pub fn of(parameters: &Parameters, road: &Road) -> Result<Option<Self>, ModalError> {
+        if !matches!(road, Road::Harmonic(_)) {
+            return Ok(None);
+        }
+        let model = if parameters.control.is_linear() {
+            HalfCarModel::new(&parameters.vehicle, &parameters.control)
+        } else {
+            HalfCarModel::passive(&parameters.vehicle)
+        };
+        Ok(Self::check(road, parameters.road.speed, &modes(&model)?))
+    }
+}
+
+impl fmt::Display for WheelHopOutOfReach {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let below = self
+            .modes
+            .iter()
+            .map(|(label, hz)| format!("the {} at {hz:.3} Hz", label.key()))
+            .collect::<Vec<_>>()
+            .join(" and ");
+        write!(
+            f,
+            "the road's top line, {} cycles/m at {} m/s, is {:.3} Hz, below {below}: the \
+             road cannot excite the wheels at their resonance; raise road.harmonics (or \
+             road.speed) until road.harmonics/road.length × road.speed passes it",
+            short_number(self.top_wavenumber),
+            short_number(self.speed),
+            self.top_frequency_hz()
+        )
+    }
+}
+
 /// `n` elevations of `road` from `start` every `dx` metres.
 fn sample(road: &Road, start: f64, dx: f64, n: usize) -> Vec<f64> {
     match road {
@@ -225,6 +308,8 @@ pub struct Analysis {
     pub time_response: TimeResponse,
     /// Ride metrics of the time response.
     pub time_metrics: RideMetrics,
+    /// Set when the road's top line at the speed cannot reach a wheel-hop frequency.
+    pub wheel_hop_out_of_reach: Option<WheelHopOutOfReach>,
 }
 
 /// The analyses of a linear car (passive, or with an active controller).
@@ -332,6 +417,10 @@ impl Analysis {
         )
         .map_err(AnalysisError::Simulation)?;
         let time_metrics = time_metrics(&time_response, &statics);
+        let wheel_hop_out_of_reach = match &linear {
+            Ok(l) => WheelHopOutOfReach::check(&road, speed, &l.modes),
+            Err(_) => WheelHopOutOfReach::of(parameters, &road).map_err(AnalysisError::Modes)?,
+        };
         Ok(Self {
             parameters: parameters.clone(),
             model,
@@ -341,6 +430,93 @@ impl Analysis {
             initial,
             time_response,
             time_metrics,
+            wheel_hop_out_of_reach,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::RoadSource;
+
+    fn reach(parameters: &Parameters) -> Option<WheelHopOutOfReach> {
+        let road = Road::from_parameters(&parameters.road, None).unwrap();
+        WheelHopOutOfReach::of(parameters, &road).unwrap()
+    }
+
+    /// The default road reaches 0.5 cycles/m × 20 m/s = 10 Hz, past both wheel hops at
+    /// 9.144 Hz; at 18 m/s it stops at 9 Hz, below both, and the message names both figures.
+    #[test]
+    fn a_road_whose_top_line_stays_below_wheel_hop_is_named() {
+        let mut p = Parameters::default();
+        assert_eq!(reach(&p), None);
+        p.road.speed = 18.0;
+        let warning = reach(&p).expect("9 Hz is below 9.144 Hz");
+        assert_eq!(warning.top_wavenumber, 0.5);
+        assert!((warning.top_frequency_hz() - 9.0).abs() < 1e-12);
+        let labels: Vec<ModeLabel> = warning.modes.iter().map(|m| m.0).collect();
+        assert!(labels.contains(&ModeLabel::FrontWheelHop));
+        assert!(labels.contains(&ModeLabel::RearWheelHop));
+        let hop = modes(&HalfCarModel::passive(&p.vehicle)).unwrap();
+        for (label, hz) in &warning.modes {
+            let mode = hop.iter().find(|m| m.label == *label).unwrap();
+            assert_eq!(*hz, mode.frequency_hz);
+            assert!(*hz > 9.0 && *hz < 9.2, "{hz}");
+        }
+        let message = warning.to_string();
+        assert!(
+            message.contains("0.5 cycles/m at 18 m/s, is 9.000 Hz"),
+            "{message}"
+        );
+        assert!(message.contains("front wheel hop at 9.14"), "{message}");
+        assert!(message.contains("rear wheel hop at 9.1"), "{message}");
+        // The analysis carries the same finding.
+        let analysis = Analysis::run(&p, None, &AnalysisOptions::default()).unwrap();
+        assert_eq!(analysis.wheel_hop_out_of_reach, Some(warning));
+        // A stiffer rear tyre lifts only the rear wheel hop: one of the two is reached.
+        p.road.speed = 19.0;
+        p.vehicle.rear_tire_stiffness = 400_000.0;
+        let one = reach(&p).expect("the rear wheel hop is above 9.5 Hz");
+        assert_eq!(one.modes.len(), 1);
+        assert_eq!(one.modes[0].0, ModeLabel::RearWheelHop);
+    }
+
+    /// Lines that carry nothing do not count: an ISO road's lines above 2.83 cycles/m are
+    /// silent, so 4 cycles/m of lines at 2 m/s reach only about 5.7 Hz.
+    #[test]
+    fn silent_lines_above_the_iso_band_do_not_count() {
+        let mut p = Parameters::default();
+        p.road.source = RoadSource::Iso8608;
+        p.road.harmonics = 400;
+        p.road.speed = 2.0;
+        let warning = reach(&p).expect("2.83 cycles/m × 2 m/s is below wheel hop");
+        assert!(
+            warning.top_wavenumber <= 2.835 && warning.top_wavenumber > 2.82,
+            "{}",
+            warning.top_wavenumber
+        );
+        // Events and profiles are broadband: no line, no finding.
+        p.road.source = RoadSource::Bump;
+        assert_eq!(reach(&p), None);
+    }
+
+    /// A semi-active car has no modes of its own; the finding uses its passive plant.
+    #[test]
+    fn a_semi_active_car_is_checked_with_its_passive_plant() {
+        let mut p = Parameters::default();
+        p.control = crate::control::Control {
+            law: crate::control::ControlLaw::Skyhook,
+            semi_active: true,
+            ..p.control
+        };
+        p.road.speed = 18.0;
+        let analysis = Analysis::run(&p, None, &AnalysisOptions::default()).unwrap();
+        assert!(analysis.linear.is_err());
+        let mut passive = p.clone();
+        passive.control.semi_active = false;
+        passive.control.law = crate::control::ControlLaw::Passive;
+        assert_eq!(analysis.wheel_hop_out_of_reach, reach(&passive));
+        assert!(analysis.wheel_hop_out_of_reach.is_some());
     }
 }

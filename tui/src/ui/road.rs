@@ -1,6 +1,7 @@
 //! Screen 2, Road: the source and its parameters, the speed and the seed; the profile
 //! (distance against elevation) and its PSD on log-log axes with the band the synthesis uses.
 
+use halfcar_core::modes::ModeLabel;
 use halfcar_core::road::psd_of;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -68,6 +69,32 @@ fn stats(app: &App) -> Vec<Line<'static>> {
             lo * speed,
             hi * speed
         )));
+    }
+    if let Some(out_of_reach) = &app.results.analysis.wheel_hop_out_of_reach {
+        // The core's finding in two lines of the form (it must fit at 80×24): the road's
+        // top frequency and the nearest wheel hop it stays below.
+        let (label, hz) = out_of_reach
+            .modes
+            .iter()
+            .copied()
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("a finding names at least one mode");
+        let which = match (out_of_reach.modes.len(), label) {
+            (2.., _) => "wheel",
+            (_, ModeLabel::FrontWheelHop) => "front",
+            _ => "rear",
+        };
+        lines.push(Line::styled(
+            format!(
+                " ! road ends {:.2} Hz < {which} hop {hz:.2} Hz",
+                out_of_reach.top_frequency_hz()
+            ),
+            theme.error(),
+        ));
+        lines.push(Line::styled(
+            "   the road cannot excite the wheels".to_string(),
+            theme.error(),
+        ));
     }
     lines
 }

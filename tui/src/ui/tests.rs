@@ -580,6 +580,24 @@ fn the_road_floor_is_edited_and_checked_against_the_top_line() {
     assert_eq!(app.results.road.band.unwrap().0, 0.015);
 }
 
+/// At 18 m/s the default road stops at 9 Hz, below both wheel hops: the Road screen says
+/// so with both figures.
+#[test]
+fn the_road_screen_warns_when_the_road_cannot_reach_wheel_hop() {
+    let mut app = app();
+    keys(&mut app, "2");
+    assert!(!screen(&app, 80, 24).contains("cannot excite"));
+    keys(&mut app, "jjjjjjjj<Enter><C-u>18<Enter>");
+    assert_eq!(app.params.road.speed, 18.0);
+    let text = screen(&app, 80, 24);
+    assert!(
+        text.contains("road ends 9.00 Hz < wheel hop 9.14 Hz"),
+        "{text}"
+    );
+    assert!(text.contains("cannot excite the wheels"), "{text}");
+    insta::assert_snapshot!("road_below_wheel_hop_80x24", text);
+}
+
 #[test]
 fn frequency_input_choice_uses_the_single_tyre_responses() {
     let mut app = app();
