@@ -1,7 +1,11 @@
 //! Speed of the core, measured (never asserted in tests). Figures to read:
 //! - `step/*`: one simulation step, defaults, dt = 1 ms, 100 m at 20 m/s (5001 samples),
 //!   road evaluation and all 22 outputs included; the throughput line gives steps/s.
-//!   `step/state_update_only` is the in-run baseline: the bare Φ·x + Γ·u update.
+//!   `step/state_update_only` is the in-run baseline: the bare Φ·x + Γ·u update;
+//!   `step/state_update_frozen_baseline` the same update as written before the stepper's
+//!   products ran on AVX, a yardstick that does not move with the stepper's code;
+//!   `step/stepper_step_and_outputs` one co-simulation step of the stepper and every output
+//!   read.
 //!   `simulate_semi_active` is the same run with a semi-active skyhook damper (the law
 //!   evaluated every step); `simulate_with_force_input` with a constant actuator force.
 //! - `analysis/whole_default`: modes + statics + 400-point FRF + 5 s simulation + metrics.
@@ -9,11 +13,12 @@
 
 use std::hint::black_box;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group};
+use halfcar_core::discretize::FirstOrderHold;
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
 use halfcar_core::inputs::InputSeries;
 use halfcar_core::metrics::{spectral_metrics, time_metrics};
-use halfcar_core::model::{RoadInput, State};
+use halfcar_core::model::{RoadInput, SIGNALS, State};
 use halfcar_core::modes::modes;
 use halfcar_core::road::{HarmonicRoad, Road, RoadPsd};
 use halfcar_core::simulation::{InitialState, simulate};
@@ -71,6 +76,35 @@ fn step(c: &mut Criterion) {
             x
         });
     });
+    // The yardstick that does not move with the stepper's code: the bare update written as
+    // the stepper wrote it before its products ran on AVX (columns of [Φ | Γ_hold | Γ_ramp]
+    // summed in lanes, compiled for the x86-64 baseline).
+    let columns = frozen_update_columns(&model, dt);
+    group.bench_function("state_update_frozen_baseline", |b| {
+        b.iter(|| {
+            let mut x = [0.0; 8];
+            for w in black_box(&inputs).windows(2) {
+                x = frozen_update(&columns, &x, &w[0], &w[1]);
+            }
+            x
+        });
+    });
+    // What a co-simulation step costs in the core: one interval on the road table, then
+    // every output read, per step (the FMU's doStep and fmi2GetReal without the C ABI).
+    let steps = samples - 1;
+    group.bench_function("stepper_step_and_outputs", |b| {
+        let mut stepper = halfcar_core::stepper::Stepper::new(&p, road.clone(), dt, 0.0).unwrap();
+        let mut k = 0u64;
+        b.iter(|| {
+            let mut sum = 0.0;
+            for _ in 0..steps {
+                stepper.advance_step(k as f64 * dt, dt).unwrap();
+                k += 1;
+                sum += black_box(stepper.outputs())[SIGNALS - 1];
+            }
+            sum
+        });
+    });
     group.bench_function("road_by_direct_cosines", |b| {
         b.iter(|| {
             (0..samples)
@@ -82,6 +116,39 @@ fn step(c: &mut Criterion) {
         });
     });
     group.finish();
+}
+
+/// The columns of [Φ | Γ_hold(road) | Γ_ramp(road)] for [`frozen_update`].
+fn frozen_update_columns(model: &HalfCarModel, dt: f64) -> [[f64; 8]; 12] {
+    let hold = FirstOrderHold::<8, 6>::new(&model.a, &model.b, dt).unwrap();
+    std::array::from_fn(|j| {
+        std::array::from_fn(|i| match j {
+            _ if j < 8 => hold.phi[(i, j)],
+            _ if j < 10 => hold.gamma_hold[(i, j - 8)],
+            _ => hold.gamma_ramp[(i, j - 10)],
+        })
+    })
+}
+
+/// The bare update of the stepper before this change, kept here unchanged as the
+/// benchmarks' yardstick.
+fn frozen_update(
+    columns: &[[f64; 8]; 12],
+    x: &[f64; 8],
+    road: &RoadInput,
+    road_next: &RoadInput,
+) -> [f64; 8] {
+    let rise = road_next - road;
+    let z = [
+        x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1], rise[0], rise[1],
+    ];
+    let mut lanes = [0.0; 8];
+    for (column, zj) in columns.iter().zip(z) {
+        for (n, c) in lanes.iter_mut().zip(column) {
+            *n += c * zj;
+        }
+    }
+    lanes
 }
 
 fn analysis(c: &mut Criterion) {
@@ -145,5 +212,60 @@ fn road(c: &mut Criterion) {
     });
 }
 
+/// Instruction counts instead of times: with `HALFCAR_COUNT=scenario:n` the binary runs n
+/// steps of one scenario and exits, for `valgrind --tool=callgrind` (whose counts do not
+/// depend on the load of the machine; two runs with different n give the cost of one step
+/// without the setup). `frozen`: the bare update as it was written before the products ran
+/// on AVX; `update`: the bare Φ·x + Γ·u update on road samples computed before; `step`: the stepper's step on the default road; `outputs`: the step and every
+/// output read.
+fn count(spec: &str) {
+    let (scenario, n) = spec.split_once(':').expect("HALFCAR_COUNT=scenario:n");
+    let n: usize = n.parse().expect("a count of steps");
+    let p = Parameters::default();
+    let model = HalfCarModel::passive(&p.vehicle);
+    let road = Road::from_parameters(&p.road, None).unwrap();
+    let (speed, wheelbase, dt) = (p.road.speed, p.vehicle.wheelbase(), 1e-3);
+    match scenario {
+        "frozen" => {
+            let columns = frozen_update_columns(&model, dt);
+            let inputs = road.tyre_inputs(speed, wheelbase, dt, n + 1);
+            let mut x = [0.0; 8];
+            for w in black_box(&inputs).windows(2) {
+                x = frozen_update(&columns, &x, &w[0], &w[1]);
+            }
+            black_box(x);
+        }
+        "update" => {
+            let step = Discretization::new(&model, dt).unwrap();
+            let inputs = road.tyre_inputs(speed, wheelbase, dt, n + 1);
+            let mut x = State::zeros();
+            for w in black_box(&inputs).windows(2) {
+                x = step.advance(&x, &w[0], &w[1], None);
+            }
+            black_box(x);
+        }
+        "step" | "outputs" => {
+            let mut stepper = halfcar_core::stepper::Stepper::new(&p, road, dt, 0.0).unwrap();
+            let mut sum = 0.0;
+            for k in 0..n {
+                stepper.advance_step(k as f64 * dt, dt).unwrap();
+                if scenario == "outputs" {
+                    sum += black_box(stepper.outputs())[SIGNALS - 1];
+                }
+            }
+            black_box((sum, stepper.state()));
+        }
+        other => panic!("unknown scenario {other}: frozen, update, step or outputs"),
+    }
+}
+
 criterion_group!(benches, step, analysis, road);
-criterion_main!(benches);
+
+fn main() {
+    if let Ok(spec) = std::env::var("HALFCAR_COUNT") {
+        count(&spec);
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

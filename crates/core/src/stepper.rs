@@ -41,6 +41,59 @@ const MAX_PERIOD_TABLE: usize = 1 << 20;
 /// Samples of a random road computed at once when no period table fits.
 const CHUNK: usize = 4096;
 
+/// One column of a matrix product written as a sum of columns, aligned to 32 bytes: each
+/// load of a vector of two or four lanes is then aligned, which lets the compiler fold it
+/// into the multiplication instead of a separate unaligned load.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(32))]
+struct Lanes<const N: usize>([f64; N]);
+
+/// y = Σ_j z_j·column_j, the product of a matrix held by columns with a vector: N
+/// independent lanes, each summed in the order of the columns from zero. Written once;
+/// [`columns_times`] runs it with the widest vectors the processor has.
+// Always inlined: only a body inlined into [`sum_of_columns_avx`] is compiled for AVX.
+#[allow(clippy::inline_always)]
+#[inline(always)]
+fn sum_of_columns<const N: usize, const J: usize>(
+    columns: &[Lanes<N>; J],
+    z: &[f64; J],
+) -> [f64; N] {
+    let mut y = [0.0; N];
+    for (column, zj) in columns.iter().zip(z) {
+        for (yi, c) in y.iter_mut().zip(&column.0) {
+            *yi += c * zj;
+        }
+    }
+    y
+}
+
+/// [`sum_of_columns`] compiled for AVX: four lanes per instruction instead of SSE2's two.
+/// Without FMA each lane is still one rounded multiplication and one rounded addition in
+/// the same order, so the result is the same bit for bit.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn sum_of_columns_avx<const N: usize, const J: usize>(
+    columns: &[Lanes<N>; J],
+    z: &[f64; J],
+) -> [f64; N] {
+    sum_of_columns(columns, z)
+}
+
+/// [`sum_of_columns`] on the widest vectors available: AVX where the processor has it
+/// (found once, then a load of a cached flag), the baseline otherwise.
+#[inline]
+fn columns_times<const N: usize, const J: usize>(
+    columns: &[Lanes<N>; J],
+    z: &[f64; J],
+) -> [f64; N] {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX, checked just above.
+        return unsafe { sum_of_columns_avx(columns, z) };
+    }
+    sum_of_columns(columns, z)
+}
+
 /// The exact discrete step of one length, split by input kind so that the passive car
 /// with no force input pays nothing for the force columns.
 #[derive(Debug, Clone, PartialEq)]
@@ -51,7 +104,7 @@ pub struct Discretization {
     pub phi: StateMatrix,
     /// The columns of [Φ | Γ_hold(road) | Γ_ramp(road)], each contiguous: the step is then a
     /// sum of independent lanes (as the outputs are, see [`Stepper`]).
-    road_columns: [[f64; STATES]; STATES + 2 * ROAD_INPUTS],
+    road_columns: [Lanes<STATES>; STATES + 2 * ROAD_INPUTS],
     force_hold: nalgebra::SMatrix<f64, STATES, 4>,
     force_ramp: nalgebra::SMatrix<f64, STATES, 4>,
 }
@@ -76,11 +129,11 @@ impl Discretization {
             step,
             phi: hold.phi,
             road_columns: std::array::from_fn(|j| {
-                std::array::from_fn(|i| match j {
+                Lanes(std::array::from_fn(|i| match j {
                     _ if j < STATES => hold.phi[(i, j)],
                     _ if j < STATES + ROAD_INPUTS => hold.gamma_hold[(i, j - STATES)],
                     _ => hold.gamma_ramp[(i, j - STATES - ROAD_INPUTS)],
-                })
+                }))
             }),
             force_hold: hold.gamma_hold.fixed_columns::<4>(ROAD_INPUTS).into_owned(),
             force_ramp: hold.gamma_ramp.fixed_columns::<4>(ROAD_INPUTS).into_owned(),
@@ -101,13 +154,7 @@ impl Discretization {
         let z = [
             x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1], rise[0], rise[1],
         ];
-        let mut lanes = [0.0; STATES];
-        for (column, zj) in self.road_columns.iter().zip(z) {
-            for (n, c) in lanes.iter_mut().zip(column) {
-                *n += c * zj;
-            }
-        }
-        let mut next = State::from(lanes);
+        let mut next = State::from(columns_times(&self.road_columns, &z));
         if let Some((f, f_next)) = forces {
             next += self.force_hold * f + self.force_ramp * (f_next - f);
         }
@@ -173,23 +220,34 @@ pub struct Stepper {
     /// z = [x, road] is a sum of independent lanes, which the compiler vectorises (a dot
     /// product per row is a chain of dependent additions, and nalgebra's generic 22×8
     /// product is not inlined). The first STATES signals are the states themselves (rows
-    /// of the identity, no feedthrough), so only the rows after them are computed. The
-    /// force columns apart, used only when a force acts.
-    output_columns: [[f64; COMPUTED_SIGNALS]; STATES + ROAD_INPUTS],
+    /// of the identity, no feedthrough), so only the rows after them are computed, padded
+    /// with zero rows to [`OUTPUT_LANES`] so that each column is whole vectors. The force
+    /// columns apart, used only when a force acts.
+    output_columns: [Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
     output_force: nalgebra::SMatrix<f64, SIGNALS, 4>,
     /// The outputs at the current time and state, once computed (a master reads them one
     /// value reference at a time); valid while `outputs_valid`, cleared by every change.
     outputs: [f64; SIGNALS],
     outputs_valid: bool,
-    /// The knot k the current time is on (t = t_k), when it is known without a division.
-    knot: Option<i64>,
+    /// The knot k the current time is on (t = t_k), when it is known without a division,
+    /// and the road there (internal sources): the step from it and the outputs at it need
+    /// that sample, which the step to it computed.
+    knot: Option<(i64, RoadInput)>,
     /// The two road samples looked up last, (k, value): a step from knot k to k+1 needs
     /// sample k again, which the previous step looked up as its k+1.
     recent: [(i64, RoadInput); 2],
+    /// The last entry of a road table looked up, (k, k mod M): the next sample's entry is
+    /// the one after it, without the division of k mod M.
+    cursor: (i64, usize),
+    /// Whether a force acts: a semi-active damper, or a force input that is not zero (kept
+    /// with the inputs, as every step and every output read asks).
+    forces_active: bool,
 }
 
 /// The signals after the states, which [`Stepper::outputs`] computes.
 const COMPUTED_SIGNALS: usize = SIGNALS - STATES;
+/// [`COMPUTED_SIGNALS`] rounded up to whole vectors of four.
+const OUTPUT_LANES: usize = COMPUTED_SIGNALS.div_ceil(4) * 4;
 
 /// Whether signal i < STATES is state i itself: row i of C_y is e_i, of D_y zero.
 fn states_are_the_first_signals(model: &HalfCarModel) -> bool {
@@ -255,13 +313,15 @@ impl Stepper {
         };
         debug_assert!(states_are_the_first_signals(&model));
         let output_columns = std::array::from_fn(|j| {
-            std::array::from_fn(|i| {
-                if j < STATES {
+            Lanes(std::array::from_fn(|i| {
+                if i >= COMPUTED_SIGNALS {
+                    0.0
+                } else if j < STATES {
                     model.c[(STATES + i, j)]
                 } else {
                     model.d[(STATES + i, j - STATES)]
                 }
-            })
+            }))
         });
         let output_force = model.d.fixed_columns::<4>(ROAD_INPUTS).into_owned();
         Ok(Self {
@@ -269,8 +329,10 @@ impl Stepper {
             output_force,
             outputs: [0.0; SIGNALS],
             outputs_valid: false,
-            knot: Some(0),
+            knot: None,
             recent: [(i64::MIN, RoadInput::zeros()); 2],
+            cursor: (0, 0),
+            forces_active: params.control.is_semi_active(),
             model,
             control: params.control,
             speed,
@@ -288,6 +350,11 @@ impl Stepper {
                 ..Line::default()
             }; INPUTS],
             held: None,
+        })
+        .map(|mut stepper: Self| {
+            let road = stepper.sample(0);
+            stepper.knot = Some((0, road));
+            stepper
         })
     }
 
@@ -333,18 +400,24 @@ impl Stepper {
 
     /// Sets an input to `value` now, rising at `slope` per second from here on.
     pub fn set_input(&mut self, input: InputKind, value: f64, slope: f64) {
-        self.outputs_valid = false;
-        self.lines[input.index()] = Line {
-            value,
-            since: self.time,
-            slope,
-        };
+        self.restore_input_line(
+            input,
+            Line {
+                value,
+                since: self.time,
+                slope,
+            },
+        );
     }
 
     /// Puts back a line as [`Stepper::input_line`] gave it (a restored saved state).
     pub fn restore_input_line(&mut self, input: InputKind, line: Line) {
         self.outputs_valid = false;
         self.lines[input.index()] = line;
+        self.forces_active = self.control.is_semi_active()
+            || self.lines[ROAD_INPUTS..]
+                .iter()
+                .any(|l| l.value != 0.0 || l.slope != 0.0);
     }
 
     /// The semi-active force held over the interval now, if one was computed: (k, [front,
@@ -393,11 +466,32 @@ impl Stepper {
     /// The knot k of the interval the current time is in: the knot counter when the time
     /// is on a knot, else from the grid.
     fn knot_now(&self) -> i64 {
-        self.knot.unwrap_or_else(|| self.grid_position(self.time).0)
+        self.knot
+            .map_or_else(|| self.grid_position(self.time).0, |(k, _)| k)
     }
 
     /// Road under the tyres at knot k (internal sources).
+    #[inline]
     fn sample(&mut self, k: i64) -> RoadInput {
+        if let RoadSamples::Table(table) = &self.samples {
+            // A table entry costs less than the search of `recent`.
+            let (last, entry) = self.cursor;
+            let entry = if k == last {
+                entry
+            } else if k == last + 1 {
+                // The next knot, as every step asks: the next entry, wrapping.
+                if entry + 1 == table.len() {
+                    0
+                } else {
+                    entry + 1
+                }
+            } else {
+                let m = i64::try_from(table.len()).expect("a table length fits i64");
+                usize::try_from(k.rem_euclid(m)).expect("non-negative")
+            };
+            self.cursor = (k, entry);
+            return table[entry];
+        }
         if let Some((_, u)) = self.recent.iter().find(|(j, _)| *j == k) {
             return *u;
         }
@@ -418,10 +512,7 @@ impl Stepper {
         let n = self.chunk_len();
         match &mut self.samples {
             RoadSamples::External => RoadInput::zeros(),
-            RoadSamples::Table(table) => {
-                let m = i64::try_from(table.len()).expect("a table length fits i64");
-                table[usize::try_from(k.rem_euclid(m)).expect("non-negative")]
-            }
+            RoadSamples::Table(_) => unreachable!("a table is read by `sample`"),
             RoadSamples::Chunked { road, start, chunk } => {
                 let offset = k - *start;
                 if offset < 0 || offset >= i64::try_from(chunk.len()).expect("a chunk fits i64") {
@@ -450,10 +541,10 @@ impl Stepper {
         if self.external_road() {
             return RoadInput::from([self.lines[0].at(t), self.lines[1].at(t)]);
         }
-        if let Some(k) = self.knot
+        if let Some((_, road)) = self.knot
             && t == self.time
         {
-            return self.sample(k);
+            return road;
         }
         let (k, fraction, on_knot) = self.grid_position(t);
         let u0 = self.sample(k);
@@ -514,17 +605,13 @@ impl Stepper {
         } else {
             (self.road_at(self.time), None)
         };
-        let mut z = [0.0; STATES + ROAD_INPUTS];
-        z[..STATES].copy_from_slice(self.x.as_slice());
-        z[STATES..].copy_from_slice(road.as_slice());
-        let mut y = [0.0; COMPUTED_SIGNALS];
-        for (column, zj) in self.output_columns.iter().zip(z) {
-            for (yi, c) in y.iter_mut().zip(column) {
-                *yi += c * zj;
-            }
-        }
-        self.outputs[..STATES].copy_from_slice(self.x.as_slice());
-        self.outputs[STATES..].copy_from_slice(&y);
+        let x = &self.x;
+        let z = [
+            x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1],
+        ];
+        let y = columns_times(&self.output_columns, &z);
+        self.outputs[..STATES].copy_from_slice(x.as_slice());
+        self.outputs[STATES..].copy_from_slice(&y[..COMPUTED_SIGNALS]);
         if let Some(f) = forces {
             for (y, extra) in self.outputs.iter_mut().zip((self.output_force * f).iter()) {
                 *y += extra;
@@ -575,11 +662,9 @@ impl Stepper {
     }
 
     /// Whether any force acts (external force inputs or a semi-active damper).
+    #[inline]
     fn forces_act(&self) -> bool {
-        self.control.is_semi_active()
-            || self.lines[ROAD_INPUTS..]
-                .iter()
-                .any(|l| l.value != 0.0 || l.slope != 0.0)
+        self.forces_active
     }
 
     /// Advances from the current time to `end`, exactly for the inputs described in the
@@ -629,17 +714,30 @@ impl Stepper {
     /// state of a master that computes t = t_0 + k·h, bit for bit.
     pub fn advance_step(&mut self, current: f64, step: f64) -> Result<(), StepError> {
         let end = current + step;
-        let intervals = (step / self.interval).round();
-        let whole = step.is_finite()
-            && intervals >= 1.0
-            && (step / self.interval - intervals).abs() <= 4.0 * f64::EPSILON * intervals;
-        let Some(k) = self
+        // The usual step is one sample interval exactly: no division, no rounding (a call
+        // of libm without SSE4.1).
+        let one = step == self.interval;
+        let intervals = if one {
+            1.0
+        } else {
+            (step / self.interval).round()
+        };
+        let whole = one
+            || (step.is_finite()
+                && intervals >= 1.0
+                && (step / self.interval - intervals).abs() <= 4.0 * f64::EPSILON * intervals);
+        let Some((k, _)) = self
             .knot
             .filter(|_| whole && end.is_finite() && !self.external_road())
         else {
             return self.advance_to(end);
         };
-        self.check_work(end, intervals + 1.0)?;
+        if !one {
+            // One interval computes two samples and at most one chunk, far inside the
+            // budget (`chunk_len` × harmonics is at most CHUNK_WORK, or 16 samples of
+            // 100,000 harmonics); longer steps are checked.
+            self.check_work(end, intervals + 1.0)?;
+        }
         let saved = (self.x, self.held, self.knot, self.time);
         let n = intervals as i64;
         for j in 0..n {
@@ -727,7 +825,11 @@ impl Stepper {
             let t_next = self.start_time + (k + 1) as f64 * self.interval;
             (self.road_at(self.time), self.road_at(t_next))
         } else {
-            (self.sample(k), self.sample(k + 1))
+            let road = match self.knot {
+                Some((j, road)) if j == k => road,
+                _ => self.sample(k),
+            };
+            (road, self.sample(k + 1))
         };
         let x = self.x;
         self.x = if self.forces_act() {
@@ -746,13 +848,13 @@ impl Stepper {
         } else {
             self.full.advance(&x, &road, &road_next, None)
         };
-        self.knot = Some(k + 1);
+        self.knot = Some((k + 1, road_next));
     }
 
     fn advance_over_grid(&mut self, end: f64) -> Result<(), StepError> {
         let interval = self.interval;
         let end_position = (end - self.start_time) / interval;
-        if let Some(k) = self.knot
+        if let Some((k, _)) = self.knot
             && (end_position - (k + 1) as f64).abs() <= knot_tolerance(end_position)
         {
             self.advance_one_interval(k);
@@ -767,7 +869,11 @@ impl Stepper {
             let (k, fraction, on_knot) = self.grid_position(t);
             let here = k as f64 + fraction;
             if end_position - here <= knot_tolerance(end_position) {
-                self.knot = on_knot.then_some(k);
+                self.knot = if on_knot {
+                    Some((k, self.sample(k)))
+                } else {
+                    None
+                };
                 break;
             }
             let reaches_next = end_position >= (k + 1) as f64 - knot_tolerance(end_position);
@@ -905,6 +1011,32 @@ mod tests {
         let mut active = Parameters::default();
         active.control.law = ControlLaw::Skyhook;
         assert!(states_are_the_first_signals(stepper(&active).model()));
+    }
+
+    /// The products run on AVX where the processor has it: the same multiplications and
+    /// additions in the same order as the baseline code, so the same bits, on numbers of
+    /// every magnitude and sign (and through the stepper: `simulate` gives the same CSV).
+    #[test]
+    fn the_vector_product_equals_the_plain_one_bit_for_bit() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            // xorshift64*: spread over magnitudes 1e-6…1e6, both signs.
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let r = state.wrapping_mul(0x2545_f491_4f6c_dd1d);
+            let unit = (r >> 11) as f64 / (1u64 << 53) as f64;
+            let sign = if r & 1 == 0 { 1.0 } else { -1.0 };
+            sign * 10f64.powf(12.0 * unit - 6.0)
+        };
+        for _ in 0..200 {
+            let columns: [Lanes<OUTPUT_LANES>; 10] =
+                std::array::from_fn(|_| Lanes(std::array::from_fn(|_| next())));
+            let z: [f64; 10] = std::array::from_fn(|_| next());
+            let plain = sum_of_columns(&columns, &z);
+            let fast = columns_times(&columns, &z);
+            assert_eq!(plain.map(f64::to_bits), fast.map(f64::to_bits));
+        }
     }
 
     #[test]
