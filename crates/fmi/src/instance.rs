@@ -5,6 +5,7 @@
 //! (or reset, restore a saved state, free it) as the standard allows. Only a panic inside
 //! the model makes an instance fatal.
 
+use std::cell::RefCell;
 use std::collections::HashMap;
 
 use crate::description::{
@@ -151,6 +152,11 @@ pub struct Instance<M: Model> {
     description: ModelDescription,
     /// Value reference and base type to the variable's index in `description`, built once.
     index: VariableIndex,
+    /// The value references of the last fmi2GetReal that passed the check. A master reads
+    /// the same ones at every step: comparing the array is cheaper than checking each
+    /// reference again. (The table of variables never changes, so a set checked once stays
+    /// valid.)
+    checked_reals: RefCell<Vec<u32>>,
     model: M,
     /// The saved states this instance handed out and has not freed, by the address the
     /// importer holds as its handle; handles are looked up here, never dereferenced.
@@ -255,6 +261,7 @@ impl<M: Model> Instance<M> {
             logger,
             logging_on_at_start: logging_on,
             index: VariableIndex::new(&description),
+            checked_reals: RefCell::new(Vec::new()),
             description,
             model: M::new(interface),
             saved: HashMap::new(),
@@ -438,14 +445,38 @@ impl<M: Model> Instance<M> {
     /// fmi2GetReal.
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.require("fmi2GetReal", allowed::GET)?;
-        for vr in vrs {
-            if self.index.get(BaseType::Real, *vr).is_none() {
-                self.lookup(BaseType::Real, *vr)?;
+        if self.checked_reals.borrow().as_slice() != vrs {
+            // One table load per value reference; the message is looked up only for one
+            // that fails.
+            if !vrs
+                .iter()
+                .all(|vr| self.index.get(BaseType::Real, *vr).is_some())
+            {
+                for vr in vrs {
+                    self.lookup(BaseType::Real, *vr)?;
+                }
             }
+            let mut checked = self.checked_reals.borrow_mut();
+            checked.clear();
+            checked.extend_from_slice(vrs);
         }
         self.model.reals(vrs, values).map_err(Failure::error)?;
-        // A result that overflowed is not a value: never hand it out as fmi2OK.
-        if let Some((vr, v)) = vrs.iter().zip(values.iter()).find(|(_, v)| !v.is_finite()) {
+        // A result that overflowed is not a value: never hand it out as fmi2OK. v·0 is ±0
+        // for a finite v and NaN otherwise, so one sum over four independent lanes (which
+        // the compiler vectorises) tells whether all are finite; which value failed is
+        // searched only when one did.
+        let (quads, rest) = values.as_chunks::<4>();
+        let mut lanes = [0.0; 4];
+        for quad in quads {
+            for (lane, v) in lanes.iter_mut().zip(quad) {
+                *lane += v * 0.0;
+            }
+        }
+        let tail: f64 = rest.iter().map(|v| v * 0.0).sum();
+        let finite = !(lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail).is_nan();
+        if !finite
+            && let Some((vr, v)) = vrs.iter().zip(values.iter()).find(|(_, v)| !v.is_finite())
+        {
             let variable = self.lookup(BaseType::Real, *vr)?;
             return Err(Failure::error(format!(
                 "`{}` evaluates to {v}: the model's result is not finite (the parameters \

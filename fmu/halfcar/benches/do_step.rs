@@ -1,10 +1,11 @@
 //! One 1 ms fmi2DoStep through the C ABI (the exported `extern "C"` functions), on the
-//! default random road, with outputs read as a master would.
+//! default random road, with outputs read as a master would: the first sixteen, and all
+//! twenty. Every ratio to read is between two lines of the same run.
 
 use std::ffi::{CString, c_char, c_void};
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use fmi2_export::types::{fmi2CallbackFunctions, fmi2Component, fmi2Status};
 use halfcar_fmu as fmu;
 
@@ -64,8 +65,8 @@ fn instance(callbacks: &fmi2CallbackFunctions) -> fmi2Component {
     }
 }
 
-fn bench(c: &mut Criterion) {
-    let callbacks = fmi2CallbackFunctions {
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
         // SAFETY: see `logger`.
         logger: Some(unsafe {
             std::mem::transmute::<PlainLogger, VariadicLogger>(logger as PlainLogger)
@@ -74,7 +75,23 @@ fn bench(c: &mut Criterion) {
         freeMemory: Some(free),
         stepFinished: None,
         componentEnvironment: std::ptr::null_mut(),
-    };
+    }
+}
+
+/// Every output of HalfCar.fmu (the first sixteen signals and the four controller signals),
+/// in value-reference order.
+fn output_value_references() -> Vec<u32> {
+    fmu::variables::output_signals()
+        .map(|s| {
+            fmu::variables::Variable::Signal(s)
+                .value_reference()
+                .expect("an output")
+        })
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let callbacks = callbacks();
     let h = 1e-3;
     let vrs: Vec<u32> = (1..=16).collect();
     let mut values = [0.0; 16];
@@ -111,14 +128,66 @@ fn bench(c: &mut Criterion) {
                 });
             },
         );
+        // Every output: the sixteen above and the four controller signals (27–30).
+        let outputs = output_value_references();
+        let mut all = vec![0.0; outputs.len()];
+        c.bench_function(
+            "fmi2DoStep 1 ms + fmi2GetReal of all 20 outputs, t = k·h",
+            |b| {
+                b.iter(|| {
+                    let status = fmu::fmi2DoStep(multiplying, step as f64 * h, h, 1);
+                    step += 1;
+                    fmu::fmi2GetReal(
+                        multiplying,
+                        outputs.as_ptr(),
+                        outputs.len(),
+                        all.as_mut_ptr(),
+                    );
+                    black_box((status, all[0]))
+                });
+            },
+        );
         assert_eq!(
             fmu::fmi2DoStep(multiplying, step as f64 * h, h, 1),
             fmi2Status::fmi2OK
         );
+        assert!(all.iter().all(|v| v.is_finite()));
         fmu::fmi2FreeInstance(multiplying);
         fmu::fmi2FreeInstance(adding);
     }
 }
 
+/// Instruction counts instead of times: with `HALFCAR_COUNT=scenario:n` the binary runs n
+/// iterations of one scenario and exits, for `valgrind --tool=callgrind`, whose counts do
+/// not depend on the load of the machine. Two runs with different n give the cost of one
+/// iteration without the setup.
+fn count(spec: &str) {
+    let (scenario, n) = spec.split_once(':').expect("HALFCAR_COUNT=scenario:n");
+    let n: u64 = n.parse().expect("a count of iterations");
+    let callbacks = callbacks();
+    let h = 1e-3;
+    let outputs = output_value_references();
+    let mut values = vec![0.0; outputs.len()];
+    unsafe {
+        let c = instance(&callbacks);
+        for step in 0..n {
+            let status = fmu::fmi2DoStep(c, step as f64 * h, h, 1);
+            if scenario == "get" {
+                fmu::fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr());
+            }
+            black_box((status, &values));
+        }
+        fmu::fmi2FreeInstance(c);
+    }
+}
+
 criterion_group!(benches, bench);
-criterion_main!(benches);
+
+fn main() {
+    if let Ok(spec) = std::env::var("HALFCAR_COUNT") {
+        count(&spec);
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -41,6 +41,29 @@ pub struct HalfCar {
     /// Built from the fields above when initialization ends (or on a read before that);
     /// dropped when a parameter changes before then.
     stepper: RefCell<Option<Stepper>>,
+    /// The value references of the last fmi2GetReal resolved to output indices.
+    read_plan: RefCell<ReadPlan>,
+}
+
+/// What the value references of one fmi2GetReal name, resolved once: a master reads the
+/// same outputs at every step, so a read is then a comparison of the array and a copy.
+#[derive(Debug, Clone, Default)]
+struct ReadPlan {
+    vrs: Vec<u32>,
+    /// The signal index of each, when every one is an output; `None` otherwise (then each
+    /// is read on its own).
+    outputs: Option<Vec<u8>>,
+}
+
+impl ReadPlan {
+    fn resolve(&mut self, vrs: &[u32]) {
+        self.vrs.clear();
+        self.vrs.extend_from_slice(vrs);
+        self.outputs = vrs
+            .iter()
+            .map(|vr| Variable::output_index(*vr).and_then(|i| u8::try_from(i).ok()))
+            .collect();
+    }
 }
 
 /// Checks a value of `road.sampleInterval`.
@@ -169,6 +192,7 @@ impl Model for HalfCar {
             start_state: State::zeros(),
             inputs: [Line::default(); INPUTS],
             stepper: RefCell::new(None),
+            read_plan: RefCell::new(ReadPlan::default()),
         }
     }
 
@@ -225,19 +249,33 @@ impl Model for HalfCar {
         }
     }
 
-    /// The outputs of the current state are computed once for the whole call.
+    /// The outputs of the current state are computed once for the whole call (and once
+    /// per state: the stepper keeps them until the state changes); each output read is
+    /// then a table load and a copy.
     fn reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        let mut others = !self.is_built();
-        if !others {
-            self.with_stepper(|s| {
-                let outputs = s.outputs();
-                for (vr, value) in vrs.iter().zip(out.iter_mut()) {
-                    match Self::variable(*vr) {
-                        Variable::Signal(signal) => *value = outputs[signal.index()],
-                        _ => others = true,
-                    }
+        if let Some(stepper) = self.stepper.borrow_mut().as_mut() {
+            let mut plan = self.read_plan.borrow_mut();
+            if plan.vrs != vrs {
+                plan.resolve(vrs);
+            }
+            if let Some(indices) = &plan.outputs {
+                let outputs = stepper.outputs();
+                for (value, i) in out.iter_mut().zip(indices) {
+                    *value = outputs[usize::from(*i)];
                 }
-            })?;
+                return Ok(());
+            }
+        }
+        let mut others = true;
+        if let Some(stepper) = self.stepper.borrow_mut().as_mut() {
+            others = false;
+            let outputs = stepper.outputs();
+            for (vr, value) in vrs.iter().zip(out.iter_mut()) {
+                match Variable::output_index(*vr) {
+                    Some(i) => *value = outputs[i],
+                    None => others = true,
+                }
+            }
         }
         if others {
             // Before the stepper exists the states are their start values; the other
@@ -648,6 +686,7 @@ impl Model for HalfCar {
             start_state: State::from_column_slice(&values[..STATES]),
             inputs,
             stepper: RefCell::new(None),
+            read_plan: RefCell::new(ReadPlan::default()),
         };
         if built {
             let mut stepper = model.build()?;

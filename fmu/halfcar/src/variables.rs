@@ -100,6 +100,17 @@ impl Variable {
         })
     }
 
+    /// The signal index (in `Signal::ALL`) of the output that `vr` names, if it names one:
+    /// one load from a table built at compile time, for the reads a master makes at every
+    /// step (the same answer as [`Variable::of`], which a test checks for every reference).
+    #[inline]
+    pub fn output_index(vr: u32) -> Option<usize> {
+        match OUTPUT_INDEX.get(vr as usize) {
+            Some(&i) if i != NOT_AN_OUTPUT => Some(usize::from(i)),
+            _ => None,
+        }
+    }
+
     /// The continuous state this variable is, if it is one.
     pub fn state(self) -> Option<usize> {
         match self {
@@ -108,6 +119,26 @@ impl Variable {
         }
     }
 }
+
+/// Marks a value reference of [`OUTPUT_INDEX`] that is not an output.
+const NOT_AN_OUTPUT: u8 = u8::MAX;
+
+/// Value reference → signal index for the outputs (1–16: signals 0–15; 27–30: signals
+/// 16–19), [`NOT_AN_OUTPUT`] for the rest below 31.
+const OUTPUT_INDEX: [u8; FIRST_FORCE_INPUT as usize] = {
+    let mut table = [NOT_AN_OUTPUT; FIRST_FORCE_INPUT as usize];
+    let mut vr = FIRST_SIGNAL;
+    while vr < FIRST_INPUT {
+        table[vr as usize] = (vr - FIRST_SIGNAL) as u8;
+        vr += 1;
+    }
+    let mut vr = FIRST_CONTROLLER_SIGNAL;
+    while vr < FIRST_FORCE_INPUT {
+        table[vr as usize] = (FIRST_SIGNALS as u32 + vr - FIRST_CONTROLLER_SIGNAL) as u8;
+        vr += 1;
+    }
+    table
+};
 
 /// The road-sample interval parameter, which exists only in the FMU.
 pub const SAMPLE_INTERVAL: &str = "road.sampleInterval";

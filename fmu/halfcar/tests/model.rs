@@ -308,3 +308,19 @@ fn a_master_that_adds_up_its_time_equals_one_that_multiplies() {
         assert!(a.iter().any(|v| *v != 0.0));
     }
 }
+
+/// fmi2GetReal resolves an output's value reference by a table built at compile time; it
+/// must say what `Variable::of` says for every value reference, output or not.
+#[test]
+fn the_output_table_agrees_with_the_variable_table() {
+    for vr in 0..=200 {
+        let expected = match Variable::of(vr) {
+            Some(Variable::Signal(signal)) => Some(signal.index()),
+            _ => None,
+        };
+        assert_eq!(Variable::output_index(vr), expected, "value reference {vr}");
+    }
+    let outputs: Vec<usize> = output_signals().map(Signal::index).collect();
+    let listed: Vec<usize> = (0..=200).filter_map(Variable::output_index).collect();
+    assert_eq!(listed, outputs);
+}
