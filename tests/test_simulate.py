@@ -46,6 +46,9 @@ def test_co_simulation_equals_the_core_simulation(fmu_path, reference):
      {"road.source": 3, "road.eventHeight": 0.04, "road.eventShape": 1, "road.speed": 10.0}),
     ([("front.damping", 0), ("road.harmonics", 200), ("road.G0", 1e-5)],
      {"front.damping": 0.0, "road.harmonics": 200, "road.G0": 1e-5}),
+    # road.nuMin (value reference 131) silences the lines below 0.02 cycles/m.
+    ([("road.length", 400), ("road.harmonics", 200), ("road.nuMin", 0.02)],
+     {"road.length": 400.0, "road.harmonics": 200, "road.nuMin": 0.02}),
 ])
 def test_parameters_and_enumerations_reach_the_core(fmu_path, reference, settings,
                                                     start_values):
