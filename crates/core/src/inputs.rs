@@ -179,8 +179,36 @@ impl InputSeries {
         // The first row after t.
         let i = self.time.partition_point(|&ti| ti <= t);
         let (t0, t1) = (self.time[i - 1], self.time[i]);
-        values[i - 1] + (values[i] - values[i - 1]) * (t - t0) / (t1 - t0)
+        let v = values[i - 1] + (values[i] - values[i - 1]) * (t - t0) / (t1 - t0);
+        if v.is_finite() {
+            v
+        } else {
+            interpolate_without_overflow(t0, t1, values[i - 1], values[i], t)
+        }
     }
+}
+
+/// The value at `x` of the line through `(x0, y0)` and `(x1, y1)`, for `x0 < x < x1` and
+/// finite numbers, without overflow: within `[min(y0, y1), max(y0, y1)]` however far apart
+/// the points are. The plain formula `y0 + (y1 − y0)·(x − x0)/(x1 − x0)` overflows when a
+/// difference or the product exceeds f64 (rows at t = −1e308 and 0.5 gave −inf, issue 10's
+/// fuzzing); the readers use it first, for its rounding, and this only when it overflowed.
+pub(crate) fn interpolate_without_overflow(x0: f64, x1: f64, y0: f64, y1: f64, x: f64) -> f64 {
+    let dx = x1 - x0;
+    // Halves: the difference of two finite halves is finite.
+    let s = if dx.is_finite() {
+        (x - x0) / dx
+    } else {
+        (x * 0.5 - x0 * 0.5) / (x1 * 0.5 - x0 * 0.5)
+    }
+    .clamp(0.0, 1.0);
+    let dy = y1 - y0;
+    let y = if dy.is_finite() {
+        y0 + s * dy
+    } else {
+        y0 * (1.0 - s) + y1 * s
+    };
+    y.clamp(y0.min(y1), y0.max(y1))
 }
 
 #[cfg(test)]
@@ -246,5 +274,28 @@ mod tests {
             assert_eq!(e.line, line, "{text:?}: {e}");
             assert!(e.to_string().contains(needle), "{text:?}: {e}");
         }
+    }
+
+    /// Found by `halfcar-fuzz` (issue 10): rows far apart in time made the interpolated
+    /// value overflow to −inf between them.
+    #[test]
+    fn interpolation_between_rows_far_apart_stays_finite() {
+        let s = InputSeries::from_csv_str("time,body.verticalForce\n-1e308,0\n0.5,-250.5\n1,0\n")
+            .unwrap();
+        for t in [-8.75e307, -1.0, 0.0, 0.25] {
+            let v = s.value_at(0, t);
+            assert!((-250.5..=0.0).contains(&v), "t = {t}: {v}");
+        }
+        // Half way between rows at ±1e308 whose values are ±1e308.
+        let s = InputSeries::from_csv_str("time,body.verticalForce\n-1e308,-1e308\n1e308,1e308\n")
+            .unwrap();
+        assert_eq!(s.value_at(0, 0.0), 0.0);
+        assert!((s.value_at(0, 5e307) / 5e307 - 1.0).abs() < 1e-12);
+        // Rows of ordinary size keep the plain formula's rounding.
+        let s = InputSeries::from_csv_str("time,body.verticalForce\n0,0.1\n3,0.7\n").unwrap();
+        assert_eq!(
+            s.value_at(0, 1.0),
+            0.1 + (0.7 - 0.1) * (1.0 - 0.0) / (3.0 - 0.0)
+        );
     }
 }

@@ -1,7 +1,7 @@
 //! A measured or user-supplied profile: samples (x, z) joined by straight lines.
 
 use super::RoadError;
-use crate::inputs::MAX_ROWS;
+use crate::inputs::{MAX_ROWS, interpolate_without_overflow};
 
 /// Samples of a road profile, x strictly increasing.
 #[derive(Debug, Clone, PartialEq)]
@@ -119,7 +119,12 @@ impl ProfileRoad {
         }
         let i = self.x.partition_point(|&xi| xi <= x) - 1;
         let s = (x - self.x[i]) / (self.x[i + 1] - self.x[i]);
-        self.z[i] + s * (self.z[i + 1] - self.z[i])
+        let z = self.z[i] + s * (self.z[i + 1] - self.z[i]);
+        if z.is_finite() {
+            z
+        } else {
+            interpolate_without_overflow(self.x[i], self.x[i + 1], self.z[i], self.z[i + 1], x)
+        }
     }
 }
 
@@ -157,5 +162,17 @@ mod tests {
         assert!(err.0.contains("must increase"), "{err}");
         let err = ProfileRoad::from_csv_str("0,0\n").unwrap_err();
         assert!(err.0.contains("at least 2"), "{err}");
+    }
+
+    /// Samples far apart (distances or elevations near the f64 limit) interpolate to a
+    /// value between their neighbours, never to inf or NaN (issue 10's fuzzing).
+    #[test]
+    fn samples_far_apart_interpolate_without_overflow() {
+        let p = ProfileRoad::from_csv_str("-1e308,-1e308\n1e308,1e308\n").unwrap();
+        assert_eq!(p.elevation(0.0), 0.0);
+        assert!((p.elevation(5e307) / 5e307 - 1.0).abs() < 1e-12);
+        let p = ProfileRoad::from_csv_str("0,1e308\n1,-1e308\n").unwrap();
+        let z = p.elevation(0.25);
+        assert!(z.is_finite() && z > 0.0, "{z}");
     }
 }

@@ -1,0 +1,28 @@
+//! # halfcar-fuzz
+//!
+//! Fuzzing kept in the repository, on stable Rust: a bounded, seeded, coverage-free
+//! mutation fuzzer for the parts of HalfCar that read what a user or an importer hands it.
+//!
+//! - [`text`]: the TOML parameter reader, the road-profile CSV reader and the `--inputs`
+//!   CSV reader of `halfcar-core`, each with an oracle of what a good answer is (an accepted
+//!   set validates and reads back; a refusal names a line that exists).
+//! - `fmi` (next): random FMI 2.0 call sequences through the exported C functions of an FMU,
+//!   judged by the standard's allowed-call tables written out here independently of the
+//!   FMU's own state machine, and FMU state deserialisation fed mutated bytes.
+//! - [`engine`]: the deterministic random source, the mutations (byte flips, splices,
+//!   numeric extremes, huge lengths), the corpus reader, and the runner that bounds every
+//!   case in time and counts cases, calls, crashes, hangs and wrong answers.
+//!
+//! Every case is a pure function of `(seed, case number)`, so a finding is reproduced by
+//! its two numbers (`HALFCAR_FUZZ_SEED`, `HALFCAR_FUZZ_ONLY`); the input is also written
+//! to a file. Smoke runs are ordinary `#[test]`s (`tests/`); `cargo xtask fuzz` runs the
+//! same tests for longer through the environment variables of [`engine::Budget`].
+//!
+//! What it must never do: change the code it tests, depend on a nightly toolchain or on
+//! coverage instrumentation, read anything but its corpus, or report a run as clean when
+//! a case was cut short.
+
+pub mod engine;
+pub mod text;
+
+pub use engine::{Budget, Kind, Outcome, Problem, Report, Target, run};
