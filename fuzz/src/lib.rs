@@ -6,7 +6,7 @@
 //! - [`text`]: the TOML parameter reader, the road-profile CSV reader and the `--inputs`
 //!   CSV reader of `halfcar-core`, each with an oracle of what a good answer is (an accepted
 //!   set validates and reads back; a refusal names a line that exists).
-//! - `fmi` (next): random FMI 2.0 call sequences through the exported C functions of an FMU,
+//! - [`fmi`]: random FMI 2.0 call sequences through the exported C functions of an FMU,
 //!   judged by the standard's allowed-call tables written out here independently of the
 //!   FMU's own state machine, and FMU state deserialisation fed mutated bytes.
 //! - [`engine`]: the deterministic random source, the mutations (byte flips, splices,
@@ -23,6 +23,7 @@
 //! a case was cut short.
 
 pub mod engine;
+pub mod fmi;
 pub mod text;
 
 pub use engine::{Budget, Kind, Outcome, Problem, Report, Target, run};

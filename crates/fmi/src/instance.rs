@@ -689,6 +689,26 @@ impl<M: Model> Instance<M> {
                 bytes.len()
             ))
         })?;
+        // A state saved in a mode of the other interface would put this instance in a
+        // state its state machine does not have (a co-simulation instance in event mode),
+        // from which only reset and free lead out (found by halfcar-fuzz, issue 10).
+        let foreign = match self.interface {
+            Interface::CoSimulation => {
+                matches!(state.mode, Mode::EventMode | Mode::ContinuousTimeMode)
+            }
+            Interface::ModelExchange => state.mode == Mode::StepComplete,
+        };
+        if foreign {
+            let (saved, here) = match self.interface {
+                Interface::CoSimulation => ("model-exchange", "co-simulation"),
+                Interface::ModelExchange => ("co-simulation", "model-exchange"),
+            };
+            return Err(Failure::error(format!(
+                "the state was saved by a {saved} instance (in the {} state); this instance \
+                 is for {here}",
+                state.mode.name()
+            )));
+        }
         Ok(self.adopt(state))
     }
 
@@ -738,7 +758,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<(), Failure> {
         self.require_interface("fmi2SetRealInputDerivatives", Interface::CoSimulation)?;
         self.require("fmi2SetRealInputDerivatives", allowed::INPUT_DERIVATIVES)?;
-        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+        for vr in vrs {
             let v = self.lookup(BaseType::Real, *vr)?;
             if v.causality != Causality::Input {
                 return Err(Failure::error(format!(
@@ -746,11 +766,23 @@ impl<M: Model> Instance<M> {
                     v.name
                 )));
             }
-            self.model
-                .set_input_derivative(*vr, *order, *value)
-                .map_err(Failure::error)?;
         }
-        Ok(())
+        // All or nothing, as the other setters: a derivative the model refuses leaves the
+        // ones before it unset too (found by halfcar-fuzz, issue 10).
+        let mut apply = |model: &mut M| {
+            vrs.iter()
+                .zip(orders)
+                .zip(values)
+                .try_for_each(|((vr, order), value)| {
+                    model.set_input_derivative(*vr, *order, *value)
+                })
+        };
+        match vrs {
+            [] => Ok(()),
+            [_] => apply(&mut self.model),
+            _ => self.model.all_or_nothing(&mut apply),
+        }
+        .map_err(Failure::error)
     }
 
     /// fmi2GetRealOutputDerivatives.
@@ -774,6 +806,16 @@ impl<M: Model> Instance<M> {
                 .model
                 .output_derivative(*vr, *order)
                 .map_err(Failure::error)?;
+            // As fmi2GetReal: an overflowed result is not a value (an input slope of 1e308
+            // gave NaN with fmi2OK, found by halfcar-fuzz, issue 10).
+            if !value.is_finite() {
+                return Err(Failure::error(format!(
+                    "the derivative of order {order} of `{}` evaluates to {value}: the \
+                     model's result is not finite (the inputs, their derivatives or the \
+                     parameters have left the range where the model is meaningful)",
+                    v.name
+                )));
+            }
         }
         Ok(())
     }

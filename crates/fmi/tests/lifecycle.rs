@@ -1,6 +1,7 @@
 //! The layer with a toy model (ẋ = −k·x), through the generic C functions: a panic in the
 //! model becomes fmi2Fatal with a log message and only fmi2FreeInstance is allowed after it;
-//! the description checks catch illegal tables.
+//! the description checks catch illegal tables; a state saved by one interface is not
+//! restored into the other.
 
 use std::ffi::{CStr, CString, c_char, c_void};
 
@@ -359,4 +360,125 @@ fn a_model_without_booleans_refuses_them_with_a_message_not_a_panic() {
         error.contains("does not implement Model::set_boolean"),
         "{error}"
     );
+}
+
+/// Found by `halfcar-fuzz` (issue 10): a state serialized by a model-exchange instance in
+/// continuous-time mode, deserialized into a co-simulation instance, put that instance in
+/// continuous-time mode, a state co-simulation does not have (and back for step complete).
+/// A call of the layer that needs only the instance.
+type Step =
+    fn(&mut fmi2_export::instance::Instance<Toy>) -> Result<(), fmi2_export::instance::Failure>;
+
+#[test]
+#[allow(clippy::too_many_lines)] // three saved states, five restores
+fn a_state_of_the_other_interface_is_refused() {
+    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
+    let callbacks = fmi2CallbackFunctions {
+        // SAFETY: see `record`.
+        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
+        allocateMemory: Some(allocate),
+        freeMemory: Some(release),
+        stepFinished: None,
+        componentEnvironment: (&raw mut log).cast(),
+    };
+    let name = CString::new("toy").unwrap();
+    let guid = CString::new("{toy}").unwrap();
+    let instantiate = |kind| unsafe {
+        let c = abi::instantiate::<Toy>(
+            name.as_ptr(),
+            kind,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &raw const callbacks,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        c
+    };
+    // The bytes of a state saved by an instance of `kind` after `calls`.
+    let saved = |kind, calls: &[(&str, Step)]| unsafe {
+        let c = instantiate(kind);
+        for (name, f) in calls {
+            assert_eq!(
+                abi::simple::<Toy>(c, name, *f),
+                fmi2Status::fmi2OK,
+                "{name}"
+            );
+        }
+        let mut state = std::ptr::null_mut();
+        assert_eq!(
+            abi::get_fmu_state::<Toy>(c, &raw mut state),
+            fmi2Status::fmi2OK
+        );
+        let mut size = 0;
+        assert_eq!(
+            abi::serialized_size::<Toy>(c, state, &raw mut size),
+            fmi2Status::fmi2OK
+        );
+        let mut bytes = vec![0 as std::ffi::c_char; size];
+        assert_eq!(
+            abi::serialize::<Toy>(c, state, bytes.as_mut_ptr(), size),
+            fmi2Status::fmi2OK
+        );
+        abi::free_instance::<Toy>(c);
+        bytes
+    };
+    let enter: Step = fmi2_export::instance::Instance::enter_initialization_mode;
+    let exit: Step = fmi2_export::instance::Instance::exit_initialization_mode;
+    let continuous: Step = |i| {
+        i.enter_mode(
+            "fmi2EnterContinuousTimeMode",
+            fmi2_export::instance::allowed::EVENT,
+            fmi2_export::instance::Mode::ContinuousTimeMode,
+        )
+    };
+    let me_continuous = saved(
+        0,
+        &[
+            ("fmi2EnterInitializationMode", enter),
+            ("fmi2ExitInitializationMode", exit),
+            ("fmi2EnterContinuousTimeMode", continuous),
+        ],
+    );
+    let cs_step_complete = saved(
+        1,
+        &[
+            ("fmi2EnterInitializationMode", enter),
+            ("fmi2ExitInitializationMode", exit),
+        ],
+    );
+    let me_initialization = saved(0, &[("fmi2EnterInitializationMode", enter)]);
+    for (kind, bytes, refused) in [
+        (
+            1,
+            &me_continuous,
+            Some("saved by a model-exchange instance (in the continuous-time mode state)"),
+        ),
+        (
+            0,
+            &cs_step_complete,
+            Some("saved by a co-simulation instance (in the step complete state)"),
+        ),
+        // States both interfaces have, and each interface's own, are restored.
+        (1, &me_initialization, None),
+        (0, &me_continuous, None),
+        (1, &cs_step_complete, None),
+    ] {
+        unsafe {
+            let c = instantiate(kind);
+            let mut state = std::ptr::null_mut();
+            let status = abi::deserialize::<Toy>(c, bytes.as_ptr(), bytes.len(), &raw mut state);
+            if let Some(why) = refused {
+                assert_eq!(status, fmi2Status::fmi2Error);
+                assert!(state.is_null());
+                let message = &log.last().unwrap().2;
+                assert!(message.contains(why), "{message}");
+            } else {
+                assert_eq!(status, fmi2Status::fmi2OK, "{:?}", log.last());
+                assert_eq!(abi::set_fmu_state::<Toy>(c, state), fmi2Status::fmi2OK);
+            }
+            abi::free_instance::<Toy>(c);
+        }
+    }
 }

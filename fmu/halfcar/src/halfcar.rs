@@ -374,10 +374,18 @@ impl Model for HalfCar {
             self.sample_interval = undo.sample_interval;
             self.start_state = undo.start_state;
             self.inputs = undo.inputs;
+            // A stepper that existed and that the failed call changed or dropped (any
+            // parameter set drops it, even to the same value) is rebuilt from the restored
+            // values at once: parameters are set only before initialization ends, where
+            // the stepper stands at the start. Leaving it dropped made the saved state say
+            // "not built", so a failed call changed the serialized state (found by
+            // halfcar-fuzz, issue 10).
+            let dropped = undo.stepper_state.is_some() && self.stepper.get_mut().is_none();
+            let rebuilt =
+                (changed || dropped).then(|| undo.stepper_state.and_then(|_| self.build().ok()));
             let stepper = self.stepper.get_mut();
-            if changed {
-                // Rebuilt from the restored values when next needed.
-                *stepper = None;
+            if let Some(rebuilt) = rebuilt {
+                *stepper = rebuilt;
             } else if let Some(s) = stepper {
                 if let Some(lines) = undo.stepper_lines {
                     for (kind, line) in InputKind::ALL.iter().zip(lines) {
@@ -650,6 +658,16 @@ impl Model for HalfCar {
             stepper: RefCell::new(None),
         };
         if built {
+            // The stepper counts sample intervals from the start time in f64: a saved time
+            // beyond 2^52 intervals of it cannot be stepped (a start of -4e274 s with the
+            // time at 0.01 s made fmi2DoStep loop for ever, found by halfcar-fuzz, issue 10).
+            let intervals = (time - start_time) / sample_interval;
+            if !(intervals.abs() < 2f64.powi(52)) {
+                return Err(format!(
+                    "the time {time:e} s is more than 2^52 sample intervals of {sample_interval} s \
+                     from the start time {start_time:e} s"
+                ));
+            }
             let mut stepper = model.build()?;
             stepper.set_time(time);
             stepper.set_state(State::from_column_slice(&values[STATES..2 * STATES]));

@@ -1,0 +1,43 @@
+//! Smoke runs of the FMI targets on SuspensionController.fmu: seeded random call sequences through
+//! its exported C functions, and its state deserialisation. This file names only
+//! `suspension_controller_fmu`: HalfCar.fmu exports the same symbol names and is fuzzed from
+//! `tests/halfcar_fmu.rs`. `cargo xtask fuzz --target calls-controller|state-controller`
+//! runs the same tests for longer.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use halfcar_fuzz::fmi::{CallsTarget, Fmu, StateTarget};
+use halfcar_fuzz::{Budget, Target, fmi_api, run};
+
+fn fmu() -> Fmu {
+    Fmu {
+        name: "controller",
+        api: fmi_api!(suspension_controller_fmu),
+        description: suspension_controller_fmu::variables::model_description(),
+        guid: suspension_controller_fmu::guid().to_string(),
+    }
+}
+
+fn smoke(target: Arc<dyn Target>, cases: u64) {
+    let budget = Budget::from_env(cases, &Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz"));
+    let report = run(target, &budget);
+    println!("{}", report.summary());
+    assert!(report.cases > 0, "{}", report.summary());
+    assert!(report.is_clean(), "{}", report.summary());
+}
+
+#[test]
+fn calls_controller() {
+    smoke(Arc::new(CallsTarget::new(fmu(), "calls-controller")), 150);
+}
+
+#[test]
+fn state_controller() {
+    let target = StateTarget::new(fmu(), "state-controller");
+    assert!(
+        target.seed_count() >= 6,
+        "the scripts serialize too few states"
+    );
+    smoke(Arc::new(target), 300);
+}

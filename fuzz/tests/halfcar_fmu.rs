@@ -1,0 +1,210 @@
+//! Smoke runs of the FMI targets on HalfCar.fmu: seeded random call sequences through
+//! its exported C functions, and its state deserialisation. This file names only
+//! `halfcar_fmu`: the controller's symbols have the same names and are fuzzed from
+//! `tests/controller_fmu.rs`. `cargo xtask fuzz --target calls-halfcar|state-halfcar`
+//! runs the same tests for longer.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use halfcar_fuzz::fmi::{CallsTarget, Fmu, StateTarget};
+use halfcar_fuzz::{Budget, Target, fmi_api, run};
+
+fn fmu() -> Fmu {
+    Fmu {
+        name: "halfcar",
+        api: fmi_api!(halfcar_fmu),
+        description: halfcar_fmu::variables::model_description(),
+        guid: halfcar_fmu::guid().to_string(),
+    }
+}
+
+fn smoke(target: Arc<dyn Target>, cases: u64) {
+    let budget = Budget::from_env(cases, &Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz"));
+    let report = run(target, &budget);
+    println!("{}", report.summary());
+    assert!(report.cases > 0, "{}", report.summary());
+    assert!(report.is_clean(), "{}", report.summary());
+}
+
+#[test]
+fn calls_halfcar() {
+    smoke(Arc::new(CallsTarget::new(fmu(), "calls-halfcar")), 150);
+}
+
+#[test]
+fn state_halfcar() {
+    let target = StateTarget::new(fmu(), "state-halfcar");
+    assert!(
+        target.seed_count() >= 6,
+        "the scripts serialize too few states"
+    );
+    smoke(Arc::new(target), 300);
+}
+
+/// The oracle is not blind: the committed scripts run clean against the real FMU, and
+/// the same scripts against an FMU whose fmi2DoStep, fmi2GetReal or fmi2SetReal is
+/// broken (always fmi2OK; a NaN read; an error without a message) are caught.
+#[test]
+fn the_oracle_catches_a_broken_fmu() {
+    use fmi2_export::types::fmi2Status;
+    use halfcar_fuzz::fmi::{Call, Exec, Script};
+    use std::time::Duration;
+
+    unsafe extern "C" fn step_always_ok(
+        _: *mut std::ffi::c_void,
+        _: f64,
+        _: f64,
+        _: i32,
+    ) -> fmi2Status {
+        fmi2Status::fmi2OK
+    }
+    unsafe extern "C" fn get_real_nan(
+        c: *mut std::ffi::c_void,
+        vr: *const u32,
+        n: usize,
+        value: *mut f64,
+    ) -> fmi2Status {
+        let status = unsafe { halfcar_fmu::fmi2GetReal(c, vr, n, value) };
+        if status == fmi2Status::fmi2OK && n > 0 {
+            unsafe { *value = f64::NAN };
+        }
+        status
+    }
+    unsafe extern "C" fn set_real_silent(
+        _: *mut std::ffi::c_void,
+        _: *const u32,
+        _: usize,
+        _: *const f64,
+    ) -> fmi2Status {
+        fmi2Status::fmi2Error
+    }
+
+    let script = |name: &str| {
+        let text = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("corpus/calls")
+                .join(name),
+        )
+        .unwrap();
+        Script::new(&fmu().description).read(&text).unwrap()
+    };
+    let run = |fmu: &Fmu, calls: &[Call]| {
+        let mut exec = Exec::new(fmu, Duration::from_secs(10));
+        exec.run(calls);
+        exec.run(&[Call::Free]);
+        std::mem::take(&mut exec.outcome)
+    };
+    for name in [
+        "cs_run.calls",
+        "halfcar_cs.calls",
+        "halfcar_me.calls",
+        "bad_use.calls",
+    ] {
+        let outcome = run(&fmu(), &script(name));
+        assert!(
+            outcome.problems.is_empty(),
+            "{name}: {:?}",
+            outcome.problems
+        );
+        assert!(outcome.calls > 20, "{name}: {} calls", outcome.calls);
+    }
+    // The regression scripts of what the fuzzer found run clean now.
+    for name in [
+        "regress_input_derivatives.calls",
+        "regress_failed_set.calls",
+        "regress_foreign_state.calls",
+    ] {
+        let outcome = run(&fmu(), &script(name));
+        assert!(
+            outcome.problems.is_empty(),
+            "{name}: {:?}",
+            outcome.problems
+        );
+    }
+    let mut broken = fmu();
+    broken.api.do_step = step_always_ok;
+    let found = run(&broken, &script("bad_use.calls")).problems;
+    assert!(
+        found
+            .iter()
+            .any(|p| p.message.contains("outside the standard's table")
+                && p.message.contains("do_step")),
+        "{found:?}"
+    );
+    let mut broken = fmu();
+    broken.api.get_real = get_real_nan;
+    let found = run(&broken, &script("halfcar_cs.calls")).problems;
+    assert!(
+        found
+            .iter()
+            .any(|p| p.message.contains("fmi2OK with the value NaN")),
+        "{found:?}"
+    );
+    let mut broken = fmu();
+    broken.api.set_real = set_real_silent;
+    let found = run(&broken, &script("cs_run.calls")).problems;
+    assert!(
+        found
+            .iter()
+            .any(|p| p.message.contains("fmi2Error without a logged message")),
+        "{found:?}"
+    );
+}
+
+/// Found by `state-halfcar` (issue 10): a saved state whose start time is -4e274 s and
+/// whose time is 0.01 s was restored, and fmi2DoStep then counted sample intervals for
+/// ever. It is refused when deserialized.
+#[test]
+fn a_saved_time_beyond_the_sample_grid_is_refused() {
+    use halfcar_fuzz::fmi::{Call, Exec, Point};
+    use std::time::{Duration, Instant};
+
+    let fmu = fmu();
+    let mut exec = Exec::new(&fmu, Duration::from_secs(5));
+    exec.run(&[
+        Call::Instantiate {
+            kind: 1,
+            guid_ok: true,
+            name_ok: true,
+            logging: false,
+        },
+        Call::Setup {
+            start: 0.0,
+            stop: None,
+        },
+        Call::EnterInit,
+        Call::ExitInit,
+        Call::DoStep(Point::Now(0.0), 0.01),
+        Call::GetState(0),
+        Call::Serialize(0),
+    ]);
+    let mut bytes = exec.serialized(0).expect("a serialized state").to_vec();
+    // The model writes its start time and its time one after the other.
+    let pair: Vec<u8> = [0.0f64.to_le_bytes(), 0.01f64.to_le_bytes()].concat();
+    let at = bytes
+        .windows(16)
+        .position(|w| w == pair.as_slice())
+        .expect("start time 0 and time 0.01 in the state");
+    bytes[at..at + 8].copy_from_slice(&(-4.186_628_500_343_92e274f64).to_le_bytes());
+    exec.preload(1, bytes);
+    let started = Instant::now();
+    exec.run(&[Call::Deserialize {
+        from: 1,
+        to: 2,
+        edits: Vec::new(),
+    }]);
+    // Checked before stepping: with the state accepted, the step would never return.
+    assert!(!exec.holds_state(2), "the state was accepted");
+    exec.run(&[
+        Call::SetState(2),
+        Call::DoStep(Point::Now(0.0), 1e-3),
+        Call::Free,
+    ]);
+    assert!(started.elapsed() < Duration::from_secs(2));
+    assert!(
+        exec.outcome.problems.is_empty(),
+        "{:?}",
+        exec.outcome.problems
+    );
+}
