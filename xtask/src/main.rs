@@ -17,6 +17,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod fuzz;
 mod ssp;
 
 use zip::write::SimpleFileOptions;
@@ -24,7 +25,8 @@ use zip::{CompressionMethod, ZipWriter};
 
 const USAGE: &str = "usage: cargo xtask <task>\n\ntasks:\n  test      formatting, lints and \
                      every test (Rust and the FMU's pytest suite)\n  fmu       build \
-                     target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite";
+                     target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite\n  fuzz      the fuzz \
+                     targets of fuzz/ for longer: [--target T] [--seconds S | --cases N] [--seed N]";
 
 fn main() -> ExitCode {
     let task = env::args().nth(1);
@@ -32,6 +34,7 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("fmu") => fmu().map(|_| ()),
         Some("fmu-test") => fmu_test(),
+        Some("fuzz") => fuzz::fuzz(&env::args().skip(2).collect::<Vec<_>>()),
         Some(other) => Err(format!("unknown task `{other}`\n\n{USAGE}")),
         None => {
             eprintln!("{USAGE}");
