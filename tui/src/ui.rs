@@ -13,6 +13,7 @@ mod fields;
 mod frequency;
 mod help;
 mod io;
+mod keys;
 mod modes;
 mod plot;
 mod ride;
@@ -42,7 +43,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 pub use ansi::Ansi16Backend;
-pub use editor::Editor;
+pub use editor::{Editor, MAX_FIELD_CHARS};
 pub use io::{perform, run};
 pub use plot::Plot;
 pub use theme::Theme;
@@ -639,6 +640,9 @@ impl App {
                     prompt.buffer.pop();
                 }
                 KeyCode::Char('u') if ctrl => prompt.buffer.clear(),
+                KeyCode::Char(_) if !ctrl && prompt.buffer.chars().count() >= MAX_FIELD_CHARS => {
+                    self.info(editor::too_long(), StatusKind::Error);
+                }
                 KeyCode::Char(c) if !ctrl => prompt.buffer.push(c),
                 _ => {}
             }

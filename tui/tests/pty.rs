@@ -1,5 +1,6 @@
 //! End to end: the real `halfcar` binary in a pseudo-terminal (portable-pty), its screen
-//! read back through a vt100 parser: switch screens, edit a value, read the results, quit.
+//! read back through a vt100 parser: switch screens, edit a value, read the results, quit;
+//! Esc answered at once after a long paste; the terminal given back after a panic.
 
 use std::io::{Read, Write};
 use std::sync::mpsc;
@@ -16,6 +17,21 @@ struct Screen {
 }
 
 impl Screen {
+    /// Reads what the program writes for `time`, whatever it is.
+    fn settle(&mut self, time: Duration) -> String {
+        let start = Instant::now();
+        while let Some(left) = time.checked_sub(start.elapsed()) {
+            if let Ok(bytes) = self
+                .output
+                .recv_timeout(left.min(Duration::from_millis(20)))
+            {
+                self.parser.process(&bytes);
+                self.raw.extend_from_slice(&bytes);
+            }
+        }
+        self.parser.screen().contents()
+    }
+
     /// Waits until the screen holds `text`; panics with the screen after `timeout`.
     fn wait_for(&mut self, text: &str, timeout: Duration) -> String {
         let start = Instant::now();
@@ -44,14 +60,6 @@ type Child = Box<dyn portable_pty::Child + Send + Sync>;
 
 /// Starts `halfcar` (no arguments) in an 80×24 pseudo-terminal.
 fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Write + Send>) {
-    let pair = native_pty_system()
-        .openpty(PtySize {
-            rows: 24,
-            cols: 80,
-            pixel_width: 0,
-            pixel_height: 0,
-        })
-        .expect("a pseudo-terminal");
     let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
     command.env("TERM", "xterm");
     if no_color {
@@ -60,6 +68,19 @@ fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Wr
         command.env_remove("NO_COLOR");
     }
     command.cwd(folder);
+    spawn(command)
+}
+
+/// Starts `command` in an 80×24 pseudo-terminal.
+fn spawn(command: CommandBuilder) -> (Child, Screen, Box<dyn Write + Send>) {
+    let pair = native_pty_system()
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .expect("a pseudo-terminal");
     let child = pair.slave.spawn_command(command).expect("halfcar starts");
     drop(pair.slave);
     let mut reader = pair.master.try_clone_reader().unwrap();
@@ -170,4 +191,97 @@ fn the_ui_runs_in_a_real_terminal() {
     press("q");
     let status = exit_status(&mut child, wait);
     assert!(status.success(), "exit status {status:?}");
+}
+
+/// Issue 10: after 3,000 typed or pasted characters, Esc (and Enter in the open-file
+/// prompt) took no effect until more keys arrived, and a later F6 switched screens. Now
+/// a field stops at its limit and says so, and every key is answered with no key after it.
+#[test]
+fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut child, mut screen, mut keys) = start(true, dir.path());
+    let wait = Duration::from_secs(20);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("sprung mass", wait);
+    press(b"\r\x15");
+    screen.wait_for("Enter apply", wait);
+    // 3,000 characters and Esc in one write, as a paste arrives; nothing after it.
+    let mut paste = vec![b'9'; 3000];
+    paste.push(0x1b);
+    press(&paste);
+    let contents = screen.wait_for("jk move", Duration::from_secs(10));
+    assert!(
+        contents.contains(&format!(
+            "at most {} characters",
+            halfcar::ui::MAX_FIELD_CHARS
+        )),
+        "{contents}"
+    );
+    // Esc and F6 in one write on the Road screen: F6 is a key of its own, not `1`.
+    press(b"2");
+    screen.wait_for("RMS elevation", wait);
+    press(b"\x1b\x1b[17~");
+    let contents = screen.settle(Duration::from_millis(500));
+    assert!(
+        contents.contains("RMS elevation") && !contents.contains("sprung mass"),
+        "{contents}"
+    );
+    // Enter in the open-file prompt after a long paste: the file is tried at once.
+    press(b"o\x15");
+    screen.wait_for("Enter confirm", wait);
+    let mut paste = vec![b'x'; 3000];
+    paste.push(b'\r');
+    press(&paste);
+    screen.wait_for("cannot read parameter file", Duration::from_secs(10));
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
+}
+
+/// Issue 10, item 6: a panic inside the UI loop (the test key of HALFCAR_TEST_PANIC_KEY)
+/// leaves the alternate screen, shows the cursor, turns raw mode off (stty, run after
+/// halfcar in the same terminal, sees canonical mode and echo) and prints the message.
+#[test]
+fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new("sh");
+    command.args([
+        "-c",
+        "\"$0\"; echo \"exit status $?\"; stty -a",
+        env!("CARGO_BIN_EXE_halfcar"),
+    ]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.env("HALFCAR_TEST_PANIC_KEY", "P");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(20);
+    screen.wait_for("sprung mass", wait);
+    let before = screen.raw.len();
+    keys.write_all(b"P").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("exit status 101", wait);
+    screen.wait_for("icanon", wait);
+    assert!(exit_status(&mut child, wait).success());
+    let after = String::from_utf8_lossy(&screen.raw[before..]).into_owned();
+    let left = after
+        .find("\x1b[?1049l")
+        .expect("the alternate screen is left");
+    let shown = after.find("\x1b[?25h").expect("the cursor is shown");
+    let message = after
+        .find("HALFCAR_TEST_PANIC_KEY: the test of the panic path pressed its key")
+        .expect("the panic message is printed");
+    assert!(
+        left < message && shown < message,
+        "restored after the message: {after:?}"
+    );
+    let stty: Vec<&str> = after[message..].split_whitespace().collect();
+    for mode in ["icanon", "echo", "isig"] {
+        assert!(
+            stty.contains(&mode) && !stty.contains(&format!("-{mode}").as_str()),
+            "{mode} is not back on: {after}"
+        );
+    }
 }

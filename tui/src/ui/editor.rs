@@ -5,6 +5,15 @@ use halfcar_core::Parameters;
 
 use super::fields::{Field, candidate};
 
+/// Most characters a field or the file-name prompt holds: more than any number or path
+/// needs, and a bound on the work a long paste makes (each key re-validates the text).
+pub const MAX_FIELD_CHARS: usize = 1024;
+
+/// The message when a key would make a field longer than [`MAX_FIELD_CHARS`].
+pub fn too_long() -> String {
+    format!("a field holds at most {MAX_FIELD_CHARS} characters; the rest was not typed")
+}
+
 /// A field being edited.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Editor {

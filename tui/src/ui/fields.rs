@@ -12,6 +12,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
+use super::editor::{MAX_FIELD_CHARS, too_long};
 use super::plot::csv_field;
 use super::{App, Editor, Effect, Screen};
 
@@ -313,6 +314,10 @@ impl App {
                 editor.buffer.pop();
             }
             KeyCode::Char('u') if ctrl => editor.buffer.clear(),
+            KeyCode::Char(_) if !ctrl && editor.buffer.chars().count() >= MAX_FIELD_CHARS => {
+                self.info(too_long(), super::StatusKind::Error);
+                return None;
+            }
             KeyCode::Char(c) if !ctrl => editor.buffer.push(c),
             _ => return None,
         }

@@ -1,20 +1,33 @@
 //! The only part of the UI that touches the outside world: the terminal event loop and
 //! the file operations that [`Effect`]s ask for.
 
+use std::collections::VecDeque;
 use std::fs;
-use std::io;
-use std::time::Duration;
+use std::io::{self, Read as _};
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::time::{Duration, Instant};
 
 use ratatui::Terminal;
-use ratatui::crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event};
+use ratatui::crossterm::cursor::Show;
+use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture, Event, KeyCode};
 use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 
+use super::keys::{self, Decoder};
 use super::{Ansi16Backend, App, Effect, Msg};
 use crate::load;
 
 /// Time between animation frames.
 const FRAME: Duration = Duration::from_millis(80);
+
+/// How often an idle UI looks whether the terminal was resized (the keys are read here,
+/// not by crossterm, so no SIGWINCH event arrives; drawing also picks up a new size).
+const RESIZE_CHECK: Duration = Duration::from_millis(100);
+
+/// The environment variable of the test of the panic path (`tui/tests/pty.rs`): when it
+/// holds a character, that key makes the UI loop panic, so that the test can see the
+/// terminal restored and the message printed. Nobody sets it in use.
+pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 
 /// Carries out `effect` and returns the message that reports it (None for Quit/Animate,
 /// which the event loop handles itself).
@@ -59,6 +72,9 @@ fn init() -> io::Result<Screen> {
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
         ratatui::restore();
+        // The cursor and the mouse too: the Terminal's drop would show the cursor only
+        // after the message, and nothing would give the mouse back.
+        let _ = execute!(io::stdout(), DisableMouseCapture, Show);
         hook(info);
     }));
     enable_raw_mode()?;
@@ -88,19 +104,83 @@ pub fn run(app: &mut App) -> io::Result<()> {
     result
 }
 
+/// Reads the terminal's bytes on a thread of its own, so that the event loop can wait
+/// with a timeout: for the rest of an escape sequence, an animation frame, a resize.
+fn spawn_reader() -> mpsc::Receiver<Vec<u8>> {
+    let (send, receive) = mpsc::channel();
+    std::thread::spawn(move || {
+        let mut stdin = io::stdin().lock();
+        let mut buffer = [0u8; 4096];
+        loop {
+            match stdin.read(&mut buffer) {
+                Ok(0) => break,
+                Ok(n) => {
+                    if send.send(buffer[..n].to_vec()).is_err() {
+                        break;
+                    }
+                }
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                Err(_) => break,
+            }
+        }
+    });
+    receive
+}
+
 fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
+    let input = spawn_reader();
+    let mut decoder = Decoder::default();
+    let mut events: VecDeque<Event> = VecDeque::new();
+    let panic_key = std::env::var(TEST_PANIC_KEY)
+        .ok()
+        .and_then(|k| k.chars().next());
+    let mut size = terminal.size()?;
     let mut animating = false;
     loop {
         terminal.draw(|frame| app.render(frame))?;
-        // Block on the next event; only an animation wakes up on a timer.
-        let msg = if animating && !event::poll(FRAME)? {
-            Msg::Tick
-        } else {
-            match event::read()? {
-                Event::Key(key) => Msg::Key(key),
-                Event::Mouse(mouse) => Msg::Mouse(mouse),
-                Event::Resize(..) => Msg::Resize,
-                _ => continue,
+        let frame_due = Instant::now() + FRAME;
+        let msg = loop {
+            if let Some(event) = events.pop_front() {
+                match event {
+                    Event::Key(key) => {
+                        assert!(
+                            !panic_key.is_some_and(|c| key.code == KeyCode::Char(c)),
+                            "{TEST_PANIC_KEY}: the test of the panic path pressed its key"
+                        );
+                        break Msg::Key(key);
+                    }
+                    Event::Mouse(mouse) => break Msg::Mouse(mouse),
+                    _ => continue,
+                }
+            }
+            let wait = if decoder.is_waiting() {
+                keys::ESC_TIMEOUT
+            } else if animating {
+                frame_due.saturating_duration_since(Instant::now())
+            } else {
+                RESIZE_CHECK
+            };
+            match input.recv_timeout(wait) {
+                Ok(bytes) => events.extend(decoder.feed(&bytes)),
+                Err(RecvTimeoutError::Timeout) if decoder.is_waiting() => {
+                    events.extend(decoder.timeout());
+                }
+                Err(RecvTimeoutError::Timeout) => {
+                    let now = terminal.size()?;
+                    if now != size {
+                        size = now;
+                        break Msg::Resize;
+                    }
+                    if animating && Instant::now() >= frame_due {
+                        break Msg::Tick;
+                    }
+                }
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Err(io::Error::new(
+                        io::ErrorKind::UnexpectedEof,
+                        "the terminal's input was closed",
+                    ));
+                }
             }
         };
         let mut next = app.update(msg);
