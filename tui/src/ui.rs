@@ -156,6 +156,13 @@ pub enum Msg {
         /// The samples, or why not.
         result: Result<Option<ProfileRoad>, String>,
     },
+    /// An [`Effect::Analyse`] finished (or failed).
+    Analysed {
+        /// What was asked.
+        request: Box<Analyse>,
+        /// The results, or why the set cannot be analysed.
+        result: Result<Box<Results>, String>,
+    },
     /// Files were written (or not).
     Written {
         /// What was written, for the status line.
@@ -183,6 +190,22 @@ pub enum Effect {
     },
     /// Start or stop the animation timer.
     Animate(bool),
+    /// Analyse a parameter set and answer [`Msg::Analysed`]. The event loop runs it on a
+    /// thread of its own, so that keys (`q` above all) are answered while it runs.
+    Analyse(Box<Analyse>),
+}
+
+/// A parameter set to analyse and put in force.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analyse {
+    /// The candidate set.
+    pub params: Parameters,
+    /// Its profile samples (a profile road).
+    pub profile: Option<ProfileRoad>,
+    /// The status once it is in force (None: the status line is cleared).
+    pub done: Option<String>,
+    /// The parameter file it was opened from, which then becomes the default of `s`.
+    pub opened: Option<PathBuf>,
 }
 
 /// Whether the status line reports success or a problem.
@@ -434,6 +457,8 @@ pub struct App {
     pub export_dir: PathBuf,
     /// The user asked to quit.
     pub quit: bool,
+    /// An analysis is running: the values in force are still the last ones.
+    pub analysing: bool,
 }
 
 impl App {
@@ -481,6 +506,7 @@ impl App {
             parameter_file: PathBuf::from("halfcar.toml"),
             export_dir: PathBuf::from("."),
             quit: false,
+            analysing: false,
         }
     }
 
@@ -503,7 +529,7 @@ impl App {
     /// Makes `candidate` the parameter set in force if it can be analysed; otherwise keeps
     /// the current one and says why. A profile road whose samples are not loaded yet asks
     /// the event loop to read them first.
-    pub fn apply(&mut self, candidate: Parameters) -> Option<Effect> {
+    pub fn apply(&mut self, candidate: Parameters, done: Option<String>) -> Option<Effect> {
         if candidate.road.source == RoadSource::Profile
             && (self.profile.is_none()
                 || candidate.road.profile_file != self.params.road.profile_file)
@@ -519,28 +545,52 @@ impl App {
         } else {
             None
         };
-        self.commit(candidate, profile, None);
-        None
+        self.commit(candidate, profile, done, None)
     }
 
-    /// Analyses `candidate` and, if that works, puts it in force.
+    /// The message while an analysis runs and another change is asked for.
+    pub const BUSY: &str = "still analysing the last change: try again once it is in force";
+
+    /// Asks for the analysis of `candidate`; [`Msg::Analysed`] puts it in force if it
+    /// can be analysed. One analysis at a time: every change is made on the set in force.
     fn commit(
         &mut self,
         candidate: Parameters,
         profile: Option<ProfileRoad>,
         done: Option<String>,
-    ) {
-        match Results::compute(&candidate, profile.clone()) {
+        opened: Option<PathBuf>,
+    ) -> Option<Effect> {
+        if self.analysing {
+            self.info(Self::BUSY, StatusKind::Error);
+            return None;
+        }
+        self.analysing = true;
+        self.info("analysing ...", StatusKind::Info);
+        Some(Effect::Analyse(Box::new(Analyse {
+            params: candidate,
+            profile,
+            done,
+            opened,
+        })))
+    }
+
+    /// Puts the results of an analysis in force, or says why not.
+    fn analysed(&mut self, request: Analyse, result: Result<Box<Results>, String>) {
+        self.analysing = false;
+        match result {
             Ok(results) => {
                 let duration_changed = results.analysis.time_response.time.last()
                     != self.results.analysis.time_response.time.last();
-                self.params = candidate;
-                self.profile = profile;
-                self.results = results;
+                self.params = request.params;
+                self.profile = request.profile;
+                self.results = *results;
                 if duration_changed {
                     self.time.window = None;
                 }
-                match done {
+                if let Some(path) = request.opened {
+                    self.parameter_file = path;
+                }
+                match request.done {
                     Some(text) => self.info(text, StatusKind::Ok),
                     None => self.status = None,
                 }
@@ -561,25 +611,26 @@ impl App {
                 }
                 None
             }
-            Msg::Opened { path, result } => {
-                match result {
-                    Ok(loaded) => {
-                        let (params, profile) = *loaded;
-                        let text = format!("opened {}", path.display());
-                        self.commit(params, profile, Some(text));
-                        if self.status.as_ref().is_some_and(|s| s.1 == StatusKind::Ok) {
-                            self.parameter_file = path;
-                        }
-                    }
-                    Err(e) => self.info(format!("{e} (values kept)"), StatusKind::Error),
+            Msg::Opened { path, result } => match result {
+                Ok(loaded) => {
+                    let (params, profile) = *loaded;
+                    let text = format!("opened {}", path.display());
+                    self.commit(params, profile, Some(text), Some(path))
                 }
-                None
-            }
-            Msg::ProfileLoaded { params, result } => {
-                match result {
-                    Ok(profile) => self.commit(*params, profile, None),
-                    Err(e) => self.info(format!("not applied: {e}"), StatusKind::Error),
+                Err(e) => {
+                    self.info(format!("{e} (values kept)"), StatusKind::Error);
+                    None
                 }
+            },
+            Msg::ProfileLoaded { params, result } => match result {
+                Ok(profile) => self.commit(*params, profile, None, None),
+                Err(e) => {
+                    self.info(format!("not applied: {e}"), StatusKind::Error);
+                    None
+                }
+            },
+            Msg::Analysed { request, result } => {
+                self.analysed(*request, result);
                 None
             }
             Msg::Written { what, result } => {
@@ -693,11 +744,7 @@ impl App {
                 let mut candidate = self.params.clone();
                 candidate.road.seed = next_seed(candidate.road.seed);
                 let seed = candidate.road.seed;
-                let effect = self.apply(candidate);
-                if self.params.road.seed == seed {
-                    self.info(format!("new road seed {seed}"), StatusKind::Ok);
-                }
-                return effect;
+                return self.apply(candidate, Some(format!("new road seed {seed}")));
             }
             _ => {}
         }

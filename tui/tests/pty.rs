@@ -285,3 +285,75 @@ fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
         );
     }
 }
+
+/// Issue 10: an edit whose analysis is slow kept the UI thread busy, so `q` was not
+/// answered until it was done. The analysis runs on a thread of its own: `q` is answered
+/// while it runs. The set is near the UI's work budget (a semi-active skyhook car, and the
+/// passive one, over 1000 s of a 500-harmonic road); the test measures its analysis first.
+#[test]
+fn q_is_answered_while_a_slow_analysis_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = "[road]\nlength = 2000.0\nspeed = 2.0\nharmonics = 500\n[control]\nlaw = \"skyhook\"\nsemiActive = true\n";
+    std::fs::write(dir.path().join("slow.toml"), text).unwrap();
+    let params = Parameters::from_toml_str(text).unwrap();
+    let started = Instant::now();
+    halfcar::ui::Results::compute(&params, None).expect("within the UI's budget");
+    let analysis = started.elapsed();
+    assert!(
+        analysis > Duration::from_millis(400),
+        "the analysis takes only {analysis:?} here: too fast to tell a busy UI from an idle one"
+    );
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.args(["--params", "slow.toml"]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(60);
+    screen.wait_for("sprung mass", wait);
+    keys.write_all(b"\r\x151600\r").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("analysing", wait);
+    let pressed = Instant::now();
+    keys.write_all(b"q").unwrap();
+    keys.flush().unwrap();
+    assert!(exit_status(&mut child, wait).success());
+    let answered = pressed.elapsed();
+    assert!(
+        answered < analysis / 2,
+        "q took {answered:?}, the analysis {analysis:?}"
+    );
+}
+
+/// An edit made while an analysis runs is not lost: the field keeps its text and says
+/// why, and the value is applied once the analysis is in.
+#[test]
+fn an_edit_during_an_analysis_waits_for_it() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("slow.toml"),
+        "[road]\nlength = 2000.0\nspeed = 2.0\nharmonics = 500\n[control]\nlaw = \"skyhook\"\nsemiActive = true\n",
+    )
+    .unwrap();
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.args(["--params", "slow.toml"]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(60);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("sprung mass", wait);
+    press(b"\r\x151600\r");
+    screen.wait_for("analysing", wait);
+    press(b"j\r\x152500\r");
+    screen.wait_for("still analysing the last change", wait);
+    screen.wait_for("applied body.mass = 1600 kg", wait);
+    press(b"\r");
+    screen.wait_for("applied body.pitchInertia = 2500", wait);
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
+}

@@ -271,22 +271,15 @@ impl App {
 
     /// Applies a form edit and, when it went through, says so.
     fn apply_field(&mut self, field: &Field, candidate: Parameters) -> Option<Effect> {
-        let effect = self.apply(candidate);
-        // A successful commit clears the status; a refusal or a pending read sets it.
-        if effect.is_none() && self.status.is_none() {
-            self.info(
-                format!(
-                    "applied {} = {} {}",
-                    field.key,
-                    field.display_value(&self.params),
-                    field.unit
-                )
-                .trim_end()
-                .to_string(),
-                super::StatusKind::Ok,
-            );
-        }
-        effect
+        let done = format!(
+            "applied {} = {} {}",
+            field.key,
+            field.display_value(&candidate),
+            field.unit
+        )
+        .trim_end()
+        .to_string();
+        self.apply(candidate, Some(done))
     }
 
     /// Keys while a field is being edited.
@@ -301,6 +294,11 @@ impl App {
             KeyCode::Enter => {
                 if editor.error.is_some() {
                     // Never applied; the reason is already on screen.
+                    return None;
+                }
+                if self.analysing {
+                    // The text stays in the field, to be applied once the last change is in.
+                    self.info(App::BUSY, super::StatusKind::Error);
                     return None;
                 }
                 let editor = self.editor.take().expect("editing");

@@ -1,5 +1,9 @@
 //! The only part of the UI that touches the outside world: the terminal event loop and
 //! the file operations that [`Effect`]s ask for.
+//!
+//! Nothing slow runs on the UI thread: the terminal's bytes are read by one thread, and
+//! the analyses the app asks for ([`Effect::Analyse`]) run on another, so that a key (`q`
+//! above all) is answered while an analysis of seconds runs.
 
 use std::collections::VecDeque;
 use std::fs;
@@ -14,7 +18,7 @@ use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 
 use super::keys::{self, Decoder};
-use super::{Ansi16Backend, App, Effect, Msg};
+use super::{Ansi16Backend, App, Effect, Msg, Results};
 use crate::load;
 
 /// Time between animation frames.
@@ -34,6 +38,10 @@ pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 pub fn perform(effect: Effect) -> Option<Msg> {
     match effect {
         Effect::Quit | Effect::Animate(_) => None,
+        Effect::Analyse(request) => {
+            let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
+            Some(Msg::Analysed { request, result })
+        }
         Effect::Open(path) => {
             let result = load::parameters_from_file(&path).and_then(|params| {
                 let profile = load::profile(&params)?;
@@ -71,6 +79,11 @@ type Screen = Terminal<Ansi16Backend<io::Stdout>>;
 fn init() -> io::Result<Screen> {
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
+        // A panic of the analysis is caught by its thread and reported on the status line;
+        // the UI goes on, so the terminal must stay as it is.
+        if std::thread::current().name() == Some(ANALYSIS_THREAD) {
+            return;
+        }
         ratatui::restore();
         // The cursor and the mouse too: the Terminal's drop would show the cursor only
         // after the message, and nothing would give the mouse back.
@@ -104,10 +117,55 @@ pub fn run(app: &mut App) -> io::Result<()> {
     result
 }
 
+/// What reaches the event loop from its threads.
+enum Incoming {
+    /// Bytes from the terminal.
+    Bytes(Vec<u8>),
+    /// The answer of an analysis.
+    Reply(Msg),
+}
+
+/// The name of the thread that runs [`Effect::Analyse`].
+const ANALYSIS_THREAD: &str = "analysis";
+
+/// Runs the analyses the app asks for, one after the other, on a thread of their own, and
+/// sends each answer to the event loop. A panic inside one is the answer's error.
+fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
+    let (ask, requests) = mpsc::channel::<Effect>();
+    std::thread::Builder::new()
+        .name(ANALYSIS_THREAD.into())
+        .spawn(move || {
+            for effect in requests {
+                let Effect::Analyse(request) = effect else {
+                    continue;
+                };
+                let asked = request.clone();
+                let reply = std::panic::catch_unwind(move || perform(Effect::Analyse(request)))
+                    .unwrap_or_else(|panic| {
+                        let why = panic
+                            .downcast_ref::<&str>()
+                            .map(|s| (*s).to_string())
+                            .or_else(|| panic.downcast_ref::<String>().cloned())
+                            .unwrap_or_default();
+                        Some(Msg::Analysed {
+                            request: asked,
+                            result: Err(format!("the analysis failed: {why}")),
+                        })
+                    });
+                if let Some(reply) = reply
+                    && send.send(Incoming::Reply(reply)).is_err()
+                {
+                    break;
+                }
+            }
+        })
+        .expect("a thread for the analysis");
+    ask
+}
+
 /// Reads the terminal's bytes on a thread of its own, so that the event loop can wait
 /// with a timeout: for the rest of an escape sequence, an animation frame, a resize.
-fn spawn_reader() -> mpsc::Receiver<Vec<u8>> {
-    let (send, receive) = mpsc::channel();
+fn spawn_reader(send: mpsc::Sender<Incoming>) {
     std::thread::spawn(move || {
         let mut stdin = io::stdin().lock();
         let mut buffer = [0u8; 4096];
@@ -115,7 +173,7 @@ fn spawn_reader() -> mpsc::Receiver<Vec<u8>> {
             match stdin.read(&mut buffer) {
                 Ok(0) => break,
                 Ok(n) => {
-                    if send.send(buffer[..n].to_vec()).is_err() {
+                    if send.send(Incoming::Bytes(buffer[..n].to_vec())).is_err() {
                         break;
                     }
                 }
@@ -124,11 +182,13 @@ fn spawn_reader() -> mpsc::Receiver<Vec<u8>> {
             }
         }
     });
-    receive
 }
 
 fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
-    let input = spawn_reader();
+    let (send, input) = mpsc::channel();
+    spawn_reader(send.clone());
+    let analyst = spawn_analyst(send);
+    let mut replies: VecDeque<Msg> = VecDeque::new();
     let mut decoder = Decoder::default();
     let mut events: VecDeque<Event> = VecDeque::new();
     let panic_key = std::env::var(TEST_PANIC_KEY)
@@ -140,6 +200,9 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
         terminal.draw(|frame| app.render(frame))?;
         let frame_due = Instant::now() + FRAME;
         let msg = loop {
+            if let Some(reply) = replies.pop_front() {
+                break reply;
+            }
             if let Some(event) = events.pop_front() {
                 match event {
                     Event::Key(key) => {
@@ -161,7 +224,8 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
                 RESIZE_CHECK
             };
             match input.recv_timeout(wait) {
-                Ok(bytes) => events.extend(decoder.feed(&bytes)),
+                Ok(Incoming::Bytes(bytes)) => events.extend(decoder.feed(&bytes)),
+                Ok(Incoming::Reply(reply)) => replies.push_back(reply),
                 Err(RecvTimeoutError::Timeout) if decoder.is_waiting() => {
                     events.extend(decoder.timeout());
                 }
@@ -188,6 +252,12 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
             match effect {
                 Effect::Quit => return Ok(()),
                 Effect::Animate(on) => animating = on,
+                analyse @ Effect::Analyse(_) => {
+                    // Off the UI thread; the answer comes back as a message.
+                    if analyst.send(analyse).is_err() {
+                        return Err(io::Error::other("the analysis thread has stopped"));
+                    }
+                }
                 other => {
                     if let Some(reply) = perform(other) {
                         next = app.update(reply);

@@ -453,7 +453,13 @@ fn extreme_values_never_break_the_screens() {
             let Ok(candidate) = fields::candidate(&app.params, &field, value) else {
                 continue;
             };
-            let _ = app.apply(candidate);
+            // The analysis the event loop would run on its thread, run here.
+            if let Some(effect) = app.apply(candidate, None)
+                && let Some(reply) = perform(effect)
+            {
+                app.update(reply);
+            }
+            assert!(!app.analysing);
             for shown in Screen::ALL {
                 app.screen = shown;
                 let text = screen(&app, 80, 24);
