@@ -357,3 +357,24 @@ fn an_edit_during_an_analysis_waits_for_it() {
     press(b"q");
     assert!(exit_status(&mut child, wait).success());
 }
+
+/// With standard input redirected (`true | halfcar`), the keys come from the terminal
+/// (/dev/tty), as crossterm read them before the UI read its keys itself.
+#[test]
+fn keys_come_from_the_terminal_when_standard_input_is_redirected() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new("sh");
+    command.args(["-c", "true | \"$0\"", env!("CARGO_BIN_EXE_halfcar")]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(20);
+    screen.wait_for("sprung mass", wait);
+    keys.write_all(b"2").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("RMS elevation", wait);
+    keys.write_all(b"q").unwrap();
+    keys.flush().unwrap();
+    assert!(exit_status(&mut child, wait).success());
+}

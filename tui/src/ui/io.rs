@@ -7,7 +7,7 @@
 
 use std::collections::VecDeque;
 use std::fs;
-use std::io::{self, Read as _};
+use std::io::{self, IsTerminal as _};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::{Duration, Instant};
 
@@ -164,13 +164,18 @@ fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
 }
 
 /// Reads the terminal's bytes on a thread of its own, so that the event loop can wait
-/// with a timeout: for the rest of an escape sequence, an animation frame, a resize.
-fn spawn_reader(send: mpsc::Sender<Incoming>) {
+/// with a timeout: for the rest of an escape sequence, an animation frame, a resize. The
+/// terminal is standard input, or /dev/tty when that is redirected (as crossterm reads).
+fn spawn_reader(send: mpsc::Sender<Incoming>) -> io::Result<()> {
+    let mut terminal: Box<dyn io::Read + Send> = if io::stdin().is_terminal() {
+        Box::new(io::stdin())
+    } else {
+        Box::new(fs::File::open("/dev/tty")?)
+    };
     std::thread::spawn(move || {
-        let mut stdin = io::stdin().lock();
         let mut buffer = [0u8; 4096];
         loop {
-            match stdin.read(&mut buffer) {
+            match terminal.read(&mut buffer) {
                 Ok(0) => break,
                 Ok(n) => {
                     if send.send(Incoming::Bytes(buffer[..n].to_vec())).is_err() {
@@ -182,11 +187,12 @@ fn spawn_reader(send: mpsc::Sender<Incoming>) {
             }
         }
     });
+    Ok(())
 }
 
 fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
     let (send, input) = mpsc::channel();
-    spawn_reader(send.clone());
+    spawn_reader(send.clone())?;
     let analyst = spawn_analyst(send);
     let mut replies: VecDeque<Msg> = VecDeque::new();
     let mut decoder = Decoder::default();
