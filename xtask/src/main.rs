@@ -4,12 +4,17 @@
 //! - `cargo xtask test`: every check CI runs, in order, stopping at the first failure:
 //!   formatting, clippy, the Rust tests, then the FMU packaged and tested with fmpy
 //!   (pytest in a virtual environment at `tests/.venv` that this task creates).
-//! - `cargo xtask fmu`: builds the release libraries and writes `HalfCar.fmu`,
+//! - `cargo xtask fmu`: builds the release libraries for every platform (linux64 against
+//!   glibc 2.17, win64; see `platforms.rs`) and writes `HalfCar.fmu`,
 //!   `SuspensionController.fmu` and `ActiveHalfCar.ssp` (the two in a closed loop) into
 //!   `<target dir>/fmu/` (`target/fmu/` by default).
-//! - `cargo xtask fmu-test`: the FMU and its pytest suite only (the last step of `test`).
+//! - `cargo xtask cross-check`: the FMUs and the FMI Cross-Check vendor bundle in
+//!   `<target dir>/cross-check/` (see `cross_check.rs`).
+//! - `cargo xtask fmu-test`: the FMUs, the bundle and the pytest suite only (the last step
+//!   of `test`).
 //!
-//! It only orchestrates other tools (cargo, python); it holds no product logic.
+//! It only orchestrates other tools (cargo, zig, python, apt-get, Wine); it holds no
+//! product logic.
 
 use std::env;
 use std::fs;
@@ -17,15 +22,20 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod cross_check;
 mod fuzz;
+mod platforms;
 mod ssp;
+
+use platforms::{PLATFORMS, Toolchains};
 
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
 const USAGE: &str = "usage: cargo xtask <task>\n\ntasks:\n  test      formatting, lints and \
                      every test (Rust and the FMU's pytest suite)\n  fmu       build \
-                     target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite\n  fuzz      the fuzz \
+                     target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite\n  cross-check  \
+                     write the FMI Cross-Check vendor bundle into target/cross-check\n  fuzz      the fuzz \
                      targets of fuzz/ for longer: [--target T] [--seconds S | --cases N] [--seed N]";
 
 fn main() -> ExitCode {
@@ -34,6 +44,7 @@ fn main() -> ExitCode {
         Some("test") => test(),
         Some("fmu") => fmu().map(|_| ()),
         Some("fmu-test") => fmu_test(),
+        Some("cross-check") => cross_check().map(|_| ()),
         Some("fuzz") => fuzz::fuzz(&env::args().skip(2).collect::<Vec<_>>()),
         Some(other) => Err(format!("unknown task `{other}`\n\n{USAGE}")),
         None => {
@@ -104,11 +115,11 @@ fn target_dir() -> Result<PathBuf, String> {
     Ok(PathBuf::from(text[start..end].replace("\\\\", "\\")))
 }
 
-/// One FMU: its model identifier, the crate's library file and the committed files.
+/// One FMU: its model identifier, the crate and its library's name, the committed files.
 struct Fmu {
     identifier: &'static str,
     package: &'static str,
-    library: &'static str,
+    crate_library: &'static str,
     model_description: &'static str,
     documentation: &'static str,
 }
@@ -116,40 +127,68 @@ struct Fmu {
 const HALFCAR: Fmu = Fmu {
     identifier: "HalfCar",
     package: "halfcar-fmu",
-    library: "libhalfcar_fmu.so",
+    crate_library: "halfcar_fmu",
     model_description: "modelDescription/HalfCar.xml",
     documentation: "fmu/halfcar/documentation/index.html",
 };
 
+/// HalfCar.fmu's variant with the external road from the start (`fmu/halfcar/src/variants.rs`):
+/// the same binary under its own model identifier.
+const HALFCAR_EXTERNAL_ROAD: Fmu = Fmu {
+    identifier: "HalfCarExternalRoad",
+    package: "halfcar-fmu",
+    crate_library: "halfcar_fmu",
+    model_description: "modelDescription/HalfCarExternalRoad.xml",
+    documentation: "fmu/halfcar/documentation/variants/HalfCarExternalRoad/index.html",
+};
+
+/// SuspensionController.fmu's variant with the skyhook law from the start
+/// (`fmu/controller/src/variants.rs`).
+const SKYHOOK_CONTROLLER: Fmu = Fmu {
+    identifier: "SkyhookController",
+    package: "suspension-controller-fmu",
+    crate_library: "suspension_controller_fmu",
+    model_description: "modelDescription/SkyhookController.xml",
+    documentation: "fmu/controller/documentation/variants/SkyhookController/index.html",
+};
+
+/// Every archive `cargo xtask fmu` writes.
+const FMUS: [&Fmu; 4] = [
+    &CONTROLLER,
+    &SKYHOOK_CONTROLLER,
+    &HALFCAR,
+    &HALFCAR_EXTERNAL_ROAD,
+];
+
 const CONTROLLER: Fmu = Fmu {
     identifier: "SuspensionController",
     package: "suspension-controller-fmu",
-    library: "libsuspension_controller_fmu.so",
+    crate_library: "suspension_controller_fmu",
     model_description: "modelDescription/SuspensionController.xml",
     documentation: "fmu/controller/documentation/index.html",
 };
 
-/// Zips `fmu` from the release library in `target` into `folder/<identifier>.fmu`.
+/// Zips `fmu`, with its release library for every platform from `target`, into
+/// `folder/<identifier>.fmu`.
 fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
     let read = |path: &Path| fs::read(path).map_err(|e| format!("{}: {e}", path.display()));
-    let binary = format!("binaries/linux64/{}.so", fmu.identifier);
-    let entries = [
-        (
-            "modelDescription.xml",
-            read(&root().join(fmu.model_description))?,
-            0o644,
-        ),
-        (
-            binary.as_str(),
-            read(&target.join("release").join(fmu.library))?,
+    let mut entries = vec![(
+        "modelDescription.xml".to_string(),
+        read(&root().join(fmu.model_description))?,
+        0o644,
+    )];
+    for platform in PLATFORMS {
+        entries.push((
+            platform.archive_entry(fmu.identifier),
+            read(&platform.built_library(target, fmu.crate_library))?,
             0o755,
-        ),
-        (
-            "documentation/index.html",
-            read(&root().join(fmu.documentation))?,
-            0o644,
-        ),
-    ];
+        ));
+    }
+    entries.push((
+        "documentation/index.html".to_string(),
+        read(&root().join(fmu.documentation))?,
+        0o644,
+    ));
     let path = folder.join(format!("{}.fmu", fmu.identifier));
     let file = fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = ZipWriter::new(file);
@@ -158,7 +197,7 @@ fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
             .unix_permissions(mode);
-        zip.start_file(name, options)
+        zip.start_file(name.as_str(), options)
             .and_then(|()| zip.write_all(&bytes).map_err(Into::into))
             .map_err(|e| format!("{}: {name}: {e}", path.display()))?;
     }
@@ -167,32 +206,30 @@ fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// Builds the release library of `fmu` and zips it into `folder`; returns the FMU's path.
-fn build_and_package(fmu: &Fmu, folder: &Path) -> Result<PathBuf, String> {
-    run(
-        &format!("cargo build --release -p {} --lib", fmu.package),
-        cargo().args(["build", "--release", "-p", fmu.package, "--lib"]),
-    )?;
-    fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
-    let path = package(fmu, &target_dir()?, folder)?;
-    eprintln!("xtask: wrote {}", path.display());
-    Ok(path)
-}
-
-/// Builds the release libraries and writes SuspensionController.fmu, HalfCar.fmu and
-/// ActiveHalfCar.ssp; returns the path of HalfCar.fmu. The controller comes first: it does
-/// not need the car, so it is there even when the car does not build.
+/// Builds the release libraries of every FMU for every platform and writes
+/// SuspensionController.fmu, HalfCar.fmu, its variants and ActiveHalfCar.ssp; returns the path of
+/// HalfCar.fmu. A platform whose toolchain cannot be installed fails the task.
 fn fmu() -> Result<PathBuf, String> {
-    let folder = target_dir()?.join("fmu");
-    let controller = build_and_package(&CONTROLLER, &folder)?;
-    let path = build_and_package(&HALFCAR, &folder)?;
-    // ActiveHalfCar.ssp (the car in a closed loop with the controller) once the controller
-    // FMU exists beside HalfCar.fmu. Keep this after the controller FMU is written.
-    if controller.exists() {
-        let ssp = folder.join("ActiveHalfCar.ssp");
-        write_ssp(&ssp, &path, &controller)?;
-        eprintln!("xtask: wrote {}", ssp.display());
+    let toolchains = Toolchains::ensure()?;
+    let mut packages: Vec<&str> = FMUS.iter().map(|f| f.package).collect();
+    packages.sort_unstable();
+    packages.dedup();
+    for platform in PLATFORMS {
+        toolchains.build(platform, &packages)?;
     }
+    let target = target_dir()?;
+    let folder = target.join("fmu");
+    fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+    for fmu in FMUS {
+        let path = package(fmu, &target, &folder)?;
+        eprintln!("xtask: wrote {}", path.display());
+    }
+    let controller = folder.join(format!("{}.fmu", CONTROLLER.identifier));
+    let path = folder.join(format!("{}.fmu", HALFCAR.identifier));
+    // ActiveHalfCar.ssp: the car in a closed loop with the controller.
+    let ssp = folder.join("ActiveHalfCar.ssp");
+    write_ssp(&ssp, &path, &controller)?;
+    eprintln!("xtask: wrote {}", ssp.display());
     Ok(path)
 }
 
@@ -203,34 +240,52 @@ pub fn write_ssp(out: &Path, halfcar_fmu: &Path, controller_fmu: &Path) -> Resul
     fs::write(out, bytes).map_err(|e| format!("{}: {e}", out.display()))
 }
 
-/// The venv's python, after creating the venv and installing `tests/requirements.txt`
-/// unless an up-to-date one exists.
+/// The test venv's python (`tests/.venv`, with `tests/requirements.txt`).
 fn venv() -> Result<PathBuf, String> {
     let root = root();
-    let venv = root.join("tests/.venv");
+    python_venv(
+        &root.join("tests/.venv"),
+        &root.join("tests/requirements.txt"),
+        "the FMU tests",
+    )
+}
+
+/// The python of the virtual environment `venv` (needed for `purpose`), after creating it
+/// and installing the pinned `requirements` unless an up-to-date one exists.
+pub fn python_venv(venv: &Path, requirements: &Path, purpose: &str) -> Result<PathBuf, String> {
     let python = venv.join("bin/python");
-    let requirements = root.join("tests/requirements.txt");
-    let wanted = fs::read_to_string(&requirements)
-        .map_err(|e| format!("{}: {e}", requirements.display()))?;
+    let wanted =
+        fs::read_to_string(requirements).map_err(|e| format!("{}: {e}", requirements.display()))?;
     let stamp = venv.join("requirements.installed");
     if python.exists() && fs::read_to_string(&stamp).ok().as_deref() == Some(wanted.as_str()) {
         return Ok(python);
     }
     let system_python = env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let shown = venv
+        .strip_prefix(root())
+        .unwrap_or(venv)
+        .display()
+        .to_string();
     run(
-        "python3 -m venv tests/.venv",
+        &format!("python3 -m venv {shown}"),
         Command::new(&system_python)
             .args(["-m", "venv", "--clear"])
-            .arg(&venv),
+            .arg(venv),
     )
     .map_err(|e| {
         format!(
-            "{e}\n(the FMU tests need Python 3 with its venv module: on Debian or Ubuntu \
+            "{e}\n({purpose} needs Python 3 with its venv module: on Debian or Ubuntu \
              `apt-get install python3-venv`; set PYTHON to use another interpreter)"
         )
     })?;
     run(
-        "pip install -r tests/requirements.txt",
+        &format!(
+            "pip install -r {}",
+            requirements
+                .strip_prefix(root())
+                .unwrap_or(requirements)
+                .display()
+        ),
         Command::new(&python)
             .args([
                 "-m",
@@ -240,7 +295,7 @@ fn venv() -> Result<PathBuf, String> {
                 "-q",
                 "-r",
             ])
-            .arg(&requirements),
+            .arg(requirements),
     )?;
     fs::write(&stamp, wanted).map_err(|e| format!("{}: {e}", stamp.display()))?;
     Ok(python)
@@ -272,14 +327,26 @@ fn test() -> Result<(), String> {
 }
 
 /// Packages the FMUs, builds the `halfcar` command line (the core's reference numbers) and
-/// runs pytest on `tests/`.
-fn fmu_test() -> Result<(), String> {
+/// writes the FMI Cross-Check bundle; returns the paths of HalfCar.fmu, `halfcar` and the
+/// bundle.
+fn cross_check() -> Result<(PathBuf, PathBuf, PathBuf), String> {
     let fmu = fmu()?;
     run(
         "cargo build --release -p halfcar",
         cargo().args(["build", "--release", "-p", "halfcar"]),
     )?;
-    let halfcar = target_dir()?.join("release/halfcar");
+    let target = target_dir()?;
+    let halfcar = target.join("release/halfcar");
+    let bundle = target.join("cross-check");
+    cross_check::write(&bundle, &target.join("fmu"), &halfcar)?;
+    eprintln!("xtask: wrote the cross-check bundle {}", bundle.display());
+    Ok((fmu, halfcar, bundle))
+}
+
+/// Packages the FMUs and the cross-check bundle, and runs pytest on `tests/`.
+fn fmu_test() -> Result<(), String> {
+    let (fmu, halfcar, bundle) = cross_check()?;
+    let wine = platforms::wine()?;
     let python = venv()?;
     run(
         "pytest tests",
@@ -292,13 +359,42 @@ fn fmu_test() -> Result<(), String> {
                 "HALFCAR_CONTROLLER_FMU",
                 fmu.with_file_name("SuspensionController.fmu"),
             )
-            .env("HALFCAR_BIN", &halfcar),
+            .env("HALFCAR_BIN", &halfcar)
+            .env("HALFCAR_CROSS_CHECK", &bundle)
+            // The win64 binaries run under Wine, in a prefix of the target directory.
+            .env("HALFCAR_WINE", &wine)
+            .env("WINEPREFIX", target_dir()?.join("wine"))
+            .env("WINEDEBUG", "-all"),
     )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every committed model description is packaged, from its own files.
+    #[test]
+    fn every_model_description_has_an_archive() {
+        let mut committed: Vec<String> = fs::read_dir(root().join("modelDescription"))
+            .expect("modelDescription/")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .filter(|n| Path::new(n).extension().is_some_and(|e| e == "xml"))
+            .collect();
+        committed.sort();
+        let mut packaged: Vec<String> = FMUS
+            .iter()
+            .map(|f| {
+                assert_eq!(
+                    f.model_description,
+                    format!("modelDescription/{}.xml", f.identifier)
+                );
+                assert!(root().join(f.documentation).exists(), "{}", f.documentation);
+                format!("{}.xml", f.identifier)
+            })
+            .collect();
+        packaged.sort();
+        assert_eq!(committed, packaged);
+    }
 
     /// The SSP's view of the controller (its enumeration, its connectors) is the committed
     /// modelDescription of SuspensionController.fmu.
