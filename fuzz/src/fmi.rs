@@ -1046,6 +1046,11 @@ impl<'a> Exec<'a> {
         self.bytes[slot] = Some((bytes, f64::NAN));
     }
 
+    /// The FMU's time as the harness tracks it (None without an instance).
+    pub fn time(&self) -> Option<f64> {
+        self.oracle.map(|o| o.time)
+    }
+
     /// Whether `slot` holds a saved state the FMU handed out.
     pub fn holds_state(&self, slot: usize) -> bool {
         self.slots[slot].is_some()

@@ -208,3 +208,36 @@ fn a_saved_time_beyond_the_sample_grid_is_refused() {
         exec.outcome.problems
     );
 }
+
+/// Found by `calls-halfcar` (issue 10): from a start time of 1e7 s, a step of 12.3 ms
+/// never returned: the knots, rounded to the ulps of 1e7, were never recognised as knots.
+/// Run on a thread, so that the test fails, not hangs, if it comes back.
+#[test]
+fn steps_from_a_start_time_far_from_zero_return() {
+    use halfcar_fuzz::fmi::{Exec, Script};
+    use std::time::Duration;
+
+    let steps = "instantiate cs\nsetup 10000000.0 -\nset_integer road.harmonics 200\n\
+                 enter_init\nexit_init\ndo_step now 0.01\ndo_step now 0.0123\n\
+                 do_step now 0.5\n";
+    // A start so far out that the grid cannot be represented is refused at once.
+    let refused = "free\ninstantiate cs\nsetup 1e15 -\nenter_init\nexit_init\n\
+                   do_step now 0.01\nfree\n";
+    let (done, finished) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let fmu = fmu();
+        let script = Script::new(&fmu.description);
+        let mut exec = Exec::new(&fmu, Duration::from_secs(5));
+        exec.run(&script.read(steps).unwrap());
+        let time = exec.time();
+        exec.run(&script.read(refused).unwrap());
+        let _ = done.send((time, std::mem::take(&mut exec.outcome)));
+    });
+    let (time, outcome) = finished
+        .recv_timeout(Duration::from_secs(30))
+        .expect("the steps return");
+    assert!(outcome.problems.is_empty(), "{:?}", outcome.problems);
+    // All three steps were taken (the harness follows the time of accepted steps only).
+    let time = time.expect("an instance");
+    assert!((time - (1e7 + 0.5223)).abs() < 1e-6, "{time}");
+}

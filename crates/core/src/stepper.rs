@@ -205,6 +205,14 @@ fn knot_tolerance(position: f64) -> f64 {
     1e-9_f64.max(8.0 * f64::EPSILON * position.abs())
 }
 
+/// The rounding of a time near `start_time`, in sample intervals: with a start far from 0
+/// the time t = t_0 + k·h carries ulps of t_0 that the position alone does not show (with
+/// t_0 = 1e7 s and h = 1 ms, 1.9e-6 of an interval, so that a knot was never recognised
+/// and a partial step looped for ever, found by halfcar-fuzz, issue 10). 0 for t_0 = 0.
+fn start_tolerance(start_time: f64, interval: f64) -> f64 {
+    8.0 * f64::EPSILON * start_time.abs() / interval
+}
+
 impl Stepper {
     /// A stepper for `params` over `road` (built by the caller, so that a profile can be
     /// loaded), sampled every `interval` seconds from `start_time`, at rest. The model is
@@ -221,6 +229,16 @@ impl Stepper {
             return Err(StepError(format!(
                 "the start time must be a finite number of seconds, not {}",
                 short_number(start_time)
+            )));
+        }
+        // The knots t_0 + k·h are rounded to the ulps of t_0: beyond a thousandth of an
+        // interval the grid is not a grid any more.
+        if start_tolerance(start_time, interval) > 1e-3 {
+            return Err(StepError(format!(
+                "the start time {} s is too far from 0 for road samples every {} s: its \
+                 rounding is more than a thousandth of a sample interval",
+                short_number(start_time),
+                short_number(interval)
             )));
         }
         if let Road::Harmonic(h) = &road {
@@ -366,10 +384,15 @@ impl Stepper {
 
     /// Where time `t` is on the road-sample grid: the index k with t_k ≤ t < t_k+1, the
     /// fraction of the interval past t_k, and whether t is on t_k (within rounding).
+    /// [`knot_tolerance`], widened by the rounding of the start time.
+    fn knot_tolerance(&self, position: f64) -> f64 {
+        knot_tolerance(position).max(start_tolerance(self.start_time, self.interval))
+    }
+
     fn grid_position(&self, t: f64) -> (i64, f64, bool) {
         let s = (t - self.start_time) / self.interval;
         let nearest = s.round();
-        if (s - nearest).abs() <= knot_tolerance(s) {
+        if (s - nearest).abs() <= self.knot_tolerance(s) {
             (nearest as i64, 0.0, true)
         } else {
             let k = s.floor();
@@ -753,7 +776,7 @@ impl Stepper {
         let interval = self.interval;
         let end_position = (end - self.start_time) / interval;
         if let Some(k) = self.knot
-            && (end_position - (k + 1) as f64).abs() <= knot_tolerance(end_position)
+            && (end_position - (k + 1) as f64).abs() <= self.knot_tolerance(end_position)
         {
             self.advance_one_interval(k);
             return Ok(());
@@ -766,16 +789,26 @@ impl Stepper {
         loop {
             let (k, fraction, on_knot) = self.grid_position(t);
             let here = k as f64 + fraction;
-            if end_position - here <= knot_tolerance(end_position) {
+            if end_position - here <= self.knot_tolerance(end_position) {
                 self.knot = on_knot.then_some(k);
                 break;
             }
-            let reaches_next = end_position >= (k + 1) as f64 - knot_tolerance(end_position);
+            let reaches_next = end_position >= (k + 1) as f64 - self.knot_tolerance(end_position);
             let t_next = if reaches_next {
                 self.start_time + (k + 1) as f64 * interval
             } else {
                 end
             };
+            // Every pass must move on; one that cannot is refused, never repeated.
+            if t_next <= t {
+                return Err(StepError(format!(
+                    "cannot advance from {} s to {} s: the time does not move on by the \
+                     sample interval of {} s at this size",
+                    short_number(t),
+                    short_number(end),
+                    short_number(interval)
+                )));
+            }
             let (road, road_next) = if self.external_road() {
                 (self.road_at(t), self.road_at(t_next))
             } else {
