@@ -1,6 +1,7 @@
 //! End to end: the real `halfcar` binary in a pseudo-terminal (portable-pty), its screen
 //! read back through a vt100 parser: switch screens, edit a value, read the results, quit;
-//! and `halfcar sweep`'s progress bar on a terminal's stderr.
+//! `halfcar sweep`'s progress bar on a terminal's stderr; Esc answered at once after a long
+//! paste; the terminal given back after a panic.
 
 use std::io::{Read, Write};
 use std::sync::mpsc;
@@ -17,6 +18,21 @@ struct Screen {
 }
 
 impl Screen {
+    /// Reads what the program writes for `time`, whatever it is.
+    fn settle(&mut self, time: Duration) -> String {
+        let start = Instant::now();
+        while let Some(left) = time.checked_sub(start.elapsed()) {
+            if let Ok(bytes) = self
+                .output
+                .recv_timeout(left.min(Duration::from_millis(20)))
+            {
+                self.parser.process(&bytes);
+                self.raw.extend_from_slice(&bytes);
+            }
+        }
+        self.parser.screen().contents()
+    }
+
     /// Waits until the screen holds `text`; panics with the screen after `timeout`.
     fn wait_for(&mut self, text: &str, timeout: Duration) -> String {
         let start = Instant::now();
@@ -56,7 +72,7 @@ fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Wr
     spawn(command)
 }
 
-/// Runs `command` in an 80×24 pseudo-terminal.
+/// Starts `command` in an 80×24 pseudo-terminal.
 fn spawn(command: CommandBuilder) -> (Child, Screen, Box<dyn Write + Send>) {
     let pair = native_pty_system()
         .openpty(PtySize {
@@ -263,4 +279,190 @@ fn a_short_sweep_shows_no_progress() {
     assert!(raw.trim().is_empty(), "{raw:?}");
     let rows = std::fs::read_to_string(dir.path().join("rows.csv")).unwrap();
     assert_eq!(rows.lines().count(), 3);
+}
+
+/// Issue 10: after 3,000 typed or pasted characters, Esc (and Enter in the open-file
+/// prompt) took no effect until more keys arrived, and a later F6 switched screens. Now
+/// a field stops at its limit and says so, and every key is answered with no key after it.
+#[test]
+fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut child, mut screen, mut keys) = start(true, dir.path());
+    let wait = Duration::from_secs(20);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("sprung mass", wait);
+    press(b"\r\x15");
+    screen.wait_for("Enter apply", wait);
+    // 3,000 characters and Esc in one write, as a paste arrives; nothing after it.
+    let mut paste = vec![b'9'; 3000];
+    paste.push(0x1b);
+    press(&paste);
+    let contents = screen.wait_for("jk move", Duration::from_secs(10));
+    assert!(
+        contents.contains(&format!(
+            "at most {} characters",
+            halfcar::ui::MAX_FIELD_CHARS
+        )),
+        "{contents}"
+    );
+    // Esc and F6 in one write on the Road screen: F6 is a key of its own, not `1`.
+    press(b"2");
+    screen.wait_for("RMS elevation", wait);
+    press(b"\x1b\x1b[17~");
+    let contents = screen.settle(Duration::from_millis(500));
+    assert!(
+        contents.contains("RMS elevation") && !contents.contains("sprung mass"),
+        "{contents}"
+    );
+    // Enter in the open-file prompt after a long paste: the file is tried at once.
+    press(b"o\x15");
+    screen.wait_for("Enter confirm", wait);
+    let mut paste = vec![b'x'; 3000];
+    paste.push(b'\r');
+    press(&paste);
+    screen.wait_for("cannot read parameter file", Duration::from_secs(10));
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
+}
+
+/// Issue 10, item 6: a panic inside the UI loop (the test key of HALFCAR_TEST_PANIC_KEY)
+/// leaves the alternate screen, shows the cursor, turns raw mode off (stty, run after
+/// halfcar in the same terminal, sees canonical mode and echo) and prints the message.
+#[test]
+fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new("sh");
+    command.args([
+        "-c",
+        "\"$0\"; echo \"exit status $?\"; stty -a",
+        env!("CARGO_BIN_EXE_halfcar"),
+    ]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.env("HALFCAR_TEST_PANIC_KEY", "P");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(20);
+    screen.wait_for("sprung mass", wait);
+    let before = screen.raw.len();
+    keys.write_all(b"P").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("exit status 101", wait);
+    screen.wait_for("icanon", wait);
+    assert!(exit_status(&mut child, wait).success());
+    let after = String::from_utf8_lossy(&screen.raw[before..]).into_owned();
+    let left = after
+        .find("\x1b[?1049l")
+        .expect("the alternate screen is left");
+    let shown = after.find("\x1b[?25h").expect("the cursor is shown");
+    let message = after
+        .find("HALFCAR_TEST_PANIC_KEY: the test of the panic path pressed its key")
+        .expect("the panic message is printed");
+    assert!(
+        left < message && shown < message,
+        "restored after the message: {after:?}"
+    );
+    let stty: Vec<&str> = after[message..].split_whitespace().collect();
+    for mode in ["icanon", "echo", "isig"] {
+        assert!(
+            stty.contains(&mode) && !stty.contains(&format!("-{mode}").as_str()),
+            "{mode} is not back on: {after}"
+        );
+    }
+}
+
+/// Issue 10: an edit whose analysis is slow kept the UI thread busy, so `q` was not
+/// answered until it was done. The analysis runs on a thread of its own: `q` is answered
+/// while it runs. The set is near the UI's work budget (a semi-active skyhook car, and the
+/// passive one, over 1000 s of a 500-harmonic road); the test measures its analysis first.
+#[test]
+fn q_is_answered_while_a_slow_analysis_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = "[road]\nlength = 2000.0\nspeed = 2.0\nharmonics = 500\n[control]\nlaw = \"skyhook\"\nsemiActive = true\n";
+    std::fs::write(dir.path().join("slow.toml"), text).unwrap();
+    let params = Parameters::from_toml_str(text).unwrap();
+    let started = Instant::now();
+    halfcar::ui::Results::compute(&params, None).expect("within the UI's budget");
+    let analysis = started.elapsed();
+    assert!(
+        analysis > Duration::from_millis(400),
+        "the analysis takes only {analysis:?} here: too fast to tell a busy UI from an idle one"
+    );
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.args(["--params", "slow.toml"]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(60);
+    screen.wait_for("sprung mass", wait);
+    keys.write_all(b"\r\x151600\r").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("analysing", wait);
+    let pressed = Instant::now();
+    keys.write_all(b"q").unwrap();
+    keys.flush().unwrap();
+    assert!(exit_status(&mut child, wait).success());
+    let answered = pressed.elapsed();
+    assert!(
+        answered < analysis / 2,
+        "q took {answered:?}, the analysis {analysis:?}"
+    );
+}
+
+/// An edit made while an analysis runs is not lost: the field keeps its text and says
+/// why, and the value is applied once the analysis is in.
+#[test]
+fn an_edit_during_an_analysis_waits_for_it() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("slow.toml"),
+        "[road]\nlength = 2000.0\nspeed = 2.0\nharmonics = 500\n[control]\nlaw = \"skyhook\"\nsemiActive = true\n",
+    )
+    .unwrap();
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.args(["--params", "slow.toml"]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(60);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("sprung mass", wait);
+    press(b"\r\x151600\r");
+    screen.wait_for("analysing", wait);
+    press(b"j\r\x152500\r");
+    screen.wait_for("still analysing the last change", wait);
+    screen.wait_for("applied body.mass = 1600 kg", wait);
+    press(b"\r");
+    screen.wait_for("applied body.pitchInertia = 2500", wait);
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
+}
+
+/// With standard input redirected (`true | halfcar`), the keys come from the terminal
+/// (/dev/tty), as crossterm read them before the UI read its keys itself.
+#[test]
+fn keys_come_from_the_terminal_when_standard_input_is_redirected() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new("sh");
+    command.args(["-c", "true | \"$0\"", env!("CARGO_BIN_EXE_halfcar")]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(20);
+    screen.wait_for("sprung mass", wait);
+    keys.write_all(b"2").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("RMS elevation", wait);
+    keys.write_all(b"q").unwrap();
+    keys.flush().unwrap();
+    assert!(exit_status(&mut child, wait).success());
 }

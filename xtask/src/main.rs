@@ -23,6 +23,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 mod cross_check;
+mod fuzz;
 mod platforms;
 mod ssp;
 
@@ -34,7 +35,8 @@ use zip::{CompressionMethod, ZipWriter};
 const USAGE: &str = "usage: cargo xtask <task>\n\ntasks:\n  test      formatting, lints and \
                      every test (Rust and the FMU's pytest suite)\n  fmu       build \
                      target/fmu/HalfCar.fmu, SuspensionController.fmu and ActiveHalfCar.ssp\n  fmu-test  build the FMU and run only its pytest suite\n  cross-check  \
-                     write the FMI Cross-Check vendor bundle into target/cross-check";
+                     write the FMI Cross-Check vendor bundle into target/cross-check\n  fuzz      the fuzz \
+                     targets of fuzz/ for longer: [--target T] [--seconds S | --cases N] [--seed N]";
 
 fn main() -> ExitCode {
     let task = env::args().nth(1);
@@ -43,6 +45,7 @@ fn main() -> ExitCode {
         Some("fmu") => fmu().map(|_| ()),
         Some("fmu-test") => fmu_test(),
         Some("cross-check") => cross_check().map(|_| ()),
+        Some("fuzz") => fuzz::fuzz(&env::args().skip(2).collect::<Vec<_>>()),
         Some(other) => Err(format!("unknown task `{other}`\n\n{USAGE}")),
         None => {
             eprintln!("{USAGE}");

@@ -12,6 +12,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
+use super::editor::{MAX_FIELD_CHARS, too_long};
 use super::plot::csv_field;
 use super::{App, Editor, Effect, Screen};
 
@@ -271,22 +272,15 @@ impl App {
 
     /// Applies a form edit and, when it went through, says so.
     fn apply_field(&mut self, field: &Field, candidate: Parameters) -> Option<Effect> {
-        let effect = self.apply(candidate);
-        // A successful commit clears the status; a refusal or a pending read sets it.
-        if effect.is_none() && self.status.is_none() {
-            self.info(
-                format!(
-                    "applied {} = {} {}",
-                    field.key,
-                    field.display_value(&self.params),
-                    field.unit
-                )
-                .trim_end()
-                .to_string(),
-                super::StatusKind::Ok,
-            );
-        }
-        effect
+        let done = format!(
+            "applied {} = {} {}",
+            field.key,
+            field.display_value(&candidate),
+            field.unit
+        )
+        .trim_end()
+        .to_string();
+        self.apply(candidate, Some(done))
     }
 
     /// Keys while a field is being edited.
@@ -303,6 +297,11 @@ impl App {
                     // Never applied; the reason is already on screen.
                     return None;
                 }
+                if self.analysing {
+                    // The text stays in the field, to be applied once the last change is in.
+                    self.info(App::BUSY, super::StatusKind::Error);
+                    return None;
+                }
                 let editor = self.editor.take().expect("editing");
                 match candidate(&self.params, &editor.field, &editor.buffer) {
                     Ok(c) => return self.apply_field(&editor.field, c),
@@ -314,6 +313,10 @@ impl App {
                 editor.buffer.pop();
             }
             KeyCode::Char('u') if ctrl => editor.buffer.clear(),
+            KeyCode::Char(_) if !ctrl && editor.buffer.chars().count() >= MAX_FIELD_CHARS => {
+                self.info(too_long(), super::StatusKind::Error);
+                return None;
+            }
             KeyCode::Char(c) if !ctrl => editor.buffer.push(c),
             _ => return None,
         }

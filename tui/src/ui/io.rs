@@ -1,26 +1,47 @@
 //! The only part of the UI that touches the outside world: the terminal event loop and
 //! the file operations that [`Effect`]s ask for.
+//!
+//! Nothing slow runs on the UI thread: the terminal's bytes are read by one thread, and
+//! the analyses the app asks for ([`Effect::Analyse`]) run on another, so that a key (`q`
+//! above all) is answered while an analysis of seconds runs.
 
+use std::collections::VecDeque;
 use std::fs;
-use std::io;
-use std::time::Duration;
+use std::io::{self, IsTerminal as _};
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::time::{Duration, Instant};
 
 use ratatui::Terminal;
-use ratatui::crossterm::event::{self, DisableMouseCapture, EnableMouseCapture, Event};
+use ratatui::crossterm::cursor::Show;
+use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture, Event, KeyCode};
 use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 
-use super::{Ansi16Backend, App, Effect, Msg};
+use super::keys::{self, Decoder};
+use super::{Ansi16Backend, App, Effect, Msg, Results};
 use crate::load;
 
 /// Time between animation frames.
 const FRAME: Duration = Duration::from_millis(80);
+
+/// How often an idle UI looks whether the terminal was resized (the keys are read here,
+/// not by crossterm, so no SIGWINCH event arrives; drawing also picks up a new size).
+const RESIZE_CHECK: Duration = Duration::from_millis(100);
+
+/// The environment variable of the test of the panic path (`tui/tests/pty.rs`): when it
+/// holds a character, that key makes the UI loop panic, so that the test can see the
+/// terminal restored and the message printed. Nobody sets it in use.
+pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 
 /// Carries out `effect` and returns the message that reports it (None for Quit/Animate,
 /// which the event loop handles itself).
 pub fn perform(effect: Effect) -> Option<Msg> {
     match effect {
         Effect::Quit | Effect::Animate(_) => None,
+        Effect::Analyse(request) => {
+            let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
+            Some(Msg::Analysed { request, result })
+        }
         Effect::Open(path) => {
             let result = load::parameters_from_file(&path).and_then(|params| {
                 let profile = load::profile(&params)?;
@@ -58,7 +79,15 @@ type Screen = Terminal<Ansi16Backend<io::Stdout>>;
 fn init() -> io::Result<Screen> {
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
+        // A panic of the analysis is caught by its thread and reported on the status line;
+        // the UI goes on, so the terminal must stay as it is.
+        if std::thread::current().name() == Some(ANALYSIS_THREAD) {
+            return;
+        }
         ratatui::restore();
+        // The cursor and the mouse too: the Terminal's drop would show the cursor only
+        // after the message, and nothing would give the mouse back.
+        let _ = execute!(io::stdout(), DisableMouseCapture, Show);
         hook(info);
     }));
     enable_raw_mode()?;
@@ -88,19 +117,140 @@ pub fn run(app: &mut App) -> io::Result<()> {
     result
 }
 
+/// What reaches the event loop from its threads.
+enum Incoming {
+    /// Bytes from the terminal.
+    Bytes(Vec<u8>),
+    /// The answer of an analysis.
+    Reply(Msg),
+}
+
+/// The name of the thread that runs [`Effect::Analyse`].
+const ANALYSIS_THREAD: &str = "analysis";
+
+/// Runs the analyses the app asks for, one after the other, on a thread of their own, and
+/// sends each answer to the event loop. A panic inside one is the answer's error.
+fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
+    let (ask, requests) = mpsc::channel::<Effect>();
+    std::thread::Builder::new()
+        .name(ANALYSIS_THREAD.into())
+        .spawn(move || {
+            for effect in requests {
+                let Effect::Analyse(request) = effect else {
+                    continue;
+                };
+                let asked = request.clone();
+                let reply = std::panic::catch_unwind(move || perform(Effect::Analyse(request)))
+                    .unwrap_or_else(|panic| {
+                        let why = panic
+                            .downcast_ref::<&str>()
+                            .map(|s| (*s).to_string())
+                            .or_else(|| panic.downcast_ref::<String>().cloned())
+                            .unwrap_or_default();
+                        Some(Msg::Analysed {
+                            request: asked,
+                            result: Err(format!("the analysis failed: {why}")),
+                        })
+                    });
+                if let Some(reply) = reply
+                    && send.send(Incoming::Reply(reply)).is_err()
+                {
+                    break;
+                }
+            }
+        })
+        .expect("a thread for the analysis");
+    ask
+}
+
+/// Reads the terminal's bytes on a thread of its own, so that the event loop can wait
+/// with a timeout: for the rest of an escape sequence, an animation frame, a resize. The
+/// terminal is standard input, or /dev/tty when that is redirected (as crossterm reads).
+fn spawn_reader(send: mpsc::Sender<Incoming>) -> io::Result<()> {
+    let mut terminal: Box<dyn io::Read + Send> = if io::stdin().is_terminal() {
+        Box::new(io::stdin())
+    } else {
+        Box::new(fs::File::open("/dev/tty")?)
+    };
+    std::thread::spawn(move || {
+        let mut buffer = [0u8; 4096];
+        loop {
+            match terminal.read(&mut buffer) {
+                Ok(0) => break,
+                Ok(n) => {
+                    if send.send(Incoming::Bytes(buffer[..n].to_vec())).is_err() {
+                        break;
+                    }
+                }
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                Err(_) => break,
+            }
+        }
+    });
+    Ok(())
+}
+
 fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
+    let (send, input) = mpsc::channel();
+    spawn_reader(send.clone())?;
+    let analyst = spawn_analyst(send);
+    let mut replies: VecDeque<Msg> = VecDeque::new();
+    let mut decoder = Decoder::default();
+    let mut events: VecDeque<Event> = VecDeque::new();
+    let panic_key = std::env::var(TEST_PANIC_KEY)
+        .ok()
+        .and_then(|k| k.chars().next());
+    let mut size = terminal.size()?;
     let mut animating = false;
     loop {
         terminal.draw(|frame| app.render(frame))?;
-        // Block on the next event; only an animation wakes up on a timer.
-        let msg = if animating && !event::poll(FRAME)? {
-            Msg::Tick
-        } else {
-            match event::read()? {
-                Event::Key(key) => Msg::Key(key),
-                Event::Mouse(mouse) => Msg::Mouse(mouse),
-                Event::Resize(..) => Msg::Resize,
-                _ => continue,
+        let frame_due = Instant::now() + FRAME;
+        let msg = loop {
+            if let Some(reply) = replies.pop_front() {
+                break reply;
+            }
+            if let Some(event) = events.pop_front() {
+                match event {
+                    Event::Key(key) => {
+                        assert!(
+                            !panic_key.is_some_and(|c| key.code == KeyCode::Char(c)),
+                            "{TEST_PANIC_KEY}: the test of the panic path pressed its key"
+                        );
+                        break Msg::Key(key);
+                    }
+                    Event::Mouse(mouse) => break Msg::Mouse(mouse),
+                    _ => continue,
+                }
+            }
+            let wait = if decoder.is_waiting() {
+                keys::ESC_TIMEOUT
+            } else if animating {
+                frame_due.saturating_duration_since(Instant::now())
+            } else {
+                RESIZE_CHECK
+            };
+            match input.recv_timeout(wait) {
+                Ok(Incoming::Bytes(bytes)) => events.extend(decoder.feed(&bytes)),
+                Ok(Incoming::Reply(reply)) => replies.push_back(reply),
+                Err(RecvTimeoutError::Timeout) if decoder.is_waiting() => {
+                    events.extend(decoder.timeout());
+                }
+                Err(RecvTimeoutError::Timeout) => {
+                    let now = terminal.size()?;
+                    if now != size {
+                        size = now;
+                        break Msg::Resize;
+                    }
+                    if animating && Instant::now() >= frame_due {
+                        break Msg::Tick;
+                    }
+                }
+                Err(RecvTimeoutError::Disconnected) => {
+                    return Err(io::Error::new(
+                        io::ErrorKind::UnexpectedEof,
+                        "the terminal's input was closed",
+                    ));
+                }
             }
         };
         let mut next = app.update(msg);
@@ -108,6 +258,12 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
             match effect {
                 Effect::Quit => return Ok(()),
                 Effect::Animate(on) => animating = on,
+                analyse @ Effect::Analyse(_) => {
+                    // Off the UI thread; the answer comes back as a message.
+                    if analyst.send(analyse).is_err() {
+                        return Err(io::Error::other("the analysis thread has stopped"));
+                    }
+                }
                 other => {
                     if let Some(reply) = perform(other) {
                         next = app.update(reply);
