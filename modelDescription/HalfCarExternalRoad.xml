@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HalfCarExternalRoad" guid="{a37b8a55-222b-ac41-3f6f-1436b304cef7}" description="Planar half-car ride model (bounce, pitch, front and rear wheel hop) driven by a road profile and four force inputs (strut actuators, body force and moment), with an optional built-in controller; exact stepping. Variant HalfCarExternalRoad: road.source = external, so the road is the inputs front.roadElevationInput and rear.roadElevationInput from the start" version="0.1.0" generationTool="halfcar-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HalfCarExternalRoad" guid="{b2143afd-1148-0495-6bfe-ad54d5fa898f}" description="Planar half-car ride model (bounce, pitch, front and rear wheel hop) driven by a road profile and four force inputs (strut actuators, body force and moment), with an optional built-in controller; exact stepping. Variant HalfCarExternalRoad: road.source = external, so the road is the inputs front.roadElevationInput and rear.roadElevationInput from the start" version="0.1.0" generationTool="halfcar-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="HalfCarExternalRoad" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="HalfCarExternalRoad" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1"/>
   <UnitDefinitions>
@@ -158,11 +158,11 @@
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="front.tireForce" valueReference="13" description="dynamic front tyre load, positive = more compression" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="rear.tireForce" valueReference="14" description="dynamic rear tyre load, positive = more compression" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="front.roadElevation" valueReference="15" description="road elevation under the front tyre" causality="output" variability="continuous">
@@ -230,15 +230,15 @@
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="front.actuatorForce" valueReference="31" description="front strut actuator force: up on the body, down on the wheel (0 when not set)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" displayUnit="kN" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="rear.actuatorForce" valueReference="32" description="rear strut actuator force: up on the body, down on the wheel (0 when not set)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" displayUnit="kN" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="body.verticalForce" valueReference="33" description="external vertical force on the body at C, positive up (0 when not set)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" displayUnit="kN" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="body.pitchMoment" valueReference="34" description="external pitch moment on the body, positive nose-up (0 when not set)" causality="input" variability="continuous">

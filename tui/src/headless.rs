@@ -15,6 +15,7 @@ use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value};
 use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::statics::StaticEquilibrium;
+use halfcar_core::vocabulary::{RIDE_ROWS, display_unit};
 use halfcar_core::{
     Analysis, AnalysisOptions, ControlLaw, HalfCarModel, InputKind, Parameters, Signal,
 };
@@ -935,6 +936,26 @@ fn write_modes(out: &mut String, modes: Result<&[Mode], &NotLinear>) {
     }
 }
 
+/// The ride rows of the summary, one line each (label and unit, spectral, time), from the
+/// core's table that the Ride screen also draws. The label column is as wide as the
+/// screen's, 28, the longest heading.
+fn summary_rows(report: &MetricsReport) -> Vec<String> {
+    RIDE_ROWS
+        .iter()
+        .map(|row| {
+            let spectral = report
+                .spectral
+                .as_ref()
+                .map_or("-".to_string(), |m| row.format(m));
+            format!(
+                "  {:<28}{spectral:>9} {:>9}\n",
+                row.heading(),
+                row.format(&report.time)
+            )
+        })
+        .collect()
+}
+
 /// The analysis summary of the parameter set, as plain text for a terminal.
 pub fn summary(ctx: &Context) -> Result<String, String> {
     let p = &ctx.params;
@@ -942,6 +963,7 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
     let modes = analysis.modes().map(<[Mode]>::to_vec);
     let s = analysis.statics;
     let report = MetricsReport::from(analysis);
+    let (length, angle) = (display_unit("m"), display_unit("rad"));
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -976,9 +998,11 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
     );
     let _ = writeln!(
         out,
-        "  body settles {:.2} mm at C, pitch {:.3} deg",
-        -1e3 * s.body_bounce,
-        s.body_pitch.to_degrees()
+        "  body settles {:.2} {} at C, pitch {:.3} {}",
+        -length.factor * s.body_bounce,
+        length.symbol,
+        angle.factor * s.body_pitch,
+        angle.symbol
     );
     let title = format!(
         "Ride ({}, {:.1} s)",
@@ -990,31 +1014,9 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
         report.duration
     );
     let _ = writeln!(out, "\n{title:<29}{:>10} {:>9}", "spectral", "time");
-    let row = |name: &str, f: &dyn Fn(&RideMetrics) -> f64| {
-        let spectral = report
-            .spectral
-            .as_ref()
-            .map_or("-".to_string(), |m| format!("{:.4}", f(m)));
-        format!("  {name:<27}{spectral:>10} {:>9.4}\n", f(&report.time))
-    };
-    out.push_str(&row("body acceleration (m/s²)", &|m| {
-        m.rms_of(Signal::BodyBounceAcceleration)
-    }));
-    out.push_str(&row("Wk-weighted a_w (m/s²)", &|m| {
-        m.weighted_acceleration_rms
-    }));
-    out.push_str(&row("front travel RMS (mm)", &|m| {
-        1e3 * m.rms_of(Signal::FrontSuspensionTravel)
-    }));
-    out.push_str(&row("rear travel RMS (mm)", &|m| {
-        1e3 * m.rms_of(Signal::RearSuspensionTravel)
-    }));
-    out.push_str(&row("front tyre load RMS / static", &|m| {
-        m.front_relative_tire_load
-    }));
-    out.push_str(&row("rear tyre load RMS / static", &|m| {
-        m.rear_relative_tire_load
-    }));
+    for row in summary_rows(&report) {
+        out.push_str(&row);
+    }
     let comfort = report
         .spectral
         .as_ref()

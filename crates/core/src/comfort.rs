@@ -37,27 +37,105 @@ pub fn wk_squared(frequency_hz: f64) -> f64 {
     high_pass * low_pass * transition * step
 }
 
+/// One reaction of the ISO 2631-1 annex C comfort scale: the weighted RMS accelerations
+/// (m/s²) from `low` (inclusive) to `high` (exclusive) that it covers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ComfortBand {
+    /// Lower bound, m/s², inclusive.
+    pub low: f64,
+    /// Upper bound, m/s², exclusive; infinite for the last band.
+    pub high: f64,
+    /// The standard's phrase, e.g. "a little uncomfortable".
+    pub reaction: &'static str,
+    /// The phrase shortened for a narrow column, e.g. "a little".
+    pub short: &'static str,
+}
+
+impl ComfortBand {
+    /// Whether a weighted RMS acceleration (m/s²) falls in this band.
+    pub fn contains(&self, weighted_rms: f64) -> bool {
+        weighted_rms >= self.low && weighted_rms < self.high
+    }
+
+    /// The range as the standard prints it: "< 0.315", "0.315–0.63", "> 2". The open ends
+    /// are written as inequalities because the first band starts at 0 and the last has no
+    /// upper bound.
+    pub fn range_text(&self) -> String {
+        if self.low == 0.0 {
+            format!("< {}", self.high)
+        } else if self.high.is_infinite() {
+            format!("> {}", self.low)
+        } else {
+            format!("{}–{}", self.low, self.high)
+        }
+    }
+}
+
+/// The comfort scale of ISO 2631-1 annex C, mildest first. The ranges overlap, as the
+/// standard gives them, so a value may fall in two; every front end reads this one table.
+pub const COMFORT_BANDS: [ComfortBand; 6] = [
+    ComfortBand {
+        low: 0.0,
+        high: 0.315,
+        reaction: "not uncomfortable",
+        short: "not",
+    },
+    ComfortBand {
+        low: 0.315,
+        high: 0.63,
+        reaction: "a little uncomfortable",
+        short: "a little",
+    },
+    ComfortBand {
+        low: 0.5,
+        high: 1.0,
+        reaction: "fairly uncomfortable",
+        short: "fairly",
+    },
+    ComfortBand {
+        low: 0.8,
+        high: 1.6,
+        reaction: "uncomfortable",
+        short: "uncomfortable",
+    },
+    ComfortBand {
+        low: 1.25,
+        high: 2.5,
+        reaction: "very uncomfortable",
+        short: "very",
+    },
+    ComfortBand {
+        low: 2.0,
+        high: f64::INFINITY,
+        reaction: "extremely uncomfortable",
+        short: "extremely",
+    },
+];
+
 /// The comfort reactions of ISO 2631-1 annex C that a weighted RMS acceleration falls in
 /// (the ranges overlap, so a value may fall in two).
-pub fn comfort_bands(weighted_rms: f64) -> Vec<&'static str> {
-    const BANDS: [(f64, f64, &str); 6] = [
-        (0.0, 0.315, "not uncomfortable"),
-        (0.315, 0.63, "a little uncomfortable"),
-        (0.5, 1.0, "fairly uncomfortable"),
-        (0.8, 1.6, "uncomfortable"),
-        (1.25, 2.5, "very uncomfortable"),
-        (2.0, f64::INFINITY, "extremely uncomfortable"),
-    ];
-    BANDS
+pub fn comfort_bands(weighted_rms: f64) -> Vec<&'static ComfortBand> {
+    COMFORT_BANDS
         .iter()
-        .filter(|(lo, hi, _)| weighted_rms >= *lo && weighted_rms < *hi)
-        .map(|(_, _, label)| *label)
+        .filter(|band| band.contains(weighted_rms))
         .collect()
+}
+
+/// The upper bounds of the bounded bands, m/s², ascending: the thresholds a comfort chart
+/// draws.
+pub fn comfort_thresholds() -> impl Iterator<Item = f64> {
+    COMFORT_BANDS
+        .iter()
+        .map(|band| band.high)
+        .filter(|high| high.is_finite())
 }
 
 /// The comfort reaction as one phrase, e.g. "a little uncomfortable to fairly uncomfortable".
 pub fn comfort_label(weighted_rms: f64) -> String {
-    let bands = comfort_bands(weighted_rms);
+    let bands: Vec<&str> = comfort_bands(weighted_rms)
+        .iter()
+        .map(|band| band.reaction)
+        .collect();
     if bands.is_empty() {
         "undefined".to_string()
     } else {
@@ -101,11 +179,44 @@ mod tests {
 
     #[test]
     fn comfort_bands_overlap_as_the_standard_says() {
-        assert_eq!(comfort_bands(0.2), ["not uncomfortable"]);
+        let reactions =
+            |x: f64| -> Vec<&str> { comfort_bands(x).iter().map(|b| b.reaction).collect() };
+        assert_eq!(reactions(0.2), ["not uncomfortable"]);
         assert_eq!(
-            comfort_bands(0.55),
+            reactions(0.55),
             ["a little uncomfortable", "fairly uncomfortable"]
         );
+        // Lower bounds are inclusive, upper bounds exclusive.
+        assert_eq!(reactions(0.315), ["a little uncomfortable"]);
+        assert_eq!(reactions(2.5), ["extremely uncomfortable"]);
         assert_eq!(comfort_label(3.0), "extremely uncomfortable");
+        assert_eq!(comfort_label(-1.0), "undefined");
+    }
+
+    #[test]
+    fn every_non_negative_value_falls_in_a_band_and_the_table_reads_as_the_standard() {
+        for i in 0..1000 {
+            let x = f64::from(i) * 0.004;
+            assert!(!comfort_bands(x).is_empty(), "{x} m/s² is in no band");
+        }
+        let ranges: Vec<String> = COMFORT_BANDS.iter().map(ComfortBand::range_text).collect();
+        assert_eq!(
+            ranges,
+            [
+                "< 0.315",
+                "0.315–0.63",
+                "0.5–1",
+                "0.8–1.6",
+                "1.25–2.5",
+                "> 2"
+            ]
+        );
+        assert_eq!(
+            comfort_thresholds().collect::<Vec<_>>(),
+            [0.315, 0.63, 1.0, 1.6, 2.5]
+        );
+        for band in COMFORT_BANDS {
+            assert!(band.reaction.ends_with(band.short) || band.reaction.starts_with(band.short));
+        }
     }
 }

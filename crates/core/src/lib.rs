@@ -33,6 +33,7 @@ pub mod simulation;
 pub mod statics;
 pub mod stepper;
 pub mod sweep;
+pub mod vocabulary;
 
 pub use analysis::{Analysis, AnalysisError, AnalysisOptions, RideAnalysis, RoadSummary};
 pub use control::{Control, ControlLaw};

@@ -110,7 +110,8 @@ fn real(unit: &str, start: Option<f64>, min: Option<f64>) -> VariableType {
     VariableType::Real {
         declared_type: None,
         unit: Some(unit.into()),
-        display_unit: (unit == "N").then(|| "kN".into()),
+        // The core's vocabulary, as in HalfCar.fmu: forces in kN, speeds in SI.
+        display_unit: halfcar_core::vocabulary::fmi_display_unit(unit).map(str::to_string),
         start,
         min,
         max: None,

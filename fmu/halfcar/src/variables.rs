@@ -340,13 +340,10 @@ fn unit_of(core: &str) -> Option<String> {
     (core != "-").then(|| core.to_string())
 }
 
+/// The display unit a variable declares: the core's vocabulary, so that the FMU shows a
+/// quantity in the unit the summary and the screens use.
 fn display_unit_of(unit: &str) -> Option<String> {
-    match unit {
-        "m" => Some("mm".into()),
-        "rad" => Some("deg".into()),
-        "N/m" => Some("kN/m".into()),
-        _ => None,
-    }
+    halfcar_core::vocabulary::fmi_display_unit(unit).map(str::to_string)
 }
 
 fn units() -> Vec<Unit> {

@@ -11,7 +11,8 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use super::App;
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::ride::not_linear;
-use super::time::{SYMBOLS, render_signal_list};
+use super::time::render_signal_list;
+use halfcar_core::vocabulary::symbol;
 
 /// The inputs `i` cycles through: the road, then each input of `InputKind::ALL` alone.
 pub const INPUTS: usize = 1 + InputKind::ALL.len();
@@ -84,7 +85,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
     } else {
         unit.to_string()
     };
-    let name = |s: Signal| format!("{} ({}/{unit})", SYMBOLS[s.index()], s.unit());
+    let name = |s: Signal| format!("{} ({}/{unit})", symbol(s), s.unit());
     let magnitude_series: Vec<Series> = shown
         .iter()
         .map(|&s| Series {

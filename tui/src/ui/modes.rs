@@ -3,7 +3,9 @@
 
 use std::fmt::Write as _;
 
+use halfcar_core::Signal;
 use halfcar_core::modes::COORDINATE_KEYS;
+use halfcar_core::vocabulary::{display_unit, symbol};
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -80,6 +82,7 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
 fn render_statics(app: &App, frame: &mut Frame, area: Rect) {
     let theme = app.theme();
     let s = &app.results.analysis.statics;
+    let (length, angle) = (display_unit("m"), display_unit("rad"));
     let rows = vec![
         Line::styled("                 front     rear", theme.dim()),
         Line::raw(format!(
@@ -97,9 +100,13 @@ fn render_statics(app: &App, frame: &mut Frame, area: Rect) {
             1e3 * s.rear_tire_deflection
         )),
         Line::raw(format!(
-            " body {:.2} mm, pitch {:.3}°",
-            1e3 * s.body_bounce,
-            s.body_pitch.to_degrees()
+            // The pitch by its symbol: "pitch" and the unit's name do not fit in the box.
+            " body {:.2} {}, {} {:.3} {}",
+            length.factor * s.body_bounce,
+            length.symbol,
+            symbol(Signal::BodyPitch),
+            angle.factor * s.body_pitch,
+            angle.symbol
         )),
     ];
     frame.render_widget(

@@ -8,9 +8,10 @@
 use std::fmt::Write as _;
 
 use halfcar_core::analysis::NotLinear;
-use halfcar_core::comfort::comfort_bands;
+use halfcar_core::comfort::{COMFORT_BANDS, comfort_thresholds};
 use halfcar_core::metrics::RideMetrics;
-use halfcar_core::{Analysis, ControlLaw, Parameters, Signal};
+use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
+use halfcar_core::{Analysis, ControlLaw, Parameters};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
@@ -19,45 +20,11 @@ use ratatui::widgets::{Block, Paragraph, Wrap};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::{App, SweepPoint};
 
-/// The ISO 2631-1 annex C reactions with their ranges, m/s².
-const BANDS: [(&str, &str, &str); 6] = [
-    ("< 0.315", "not uncomfortable", "not"),
-    ("0.315–0.63", "a little uncomfortable", "a little"),
-    ("0.5–1", "fairly uncomfortable", "fairly"),
-    ("0.8–1.6", "uncomfortable", "uncomfortable"),
-    ("1.25–2.5", "very uncomfortable", "very"),
-    ("> 2", "extremely uncomfortable", "extremely"),
-];
+/// A shown ride metric: one row of the core's table, read by the CLI summary too.
+type Row = RideRow;
 
-type Row = (&'static str, fn(&RideMetrics) -> String);
-
-fn rows() -> Vec<Row> {
-    vec![
-        ("body acceleration RMS (m/s²)", |m| {
-            format!("{:.4}", m.rms_of(Signal::BodyBounceAcceleration))
-        }),
-        ("Wk-weighted a_w (m/s²)", |m| {
-            format!("{:.4}", m.weighted_acceleration_rms)
-        }),
-        ("front travel RMS (mm)", |m| {
-            format!("{:.2}", 1e3 * m.rms_of(Signal::FrontSuspensionTravel))
-        }),
-        ("rear travel RMS (mm)", |m| {
-            format!("{:.2}", 1e3 * m.rms_of(Signal::RearSuspensionTravel))
-        }),
-        ("front tyre load RMS/static", |m| {
-            format!("{:.4}", m.front_relative_tire_load)
-        }),
-        ("rear tyre load RMS/static", |m| {
-            format!("{:.4}", m.rear_relative_tire_load)
-        }),
-        ("front lift-off (%)", |m| {
-            format!("{:.3}", 100.0 * m.front_lift_off)
-        }),
-        ("rear lift-off (%)", |m| {
-            format!("{:.3}", 100.0 * m.rear_lift_off)
-        }),
-    ]
+fn rows() -> &'static [Row] {
+    &RIDE_ROWS
 }
 
 /// The metrics that judge comfort: spectral on random roads (when the car is linear),
@@ -111,7 +78,7 @@ pub fn percent_change(before: f64, after: f64) -> String {
 
 /// The change in % of a row's figure (the number as shown, so the % matches the columns).
 fn change(row: &Row, before: &RideMetrics, after: &RideMetrics) -> String {
-    let parse = |m: &RideMetrics| (row.1)(m).parse::<f64>().unwrap_or(f64::NAN);
+    let parse = |m: &RideMetrics| row.format(m).parse::<f64>().unwrap_or(f64::NAN);
     percent_change(parse(before), parse(after))
         .trim_end_matches('%')
         .to_string()
@@ -158,11 +125,12 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
         format!("{:<28}{:>9}{:>9}", "", "spectral", "time"),
         theme.dim(),
     )];
-    for (name, value) in rows() {
-        let spectral = spectral_metrics.map_or("-".to_string(), value);
+    for row in rows() {
+        let spectral = spectral_metrics.map_or("-".to_string(), |m| row.format(m));
         lines.push(Line::raw(format!(
-            "{name:<28}{spectral:>9}{:>9}",
-            value(&a.time_metrics)
+            "{:<28}{spectral:>9}{:>9}",
+            row.heading(),
+            row.format(&a.time_metrics)
         )));
     }
     lines.push(Line::raw(format!(
@@ -179,14 +147,18 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
         table,
     );
     let m = judged(a);
-    let inside = comfort_bands(m.weighted_acceleration_rms);
     let mut lines = vec![
         Line::raw(format!("a_w = {:.3} m/s²:", m.weighted_acceleration_rms)),
         Line::styled(m.comfort.clone(), theme.key()),
     ];
-    for (range, label, short) in BANDS {
-        let hit = inside.contains(&label);
-        let text = format!("{} {range:<11}{short}", if hit { "▶" } else { " " });
+    for band in &COMFORT_BANDS {
+        let hit = band.contains(m.weighted_acceleration_rms);
+        let text = format!(
+            "{} {:<11}{}",
+            if hit { "▶" } else { " " },
+            band.range_text(),
+            band.short
+        );
         lines.push(if hit {
             Line::styled(text, theme.key())
         } else {
@@ -270,17 +242,22 @@ fn render_compared(app: &App, frame: &mut Frame, area: Rect) {
         Line::styled(format!("{:<28}{columns}{columns}", ""), theme.dim()),
     ];
     for row in rows() {
-        let (name, value) = row;
         let spectral_cells = match spectral {
-            Ok((p, c)) => format!("{:>9}{:>9}{:>7}", value(p), value(c), change(&row, p, c)),
+            Ok((p, c)) => format!(
+                "{:>9}{:>9}{:>7}",
+                row.format(p),
+                row.format(c),
+                change(row, p, c)
+            ),
             Err(_) => format!("{:>9}{:>9}{:>7}", "-", "-", ""),
         };
         let (p, c) = (&passive.time_metrics, &controlled.time_metrics);
         lines.push(Line::raw(format!(
-            "{name:<28}{spectral_cells}{:>9}{:>9}{:>7}",
-            value(p),
-            value(c),
-            change(&row, p, c)
+            "{:<28}{spectral_cells}{:>9}{:>9}{:>7}",
+            row.heading(),
+            row.format(p),
+            row.format(c),
+            change(row, p, c)
         )));
     }
     let (p, c) = (&passive.time_metrics, &controlled.time_metrics);
@@ -307,8 +284,6 @@ fn render_compared(app: &App, frame: &mut Frame, area: Rect) {
         table,
     );
     if beside {
-        let passive_in = comfort_bands(jp.weighted_acceleration_rms);
-        let controlled_in = comfort_bands(jc.weighted_acceleration_rms);
         let mut lines = vec![
             Line::raw(format!("a_w ({source}), m/s²:")),
             Line::raw(format!("▷ passive {:.3}", jp.weighted_acceleration_rms)),
@@ -317,14 +292,16 @@ fn render_compared(app: &App, frame: &mut Frame, area: Rect) {
                 theme.key(),
             ),
         ];
-        for (range, label, short) in BANDS {
-            let mark = match (controlled_in.contains(&label), passive_in.contains(&label)) {
+        for band in &COMFORT_BANDS {
+            let in_controlled = band.contains(jc.weighted_acceleration_rms);
+            let in_passive = band.contains(jp.weighted_acceleration_rms);
+            let mark = match (in_controlled, in_passive) {
                 (true, true) => "▶▷",
                 (true, false) => "▶ ",
                 (false, true) => "▷ ",
                 (false, false) => "  ",
             };
-            let text = format!("{mark} {range:<11}{short}");
+            let text = format!("{mark} {:<11}{}", band.range_text(), band.short);
             lines.push(if mark.trim().is_empty() {
                 Line::styled(text, theme.dim())
             } else {
@@ -388,11 +365,10 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
             .flat_map(|s| s.points.iter().map(|p| p.1)),
         (0.0, 1.0),
     );
-    let thresholds: Vec<Mark> = [0.315, 0.63, 1.0, 1.6, 2.5]
-        .iter()
-        .filter(|t| **t <= top * 1.05)
+    let thresholds: Vec<Mark> = comfort_thresholds()
+        .filter(|t| *t <= top * 1.05)
         .map(|t| Mark {
-            at: *t,
+            at: t,
             label: format!("{t}"),
         })
         .collect();
@@ -470,9 +446,8 @@ fn sweep_series(
 pub fn csv(app: &App) -> String {
     let a = &app.results.analysis;
     let spectral_of = |a: &Analysis| a.spectral_metrics().ok().flatten().cloned();
-    let cell = |m: &Option<RideMetrics>, value: fn(&RideMetrics) -> String| {
-        m.as_ref().map(value).unwrap_or_default()
-    };
+    let cell =
+        |m: &Option<RideMetrics>, row: &Row| m.as_ref().map(|m| row.format(m)).unwrap_or_default();
     let comfort =
         |m: &Option<RideMetrics>| m.as_ref().map(|m| m.comfort.clone()).unwrap_or_default();
     let spectral = spectral_of(a);
@@ -484,21 +459,21 @@ pub fn csv(app: &App) -> String {
              time_passive,time_controlled,time_change_pct\n",
         );
         for row in rows() {
-            let (name, value) = row;
             let spectral_change = match (&passive_spectral, &spectral) {
-                (Some(p), Some(c)) => change(&row, p, c),
+                (Some(p), Some(c)) => change(row, p, c),
                 _ => String::new(),
             };
             let (p, c) = (&passive.time_metrics, &a.time_metrics);
             let _ = writeln!(
                 out,
-                "\"{name}\",{},{},{},{},{},{}",
-                cell(&passive_spectral, value),
-                cell(&spectral, value),
+                "\"{}\",{},{},{},{},{},{}",
+                row.heading(),
+                cell(&passive_spectral, row),
+                cell(&spectral, row),
                 spectral_change.replace('—', ""),
-                value(p),
-                value(c),
-                change(&row, p, c).replace('—', "")
+                row.format(p),
+                row.format(c),
+                change(row, p, c).replace('—', "")
             );
         }
         let _ = writeln!(
@@ -512,12 +487,13 @@ pub fn csv(app: &App) -> String {
         return out;
     }
     out.push_str("quantity,spectral,time\n");
-    for (name, value) in rows() {
+    for row in rows() {
         let _ = writeln!(
             out,
-            "\"{name}\",{},{}",
-            cell(&spectral, value),
-            value(&a.time_metrics)
+            "\"{}\",{},{}",
+            row.heading(),
+            cell(&spectral, row),
+            row.format(&a.time_metrics)
         );
     }
     let _ = writeln!(

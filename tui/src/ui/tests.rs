@@ -807,3 +807,95 @@ fn frequency_inputs_include_the_forces_with_their_units() {
         "{text}"
     );
 }
+
+/// The label column (label and unit) of the rows under the line that contains `header`,
+/// `skip` characters in (a border) and `width` wide.
+fn label_column(text: &str, header: &str, skip: usize, width: usize, rows: usize) -> Vec<String> {
+    text.lines()
+        .skip_while(|l| !l.contains(header))
+        .skip(1)
+        .take(rows)
+        .map(|l| {
+            l.chars()
+                .skip(skip)
+                .take(width)
+                .collect::<String>()
+                .trim()
+                .to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn the_summary_and_the_ride_screen_draw_their_rows_from_one_table() {
+    use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
+    let headings: Vec<String> = RIDE_ROWS.iter().map(RideRow::heading).collect();
+    let summary = crate::headless::summary(&crate::headless::Context {
+        params: Parameters::default(),
+        profile: None,
+    })
+    .expect("summary");
+    // The summary's rows follow its "Ride (…)" title, two spaces in, 28 wide.
+    assert_eq!(
+        label_column(&summary, "Ride (", 2, 28, headings.len()),
+        headings
+    );
+    let mut app = app();
+    keys(&mut app, "6");
+    for (width, height) in [(80, 24), (120, 40)] {
+        // The screen's rows follow the spectral/time header, inside the border, 28 wide.
+        let shown = screen(&app, width, height);
+        assert_eq!(
+            label_column(&shown, "spectral", 1, 28, headings.len()),
+            headings,
+            "{width}×{height}"
+        );
+    }
+    // The same figure in both: the time column of each row is the table's formatting.
+    let time = &app.results.analysis.time_metrics;
+    let shown = screen(&app, 120, 40);
+    for row in &RIDE_ROWS {
+        let line = shown
+            .lines()
+            .find(|l| l.contains(&row.heading()))
+            .expect("row drawn");
+        assert!(line.contains(&row.format(time)), "{line}");
+    }
+}
+
+#[test]
+fn the_ride_screen_marks_the_bands_the_core_looks_up() {
+    use halfcar_core::comfort::comfort_bands;
+    let mut app = app();
+    keys(&mut app, "6");
+    let a_w = ride::judged(&app.results.analysis).weighted_acceleration_rms;
+    let expected: Vec<String> = comfort_bands(a_w).iter().map(|b| b.range_text()).collect();
+    assert!(!expected.is_empty());
+    let shown = screen(&app, 120, 40);
+    let marked: Vec<String> = shown
+        .lines()
+        .filter_map(|l| l.split_once('▶').map(|(_, rest)| rest.to_string()))
+        .filter_map(|rest| rest.split_whitespace().next().map(str::to_string))
+        .collect();
+    let expected_first: Vec<String> = expected
+        .iter()
+        .map(|r| r.split_whitespace().next().unwrap().to_string())
+        .collect();
+    assert_eq!(marked, expected_first, "{shown}");
+}
+
+#[test]
+fn each_ride_row_names_the_metrics_json_field_that_holds_its_value() {
+    use halfcar_core::vocabulary::RIDE_ROWS;
+    let app = app();
+    let m = &app.results.analysis.time_metrics;
+    let json = crate::headless::metrics_json(m);
+    for row in &RIDE_ROWS {
+        assert!(
+            crate::headless::METRIC_NAMES.contains(&row.key),
+            "{}",
+            row.key
+        );
+        assert_eq!(json[row.key].as_f64(), Some((row.value)(m)), "{}", row.key);
+    }
+}

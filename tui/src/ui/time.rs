@@ -3,6 +3,7 @@
 
 use halfcar_core::Signal;
 use halfcar_core::model::SIGNALS;
+use halfcar_core::vocabulary::{self, symbol};
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -12,24 +13,10 @@ use ratatui::widgets::{Block, Paragraph};
 use super::App;
 use super::plot::{Axis, Plot, Series, draw_plots, range_or};
 
-/// The paper's symbol of each signal, in `Signal::ALL` order.
-pub const SYMBOLS: [&str; SIGNALS] = [
-    "y_v", "θ", "y_rd", "y_rt", "ẏ_v", "θ̇", "ẏ_rd", "ẏ_rt", "ÿ_v", "θ̈", "s_d", "s_t", "F_d", "F_t",
-    "y_pd", "y_pt", "ẏ_sd", "ẏ_st", "ṡ_d", "ṡ_t", "F_ad", "F_at",
-];
-
-/// The display unit of a signal and the factor from its SI value.
+/// The display unit of a signal and the factor from its SI value (the core's vocabulary).
 pub fn display_unit(signal: Signal) -> (&'static str, f64) {
-    match signal.unit() {
-        "m" => ("mm", 1e3),
-        "rad" => ("mrad", 1e3),
-        "m/s" => ("m/s", 1.0),
-        "rad/s" => ("rad/s", 1.0),
-        "m/s2" => ("m/s²", 1.0),
-        "rad/s2" => ("rad/s²", 1.0),
-        "N" => ("kN", 1e-3),
-        other => (other, 1.0),
-    }
+    let unit = vocabulary::signal_unit(signal);
+    (unit.symbol, unit.factor)
 }
 
 /// Draws a list of signals with check boxes.
@@ -57,7 +44,7 @@ pub fn render_signal_list(
         .take(rows)
         .map(|(i, s)| {
             let mark = if shown[i] { "[x]" } else { "[ ]" };
-            let text = format!("{mark} {:<5}{}", SYMBOLS[i], s.key());
+            let text = format!("{mark} {:<5}{}", symbol(*s), s.key());
             let line = Line::raw(text);
             if i == cursor {
                 line.style(theme.selected())
@@ -131,7 +118,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
             .collect();
         let series = Series {
             // The list beside the chart gives each symbol's key.
-            name: SYMBOLS[i].to_string(),
+            name: symbol(*signal).to_string(),
             points,
         };
         match groups.iter_mut().find(|g| g.0 == unit) {
@@ -164,7 +151,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
 fn unit_slug(unit: &str) -> &'static str {
     match unit {
         "mm" => "displacement",
-        "mrad" => "pitch",
+        "deg" => "pitch",
         "m/s" => "velocity",
         "rad/s" => "pitch-rate",
         "m/s²" => "acceleration",

@@ -1,0 +1,243 @@
+//! The display vocabulary every front end reads: the paper's symbol of each signal, the
+//! unit each SI unit is shown in (with its factor and, where FMI has one, its FMI name), and
+//! the ride metrics as rows (the key `halfcar metrics --json` uses, label, display unit,
+//! scale, decimals). The CLI summary, the terminal UI and the FMU descriptions take their
+//! words and units from here, so that the same quantity reads the same everywhere; the
+//! comfort bands are in [`crate::comfort`].
+//!
+//! Pure data and string formatting only: no terminal, no I/O, no FMI types. Numbers shown
+//! are scaled SI values from the core; this module never computes a physical quantity.
+
+use crate::Signal;
+use crate::metrics::RideMetrics;
+use crate::model::SIGNALS;
+
+/// How a quantity with an SI unit is shown.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    /// The unit as printed on a screen or in a summary, e.g. `mm`, `m/s²`.
+    pub symbol: &'static str,
+    /// The factor from the SI value to the shown value.
+    pub factor: f64,
+    /// The FMI display unit name (ASCII, declared in the model description's unit
+    /// definitions), or None when the quantity is shown in its SI unit.
+    pub fmi: Option<&'static str>,
+}
+
+/// Radians to degrees: the one angle display unit (the FMU's `deg`, the summary's and the
+/// screens'), chosen because importers declare `deg` and a pitch of a few mrad still reads
+/// well as hundredths of a degree.
+const DEGREES: f64 = 180.0 / std::f64::consts::PI;
+
+/// The shown units: SI unit, shown symbol, factor, FMI display unit name.
+const UNITS: [(&str, &str, f64, Option<&str>); 8] = [
+    ("m", "mm", 1e3, Some("mm")),
+    ("rad", "deg", DEGREES, Some("deg")),
+    ("m/s", "m/s", 1.0, None),
+    ("rad/s", "rad/s", 1.0, None),
+    ("m/s2", "m/s²", 1.0, None),
+    ("rad/s2", "rad/s²", 1.0, None),
+    ("N", "kN", 1e-3, Some("kN")),
+    ("N/m", "kN/m", 1e-3, Some("kN/m")),
+];
+
+/// The display unit of a core SI unit string (as `Signal::unit` and the parameter table
+/// write them). A unit not in the table is shown as it is.
+pub fn display_unit(si: &'static str) -> DisplayUnit {
+    UNITS.iter().find(|u| u.0 == si).map_or(
+        DisplayUnit {
+            symbol: si,
+            factor: 1.0,
+            fmi: None,
+        },
+        |&(_, symbol, factor, fmi)| DisplayUnit {
+            symbol,
+            factor,
+            fmi,
+        },
+    )
+}
+
+/// The FMI display unit name of a core SI unit, or None when it is shown in SI; for the
+/// model descriptions, which hold their units as owned strings.
+pub fn fmi_display_unit(si: &str) -> Option<&'static str> {
+    UNITS.iter().find(|u| u.0 == si).and_then(|u| u.3)
+}
+
+/// The display unit of a signal.
+pub fn signal_unit(signal: Signal) -> DisplayUnit {
+    display_unit(signal.unit())
+}
+
+/// The paper's symbol of each signal, in `Signal::ALL` order.
+const SYMBOLS: [&str; SIGNALS] = [
+    "y_v", "θ", "y_rd", "y_rt", "ẏ_v", "θ̇", "ẏ_rd", "ẏ_rt", "ÿ_v", "θ̈", "s_d", "s_t", "F_d", "F_t",
+    "y_pd", "y_pt", "ẏ_sd", "ẏ_st", "ṡ_d", "ṡ_t", "F_ad", "F_at",
+];
+
+/// The paper's symbol of a signal (docs/model.md §3.3), e.g. `θ` for the body pitch.
+pub fn symbol(signal: Signal) -> &'static str {
+    SYMBOLS[signal.index()]
+}
+
+/// One shown ride metric: a row of the summary, the Ride screen and its CSV export.
+#[derive(Debug, Clone, Copy)]
+pub struct RideRow {
+    /// The field of `halfcar metrics --json` that holds the SI value.
+    pub key: &'static str,
+    /// What it is, without the unit, e.g. "front travel RMS".
+    pub label: &'static str,
+    /// The unit it is shown in ("" for a pure ratio).
+    pub unit: &'static str,
+    /// The factor from the SI value to the shown value.
+    pub scale: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+    /// The SI value from the metrics.
+    pub value: fn(&RideMetrics) -> f64,
+}
+
+impl RideRow {
+    /// The label with its unit in parentheses, e.g. "front travel RMS (mm)".
+    pub fn heading(&self) -> String {
+        if self.unit.is_empty() {
+            self.label.to_string()
+        } else {
+            format!("{} ({})", self.label, self.unit)
+        }
+    }
+
+    /// The shown value: scaled and rounded to the row's decimals.
+    pub fn format(&self, metrics: &RideMetrics) -> String {
+        format!("{:.*}", self.decimals, self.scale * (self.value)(metrics))
+    }
+}
+
+/// The ride metrics that are shown, in order: comfort, working space, road holding.
+pub const RIDE_ROWS: [RideRow; 8] = [
+    RideRow {
+        key: "body_acceleration_rms_m_s2",
+        label: "body acceleration RMS",
+        unit: "m/s²",
+        scale: 1.0,
+        decimals: 4,
+        value: |m| m.rms_of(Signal::BodyBounceAcceleration),
+    },
+    RideRow {
+        key: "weighted_acceleration_rms_m_s2",
+        label: "Wk-weighted a_w",
+        unit: "m/s²",
+        scale: 1.0,
+        decimals: 4,
+        value: |m| m.weighted_acceleration_rms,
+    },
+    RideRow {
+        key: "front_suspension_travel_rms_m",
+        label: "front travel RMS",
+        unit: "mm",
+        scale: 1e3,
+        decimals: 2,
+        value: |m| m.rms_of(Signal::FrontSuspensionTravel),
+    },
+    RideRow {
+        key: "rear_suspension_travel_rms_m",
+        label: "rear travel RMS",
+        unit: "mm",
+        scale: 1e3,
+        decimals: 2,
+        value: |m| m.rms_of(Signal::RearSuspensionTravel),
+    },
+    RideRow {
+        key: "front_relative_tire_load",
+        label: "front tyre load RMS/static",
+        unit: "",
+        scale: 1.0,
+        decimals: 4,
+        value: |m| m.front_relative_tire_load,
+    },
+    RideRow {
+        key: "rear_relative_tire_load",
+        label: "rear tyre load RMS/static",
+        unit: "",
+        scale: 1.0,
+        decimals: 4,
+        value: |m| m.rear_relative_tire_load,
+    },
+    RideRow {
+        key: "front_lift_off",
+        label: "front lift-off",
+        unit: "%",
+        scale: 100.0,
+        decimals: 3,
+        value: |m| m.front_lift_off,
+    },
+    RideRow {
+        key: "rear_lift_off",
+        label: "rear lift-off",
+        unit: "%",
+        scale: 100.0,
+        decimals: 3,
+        value: |m| m.rear_lift_off,
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_row_with_a_display_unit_scales_as_that_unit_does() {
+        // The travel rows are lengths: their scale is the length display unit's factor.
+        for row in RIDE_ROWS.iter().filter(|r| r.unit == "mm") {
+            assert_eq!(row.scale, display_unit("m").factor, "{}", row.key);
+        }
+        for row in RIDE_ROWS.iter().filter(|r| r.unit == "m/s²") {
+            assert_eq!(row.scale, display_unit("m/s2").factor, "{}", row.key);
+        }
+        // Each metric is shown once.
+        let mut keys: Vec<&str> = RIDE_ROWS.iter().map(|r| r.key).collect();
+        keys.sort_unstable();
+        keys.dedup();
+        assert_eq!(keys.len(), RIDE_ROWS.len());
+    }
+
+    #[test]
+    fn the_angle_has_one_display_unit() {
+        let pitch = signal_unit(Signal::BodyPitch);
+        assert_eq!((pitch.symbol, pitch.fmi), ("deg", Some("deg")));
+        assert!((pitch.factor * std::f64::consts::PI - 180.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn every_signal_has_a_symbol_and_a_shown_unit() {
+        for s in Signal::ALL {
+            assert!(!symbol(s).is_empty());
+            assert_ne!(signal_unit(s).symbol, "-", "{}", s.key());
+        }
+        assert_eq!(symbol(Signal::BodyPitch), "θ");
+        assert_eq!(display_unit("kg").symbol, "kg");
+        assert_eq!(fmi_display_unit("m/s2"), None);
+        assert_eq!(fmi_display_unit("N"), Some("kN"));
+    }
+
+    #[test]
+    fn rows_format_the_scaled_value() {
+        let mut m = RideMetrics {
+            rms: [0.0; SIGNALS],
+            weighted_acceleration_rms: 0.0,
+            comfort: String::new(),
+            front_relative_tire_load: 0.0,
+            rear_relative_tire_load: 0.0,
+            front_lift_off: 0.0123,
+            rear_lift_off: 0.0,
+            front_first_lift_off: None,
+            rear_first_lift_off: None,
+        };
+        m.rms[Signal::FrontSuspensionTravel.index()] = 0.012_345;
+        let shown = |key: &str| RIDE_ROWS.iter().find(|r| r.key == key).unwrap().format(&m);
+        assert_eq!(shown("front_suspension_travel_rms_m"), "12.35");
+        assert_eq!(shown("front_lift_off"), "1.230");
+        assert_eq!(RIDE_ROWS[2].heading(), "front travel RMS (mm)");
+        assert_eq!(RIDE_ROWS[4].heading(), "front tyre load RMS/static");
+    }
+}
