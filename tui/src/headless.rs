@@ -986,15 +986,17 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
     );
     let _ = writeln!(
         out,
-        "  spring deflection (mm)   {:>9.2} {:>9.2}",
-        1e3 * s.front_spring_deflection,
-        1e3 * s.rear_spring_deflection
+        "  {:<25}{:>9.2} {:>9.2}",
+        format!("spring deflection ({})", length.symbol),
+        length.factor * s.front_spring_deflection,
+        length.factor * s.rear_spring_deflection
     );
     let _ = writeln!(
         out,
-        "  tyre deflection (mm)     {:>9.2} {:>9.2}",
-        1e3 * s.front_tire_deflection,
-        1e3 * s.rear_tire_deflection
+        "  {:<25}{:>9.2} {:>9.2}",
+        format!("tyre deflection ({})", length.symbol),
+        length.factor * s.front_tire_deflection,
+        length.factor * s.rear_tire_deflection
     );
     let _ = writeln!(
         out,

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 
 use halfcar_core::Parameters;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, RoadSource, Rule, Value, spec};
+use halfcar_core::vocabulary::display_unit;
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::layout::Rect;
@@ -88,9 +89,12 @@ fn form_fields(keep: impl Fn(&str) -> bool) -> Vec<Field> {
         .iter()
         .filter(|p| keep(p.key))
         .map(|p| match p.unit {
+            // Stiffness in the vocabulary's unit, kN/m. The form shifts the decimal point
+            // of the typed text (so that 1.1 kN/m is exactly 1100 N/m), which needs the
+            // factor as a power of ten; a test checks that 10^-3 is the vocabulary's factor.
             "N/m" => Field {
                 key: p.key,
-                unit: "kN/m",
+                unit: display_unit("N/m").symbol,
                 exponent: 3,
             },
             "N.s/m" => Field::si(p.key, "N·s/m"),

@@ -90,14 +90,16 @@ fn render_statics(app: &App, frame: &mut Frame, area: Rect) {
             s.front_axle_load, s.rear_axle_load
         )),
         Line::raw(format!(
-            " spring mm   {:>9.2} {:>8.2}",
-            1e3 * s.front_spring_deflection,
-            1e3 * s.rear_spring_deflection
+            " {:<12}{:>9.2} {:>8.2}",
+            format!("spring {}", length.symbol),
+            length.factor * s.front_spring_deflection,
+            length.factor * s.rear_spring_deflection
         )),
         Line::raw(format!(
-            " tyre mm     {:>9.2} {:>8.2}",
-            1e3 * s.front_tire_deflection,
-            1e3 * s.rear_tire_deflection
+            " {:<12}{:>9.2} {:>8.2}",
+            format!("tyre {}", length.symbol),
+            length.factor * s.front_tire_deflection,
+            length.factor * s.rear_tire_deflection
         )),
         Line::raw(format!(
             // The pitch by its symbol: "pitch" and the unit's name do not fit in the box.

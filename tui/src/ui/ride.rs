@@ -10,7 +10,7 @@ use std::fmt::Write as _;
 use halfcar_core::analysis::NotLinear;
 use halfcar_core::comfort::{COMFORT_BANDS, comfort_thresholds};
 use halfcar_core::metrics::RideMetrics;
-use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
+use halfcar_core::vocabulary::{RIDE_ROWS, RideRow, display_unit};
 use halfcar_core::{Analysis, ControlLaw, Parameters};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -25,6 +25,11 @@ type Row = RideRow;
 
 fn rows() -> &'static [Row] {
     &RIDE_ROWS
+}
+
+/// The unit a_w and its comfort bands are shown in.
+fn acceleration_unit() -> &'static str {
+    display_unit("m/s2").symbol
 }
 
 /// The metrics that judge comfort: spectral on random roads (when the car is linear),
@@ -148,7 +153,11 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     );
     let m = judged(a);
     let mut lines = vec![
-        Line::raw(format!("a_w = {:.3} m/s²:", m.weighted_acceleration_rms)),
+        Line::raw(format!(
+            "a_w = {:.3} {}:",
+            m.weighted_acceleration_rms,
+            acceleration_unit()
+        )),
         Line::styled(m.comfort.clone(), theme.key()),
     ];
     for band in &COMFORT_BANDS {
@@ -285,7 +294,7 @@ fn render_compared(app: &App, frame: &mut Frame, area: Rect) {
     );
     if beside {
         let mut lines = vec![
-            Line::raw(format!("a_w ({source}), m/s²:")),
+            Line::raw(format!("a_w ({source}), {}:", acceleration_unit())),
             Line::raw(format!("▷ passive {:.3}", jp.weighted_acceleration_rms)),
             Line::styled(
                 format!("▶ control {:.3}", jc.weighted_acceleration_rms),
@@ -384,7 +393,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
             Plot {
                 title: "Comfort a_w vs speed".into(),
                 x: Axis::linear("V (m/s)", speeds, 4),
-                y: Axis::linear("m/s²", (0.0, top * 1.05), 4),
+                y: Axis::linear(acceleration_unit(), (0.0, top * 1.05), 4),
                 series: comfort_series,
                 vertical: now.clone(),
                 horizontal: thresholds,

@@ -899,3 +899,16 @@ fn each_ride_row_names_the_metrics_json_field_that_holds_its_value() {
         assert_eq!(json[row.key].as_f64(), Some((row.value)(m)), "{}", row.key);
     }
 }
+
+#[test]
+fn a_scaled_form_field_uses_the_vocabulary_unit_and_factor() {
+    use halfcar_core::vocabulary::display_unit;
+    let fields = fields::vehicle_fields();
+    let scaled: Vec<_> = fields.iter().filter(|f| f.exponent != 0).collect();
+    assert!(!scaled.is_empty());
+    for field in scaled {
+        let shown = display_unit(field.spec().unit);
+        assert_eq!(field.unit, shown.symbol, "{}", field.key);
+        assert_eq!(10f64.powi(-field.exponent), shown.factor, "{}", field.key);
+    }
+}
