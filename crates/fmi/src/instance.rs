@@ -155,15 +155,55 @@ pub struct Instance<M: Model> {
     description: ModelDescription,
     /// Value reference and base type to the variable's index in `description`, built once.
     index: VariableIndex,
-    /// The value references of the last fmi2GetReal that passed the check. A master reads
-    /// the same ones at every step: comparing the array is cheaper than checking each
-    /// reference again. (The table of variables never changes, so a set checked once stays
-    /// valid.)
-    checked_reals: RefCell<Vec<u32>>,
+    /// The value references of the last fmi2GetReal that passed the check, resolved. A
+    /// master reads the same ones at every step: comparing the array is cheaper than
+    /// checking each reference again. (The table of variables never changes, and nor does
+    /// [`Model::real_block_index`], so a set checked and resolved once stays valid, also
+    /// across fmi2Reset and restored states.)
+    checked_reals: RefCell<ReadPlan>,
     model: M,
     /// The saved states this instance handed out and has not freed, by the address the
     /// importer holds as its handle; handles are looked up here, never dereferenced.
     saved: HashMap<usize, Box<SavedState<M>>>,
+}
+
+/// The value references of the last fmi2GetReal that passed the check, and where their
+/// values are in the model's block of Reals ([`Model::real_block_index`]).
+#[derive(Debug, Default)]
+struct ReadPlan {
+    vrs: Vec<u32>,
+    /// When every value reference is in the block: the runs of neighbours, each copied at
+    /// once (HalfCar's twenty outputs are two runs). `None` otherwise: the model reads
+    /// them through [`Model::reals`].
+    runs: Option<Vec<Run>>,
+}
+
+/// `len` values from `block[from..]` to `values[to..]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Run {
+    to: usize,
+    from: usize,
+    len: usize,
+}
+
+impl ReadPlan {
+    /// The plan for `vrs`, which the caller has checked.
+    fn resolve<M: Model>(&mut self, vrs: &[u32]) {
+        self.vrs.clear();
+        self.vrs.extend_from_slice(vrs);
+        let mut runs: Vec<Run> = Vec::new();
+        for (to, vr) in vrs.iter().enumerate() {
+            let Some(from) = M::real_block_index(*vr) else {
+                self.runs = None;
+                return;
+            };
+            match runs.last_mut() {
+                Some(run) if run.from + run.len == from => run.len += 1,
+                _ => runs.push(Run { to, from, len: 1 }),
+            }
+        }
+        self.runs = Some(runs);
+    }
 }
 
 const BASE_TYPES: [BaseType; 4] = [
@@ -276,7 +316,7 @@ impl<M: Model> Instance<M> {
             logging_on_at_start: logging_on,
             variant,
             index: VariableIndex::new(&description),
-            checked_reals: RefCell::new(Vec::new()),
+            checked_reals: RefCell::new(ReadPlan::default()),
             description,
             model: Self::fresh_model(interface, variant),
             saved: HashMap::new(),
@@ -474,7 +514,8 @@ impl<M: Model> Instance<M> {
     /// fmi2GetReal.
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.require("fmi2GetReal", allowed::GET)?;
-        if self.checked_reals.borrow().as_slice() != vrs {
+        let mut plan = self.checked_reals.borrow_mut();
+        if plan.vrs != vrs {
             // One table load per value reference; the message is looked up only for one
             // that fails.
             if !vrs
@@ -485,11 +526,22 @@ impl<M: Model> Instance<M> {
                     self.lookup(BaseType::Real, *vr)?;
                 }
             }
-            let mut checked = self.checked_reals.borrow_mut();
-            checked.clear();
-            checked.extend_from_slice(vrs);
+            plan.resolve::<M>(vrs);
         }
-        self.model.reals(vrs, values).map_err(Failure::error)?;
+        // Values of the model's block (the outputs of the current state) are copied from it
+        // run by run; the rest, or a block not at hand, go through the model's own reads.
+        let copied = plan.runs.as_deref().and_then(|runs| {
+            self.model.with_real_block(|block| {
+                for run in runs {
+                    values[run.to..run.to + run.len]
+                        .copy_from_slice(&block[run.from..run.from + run.len]);
+                }
+            })
+        });
+        drop(plan);
+        if copied.is_none() {
+            self.model.reals(vrs, values).map_err(Failure::error)?;
+        }
         // A result that overflowed is not a value: never hand it out as fmi2OK. v·0 is ±0
         // for a finite v and NaN otherwise, so one sum over four independent lanes (which
         // the compiler vectorises) tells whether all are finite; which value failed is

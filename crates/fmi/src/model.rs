@@ -91,6 +91,28 @@ pub trait Model: Clone + Send + 'static {
         Ok(())
     }
 
+    /// Where the Real variable `vr` sits in the block of values [`Model::with_real_block`]
+    /// lends, when it is one of the values the model computes together (HalfCar: the
+    /// outputs of the current state); `None` by default. It must depend on the value
+    /// reference only, never on the state: the layer resolves the value references of an
+    /// fmi2GetReal with it once, when it checks them, and reuses that for as long as the
+    /// master passes the same array, so a read of block values is one model call and a copy
+    /// per run of neighbours, with no per-element dispatch and no second comparison of the
+    /// array in the model.
+    fn real_block_index(vr: u32) -> Option<usize> {
+        let _ = vr;
+        None
+    }
+
+    /// Lends the block of [`Model::real_block_index`] as it is now to `read`: element
+    /// `real_block_index(vr)` must equal what [`Model::real`] returns for `vr`. `None`
+    /// when the block is not at hand (before the model can compute it, say); the layer then
+    /// reads through [`Model::reals`]. The default never has one.
+    fn with_real_block<R>(&self, read: impl FnOnce(&[f64]) -> R) -> Option<R> {
+        let _ = read;
+        None
+    }
+
     /// Sets a Real variable; an invalid value is refused with the rule it breaks and
     /// leaves the last good value.
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;

@@ -41,29 +41,6 @@ pub struct HalfCar {
     /// Built from the fields above when initialization ends (or on a read before that);
     /// dropped when a parameter changes before then.
     stepper: RefCell<Option<Stepper>>,
-    /// The value references of the last fmi2GetReal resolved to output indices.
-    read_plan: RefCell<ReadPlan>,
-}
-
-/// What the value references of one fmi2GetReal name, resolved once: a master reads the
-/// same outputs at every step, so a read is then a comparison of the array and a copy.
-#[derive(Debug, Clone, Default)]
-struct ReadPlan {
-    vrs: Vec<u32>,
-    /// The signal index of each, when every one is an output; `None` otherwise (then each
-    /// is read on its own).
-    outputs: Option<Vec<u8>>,
-}
-
-impl ReadPlan {
-    fn resolve(&mut self, vrs: &[u32]) {
-        self.vrs.clear();
-        self.vrs.extend_from_slice(vrs);
-        self.outputs = vrs
-            .iter()
-            .map(|vr| Variable::output_index(*vr).and_then(|i| u8::try_from(i).ok()))
-            .collect();
-    }
 }
 
 /// Checks a value of `road.sampleInterval`.
@@ -186,7 +163,6 @@ impl HalfCar {
             start_state: State::zeros(),
             inputs: [Line::default(); INPUTS],
             stepper: RefCell::new(None),
-            read_plan: RefCell::new(ReadPlan::default()),
         }
     }
 }
@@ -270,23 +246,25 @@ impl Model for HalfCar {
         }
     }
 
-    /// The outputs of the current state are computed once for the whole call (and once
-    /// per state: the stepper keeps them until the state changes); each output read is
-    /// then a table load and a copy.
+    /// An output's place among the stepper's signals: the layer copies a read of outputs
+    /// only from [`HalfCar::with_real_block`], run by run.
+    fn real_block_index(vr: u32) -> Option<usize> {
+        Variable::output_index(vr)
+    }
+
+    /// The stepper's signals of the current state (computed once per state: the stepper
+    /// keeps them until the state, the time or an input changes). Before the stepper is
+    /// built there is no block, and [`HalfCar::reals`] reads the states' start values.
+    fn with_real_block<R>(&self, read: impl FnOnce(&[f64]) -> R) -> Option<R> {
+        let mut slot = self.stepper.borrow_mut();
+        let outputs = slot.as_mut()?.outputs();
+        Some(read(outputs))
+    }
+
+    /// Reads that are not all outputs (the layer copies those from the block): the
+    /// outputs of the current state are computed once for the whole call, the other
+    /// variables read one at a time.
     fn reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        if let Some(stepper) = self.stepper.borrow_mut().as_mut() {
-            let mut plan = self.read_plan.borrow_mut();
-            if plan.vrs != vrs {
-                plan.resolve(vrs);
-            }
-            if let Some(indices) = &plan.outputs {
-                let outputs = stepper.outputs();
-                for (value, i) in out.iter_mut().zip(indices) {
-                    *value = outputs[usize::from(*i)];
-                }
-                return Ok(());
-            }
-        }
         let mut others = true;
         if let Some(stepper) = self.stepper.borrow_mut().as_mut() {
             others = false;
@@ -300,9 +278,13 @@ impl Model for HalfCar {
         }
         if others {
             // Before the stepper exists the states are their start values; the other
-            // variables are read one at a time.
+            // variables are read one at a time. Whether the signals were copied above is
+            // decided once, before the loop: the first non-state signal read here builds
+            // the stepper, and the signals after it must still be read, not skipped (they
+            // were left unwritten, so fmi2OK could carry the caller's old values).
+            let signals_copied = self.is_built();
             for (vr, value) in vrs.iter().zip(out.iter_mut()) {
-                if !self.is_built() || !matches!(Self::variable(*vr), Variable::Signal(_)) {
+                if !signals_copied || !matches!(Self::variable(*vr), Variable::Signal(_)) {
                     *value = self.real(*vr)?;
                 }
             }
@@ -715,7 +697,6 @@ impl Model for HalfCar {
             start_state: State::from_column_slice(&values[..STATES]),
             inputs,
             stepper: RefCell::new(None),
-            read_plan: RefCell::new(ReadPlan::default()),
         };
         if built {
             // The stepper counts sample intervals from the start time in f64: a saved time
