@@ -2,92 +2,17 @@
 //! exported C functions as an importer calls them: no call may hang, run for minutes, or
 //! return fmi2OK with a value that is not finite; a refused call says why.
 
-use std::ffi::{CStr, CString, c_char, c_void};
+mod common;
+
 use std::time::{Duration, Instant};
 
+use common::Fmu;
+use fmi2_export::types::fmi2Status;
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
-use fmi2_export::types::{fmi2CallbackFunctions, fmi2Component, fmi2Status};
 use halfcar_fmu as fmu;
 use halfcar_fmu::variables::{FIRST_PARAMETER, fmu_parameters};
 
-type Log = Vec<(fmi2Status, String)>;
-
-/// Rust cannot define a C-variadic function; on x86-64 System V the fixed arguments of a
-/// variadic call are passed as in a plain call (see `crates/fmi/tests/lifecycle.rs`).
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _: *const c_char,
-    status: fmi2Status,
-    _: *const c_char,
-    message: *const c_char,
-) {
-    let log = unsafe { &mut *env.cast::<Log>() };
-    let text = unsafe { CStr::from_ptr(message) }
-        .to_string_lossy()
-        .into_owned();
-    log.push((status, text));
-}
-
-type Plain =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
-type Variadic =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
-
-unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
-    unsafe { fmi2_export::libc::calloc(n, size) }
-}
-unsafe extern "C" fn release(p: *mut c_void) {
-    unsafe { fmi2_export::libc::free(p) }
-}
-
-/// An FMU instance (`fmu_type` 0 model exchange, 1 co-simulation) logging into a `Log`.
-struct Fmu {
-    c: fmi2Component,
-    log: Box<Log>,
-}
-
 impl Fmu {
-    fn new(fmu_type: i32) -> Self {
-        let mut log = Box::new(Log::new());
-        let callbacks = fmi2CallbackFunctions {
-            // SAFETY: see `record`.
-            logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
-            allocateMemory: Some(allocate),
-            freeMemory: Some(release),
-            stepFinished: None,
-            componentEnvironment: std::ptr::from_mut(&mut *log).cast(),
-        };
-        let name = CString::new("hostile").unwrap();
-        let guid = CString::new(fmu::guid()).unwrap();
-        let c = unsafe {
-            fmu::fmi2Instantiate(
-                name.as_ptr(),
-                fmu_type,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &raw const callbacks,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
-        let f = Fmu { c, log };
-        assert_eq!(
-            unsafe { fmu::fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) },
-            fmi2OK
-        );
-        assert_eq!(unsafe { fmu::fmi2EnterInitializationMode(f.c) }, fmi2OK);
-        f
-    }
-
-    fn last(&self) -> String {
-        self.log.last().map(|(_, m)| m.clone()).unwrap_or_default()
-    }
-
-    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> fmi2Status {
-        unsafe { fmu::fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
-    }
-
     fn set_real(&mut self, key: &str, value: f64) -> fmi2Status {
         self.set_reals(&[parameter(key)], &[value])
     }
@@ -101,14 +26,6 @@ impl Fmu {
         let mut v = f64::NAN;
         let status = unsafe { fmu::fmi2GetReal(self.c, &raw const vr, 1, &raw mut v) };
         (status, v)
-    }
-
-    fn exit_initialization(&mut self) -> fmi2Status {
-        unsafe { fmu::fmi2ExitInitializationMode(self.c) }
-    }
-
-    fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmu::fmi2DoStep(self.c, t, h, 1) }
     }
 
     /// Every output, state and derivative read one at a time: each is fmi2OK with a finite
@@ -131,12 +48,6 @@ impl Fmu {
     }
 }
 
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmu::fmi2FreeInstance(self.c) }
-    }
-}
-
 fn parameter(key: &str) -> u32 {
     FIRST_PARAMETER
         + u32::try_from(fmu_parameters().iter().position(|p| p.key == key).unwrap()).unwrap()
@@ -155,7 +66,7 @@ fn quickly<T>(limit: Duration, what: &str, f: impl FnOnce() -> T) -> T {
 fn a_huge_tyre_stiffness_is_refused_quickly_when_initialization_ends() {
     // Beyond the model's limits: refused by the setter, with the bound named.
     for value in [1e150, 1e300, f64::MAX] {
-        let mut f = Fmu::new(1);
+        let mut f = Fmu::new(1, "hostile");
         let status = quickly(Duration::from_secs(1), "the set", || {
             f.set_real("front.tireStiffness", value)
         });
@@ -166,7 +77,7 @@ fn a_huge_tyre_stiffness_is_refused_quickly_when_initialization_ends() {
     // Within the limits one by one, but together too stiff for the road-sample interval:
     // the setters only store; initialization ends with the reason, at once.
     {
-        let mut f = Fmu::new(1);
+        let mut f = Fmu::new(1, "hostile");
         assert_eq!(f.set_real("front.unsprungMass", 1e-3), fmi2OK);
         assert_eq!(f.set_real("front.tireStiffness", 1e10), fmi2OK);
         let status = quickly(Duration::from_secs(2), "exit initialization", || {
@@ -186,7 +97,7 @@ fn a_huge_tyre_stiffness_is_refused_quickly_when_initialization_ends() {
 
 #[test]
 fn a_step_that_would_run_for_minutes_is_refused_at_once() {
-    let mut f = Fmu::new(1);
+    let mut f = Fmu::new(1, "hostile");
     assert_eq!(f.set_integer("road.harmonics", 100_000), fmi2OK);
     assert_eq!(f.set_real("road.speed", 35.65), fmi2OK);
     let start = Instant::now();
@@ -222,7 +133,7 @@ fn roads_that_overflow_never_give_fmi2ok_with_a_value_that_is_not_finite() {
         ("road.nu0", 1e308),
         ("road.length", 1e300),
     ] {
-        let mut f = Fmu::new(1);
+        let mut f = Fmu::new(1, "hostile");
         // Beyond the model's limits the setter refuses, naming the key and its bound.
         if f.set_real(key, value) == fmi2Error {
             assert!(f.last().contains(key), "{key} = {value}: {}", f.last());
@@ -253,7 +164,7 @@ fn roads_that_overflow_never_give_fmi2ok_with_a_value_that_is_not_finite() {
 fn huge_states_never_give_fmi2ok_with_a_value_that_is_not_finite() {
     for value in [1e308, -1e308, 1e300] {
         // Co-simulation: start values of the states.
-        let mut f = Fmu::new(1);
+        let mut f = Fmu::new(1, "hostile");
         let states: Vec<u32> = (1..=8).collect();
         assert_eq!(f.set_reals(&states, &[value; 8]), fmi2OK);
         match f.exit_initialization() {
@@ -277,7 +188,7 @@ fn huge_states_never_give_fmi2ok_with_a_value_that_is_not_finite() {
             }
         }
         // Model exchange: states set by the integrator.
-        let mut f = Fmu::new(0);
+        let mut f = Fmu::new(0, "hostile");
         assert_eq!(f.exit_initialization(), fmi2OK);
         assert_eq!(unsafe { fmu::fmi2EnterContinuousTimeMode(f.c) }, fmi2OK);
         let x = [value; 8];
@@ -303,7 +214,7 @@ fn huge_states_never_give_fmi2ok_with_a_value_that_is_not_finite() {
 /// spring set while a tiny mass was still in place), and a valid value was refused.
 #[test]
 fn parameters_are_checked_together_when_initialization_ends() {
-    let mut f = Fmu::new(1);
+    let mut f = Fmu::new(1, "hostile");
     // The lightest wheel the rules allow, set first ...
     assert_eq!(f.set_real("rear.unsprungMass", 1e-3), fmi2OK);
     // ... and a valid value set meanwhile is not refused for it.
@@ -317,7 +228,7 @@ fn parameters_are_checked_together_when_initialization_ends() {
 /// changed.
 #[test]
 fn a_failed_set_of_eight_values_changes_nothing() {
-    let mut f = Fmu::new(1);
+    let mut f = Fmu::new(1, "hostile");
     let keys = [
         "body.mass",
         "body.pitchInertia",
@@ -344,7 +255,7 @@ fn a_failed_set_of_eight_values_changes_nothing() {
 /// end of the step).
 #[test]
 fn a_communication_point_off_by_more_than_rounding_is_refused() {
-    let mut f = Fmu::new(1);
+    let mut f = Fmu::new(1, "hostile");
     assert_eq!(f.exit_initialization(), fmi2OK);
     assert_eq!(f.do_step(1e-6, 1000.0), fmi2Error);
     let message = f.last();
