@@ -228,17 +228,22 @@ unsafe extern "C" fn release(p: *mut c_void) {
     unsafe { fmi2_export::libc::free(p) }
 }
 
-#[test]
-fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
-    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
-    let callbacks = fmi2CallbackFunctions {
+/// Callbacks whose logger records into `log` (which must outlive the instances).
+fn recording_into(log: &mut Vec<(fmi2Status, String, String)>) -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
         // SAFETY: see `record`.
         logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
         allocateMemory: Some(allocate),
         freeMemory: Some(release),
         stepFinished: None,
-        componentEnvironment: (&raw mut log).cast(),
-    };
+        componentEnvironment: std::ptr::from_mut(log).cast(),
+    }
+}
+
+#[test]
+fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
+    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
+    let callbacks = recording_into(&mut log);
     let name = CString::new("toy").unwrap();
     let guid = CString::new("{toy}").unwrap();
     unsafe {
@@ -426,14 +431,7 @@ unsafe fn step_half_a_second(c: fmi2_export::types::fmi2Component) -> f64 {
 #[test]
 fn a_variant_guid_chooses_its_start_values_through_reset_and_saved_states() {
     let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
-    let callbacks = fmi2CallbackFunctions {
-        // SAFETY: see `record`.
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
-        allocateMemory: Some(allocate),
-        freeMemory: Some(release),
-        stepFinished: None,
-        componentEnvironment: (&raw mut log).cast(),
-    };
+    let callbacks = recording_into(&mut log);
     unsafe {
         let own = toy_instance("{toy}", &callbacks);
         let variant = toy_instance("{toy with k = 2}", &callbacks);
@@ -542,14 +540,7 @@ type Step =
 #[allow(clippy::too_many_lines)] // three saved states, five restores
 fn a_state_of_the_other_interface_is_refused() {
     let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
-    let callbacks = fmi2CallbackFunctions {
-        // SAFETY: see `record`.
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
-        allocateMemory: Some(allocate),
-        freeMemory: Some(release),
-        stepFinished: None,
-        componentEnvironment: (&raw mut log).cast(),
-    };
+    let callbacks = recording_into(&mut log);
     let name = CString::new("toy").unwrap();
     let guid = CString::new("{toy}").unwrap();
     let instantiate = |kind| unsafe {

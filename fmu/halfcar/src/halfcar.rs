@@ -155,7 +155,7 @@ struct Undo {
 impl HalfCar {
     /// A new instance whose parameters start at `params` (the model description's start
     /// values of HalfCar or of a variant).
-    fn starting_from(_interface: Interface, params: Parameters) -> Self {
+    fn starting_from(params: Parameters) -> Self {
         Self {
             params,
             sample_interval: DEFAULT_SAMPLE_INTERVAL,
@@ -182,15 +182,12 @@ impl Model for HalfCar {
             .map(fmi2_export::variant::Variant::guid)
     }
 
-    fn new(interface: Interface) -> Self {
-        Self::starting_from(interface, Parameters::default())
+    fn new(_interface: Interface) -> Self {
+        Self::starting_from(Parameters::default())
     }
 
-    fn new_variant(interface: Interface, index: usize) -> Self {
-        Self::starting_from(
-            interface,
-            crate::variants::defaults(&crate::variants::VARIANTS[index]),
-        )
+    fn new_variant(_interface: Interface, index: usize) -> Self {
+        Self::starting_from(crate::variants::defaults(&crate::variants::VARIANTS[index]))
     }
 
     fn setup_experiment(&mut self, start_time: f64, _stop_time: Option<f64>) {
