@@ -58,6 +58,46 @@ pub fn display_unit(si: &'static str) -> DisplayUnit {
     )
 }
 
+/// How each core SI unit string is written for a reader, unscaled: the core's ASCII
+/// spellings (`m/s2`, `N.s/m`, as the parameter table, `Signal::unit` and the FMU
+/// descriptions need them) with their superscripts and middle dots, `1/m` of a wavenumber
+/// as cycles per metre, `-` of a pure number as nothing. A unit not listed reads as it is.
+const SPELLINGS: [(&str, &str); 7] = [
+    ("m/s2", "m/s²"),
+    ("rad/s2", "rad/s²"),
+    ("N.s/m", "N·s/m"),
+    ("N.m", "N·m"),
+    ("kg.m2", "kg·m²"),
+    ("1/m", "cycles/m"),
+    ("-", ""),
+];
+
+/// The SI unit `si` as a reader sees it, unscaled: `m/s²` for `m/s2`, `kg·m²` for
+/// `kg.m2`. For ratios of SI values (a frequency response in m/s² per m), where the display
+/// unit's factor would not apply.
+pub fn si_symbol(si: &'static str) -> &'static str {
+    SPELLINGS.iter().find(|u| u.0 == si).map_or(si, |u| u.1)
+}
+
+/// The core SI units a parameter form shows scaled: stiffness in kN/m. Every other
+/// parameter is shown in its SI unit (through [`si_symbol`]): a car's geometry and a road
+/// read in m (a wheelbase of 2.5 m), unlike a signal's displacement of a few mm.
+const SCALED_PARAMETER_UNITS: [&str; 1] = ["N/m"];
+
+/// The unit a parameter of the core's table is shown and typed in, with the factor from
+/// its SI value.
+pub fn parameter_unit(si: &'static str) -> DisplayUnit {
+    if SCALED_PARAMETER_UNITS.contains(&si) {
+        display_unit(si)
+    } else {
+        DisplayUnit {
+            symbol: si_symbol(si),
+            factor: 1.0,
+            fmi: None,
+        }
+    }
+}
+
 /// The FMI display unit name of a core SI unit, or None when it is shown in SI; for the
 /// model descriptions, which hold their units as owned strings.
 pub fn fmi_display_unit(si: &str) -> Option<&'static str> {
@@ -218,6 +258,27 @@ mod tests {
         assert_eq!(display_unit("kg").symbol, "kg");
         assert_eq!(fmi_display_unit("m/s2"), None);
         assert_eq!(fmi_display_unit("N"), Some("kN"));
+    }
+
+    #[test]
+    fn units_shown_unscaled_are_spelled_as_the_si_spelling() {
+        // A display unit at factor 1 is the SI unit written out: the two tables agree.
+        for (si, symbol, factor, _) in UNITS {
+            if factor == 1.0 {
+                assert_eq!(symbol, si_symbol(si), "{si}");
+            }
+        }
+        assert_eq!(si_symbol("m/s2"), "m/s²");
+        assert_eq!(si_symbol("kg"), "kg");
+        assert_eq!(parameter_unit("N/m").symbol, "kN/m");
+        assert_eq!(parameter_unit("N/m").factor, 1e-3);
+        assert_eq!(
+            parameter_unit("m").symbol,
+            "m",
+            "parameter lengths stay in m"
+        );
+        assert_eq!(parameter_unit("kg.m2").symbol, "kg·m²");
+        assert_eq!(parameter_unit("-").symbol, "");
     }
 
     #[test]

@@ -1,12 +1,12 @@
 //! The parameter forms of the Vehicle and Road screens: which keys they show, in which
-//! display unit, and how typed text becomes a checked parameter set. The rules and their
+//! display unit (the core vocabulary's `parameter_unit`), and how typed text becomes a checked parameter set. The rules and their
 //! messages are the core's (`Parameters::set_from_text`); this module only converts units.
 
 use std::fmt::Write as _;
 
 use halfcar_core::Parameters;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, RoadSource, Rule, Value, spec};
-use halfcar_core::vocabulary::display_unit;
+use halfcar_core::vocabulary::parameter_unit;
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::layout::Rect;
@@ -29,11 +29,18 @@ pub struct Field {
 }
 
 impl Field {
-    const fn si(key: &'static str, unit: &'static str) -> Self {
+    /// The field of `key`, in the unit the core's vocabulary shows parameters in
+    /// (`parameter_unit`). The form shifts the decimal point of the typed text (so that
+    /// 1.1 kN/m is exactly 1100 N/m), which needs the factor as a power of ten.
+    fn of(key: &'static str) -> Self {
+        let si = spec(key).expect("form fields are vocabulary keys").unit;
+        let unit = parameter_unit(si);
+        // The factors of the vocabulary are powers of ten; a test checks the round trip.
+        let exponent = -unit.factor.log10().round() as i32;
         Self {
             key,
-            unit,
-            exponent: 0,
+            unit: unit.symbol,
+            exponent,
         }
     }
 
@@ -88,60 +95,44 @@ fn form_fields(keep: impl Fn(&str) -> bool) -> Vec<Field> {
     PARAMETERS
         .iter()
         .filter(|p| keep(p.key))
-        .map(|p| match p.unit {
-            // Stiffness in the vocabulary's unit, kN/m. The form shifts the decimal point
-            // of the typed text (so that 1.1 kN/m is exactly 1100 N/m), which needs the
-            // factor as a power of ten; a test checks that 10^-3 is the vocabulary's factor.
-            "N/m" => Field {
-                key: p.key,
-                unit: display_unit("N/m").symbol,
-                exponent: 3,
-            },
-            "N.s/m" => Field::si(p.key, "N·s/m"),
-            "kg.m2" => Field::si(p.key, "kg·m²"),
-            "-" => Field::si(p.key, ""),
-            unit => Field::si(p.key, unit),
-        })
+        .map(|p| Field::of(p.key))
         .collect()
 }
 
 /// The Road form: the source, the parameters that source uses, and the speed.
 pub fn road_fields(params: &Parameters) -> Vec<Field> {
     // The file is always offered, so that it can be set before choosing the profile source.
-    let mut keys = vec![
-        Field::si("road.source", ""),
-        Field::si("road.profileFile", ""),
-    ];
+    let mut keys = vec![Field::of("road.source"), Field::of("road.profileFile")];
     let random = [
-        Field::si("road.length", "m"),
-        Field::si("road.harmonics", ""),
-        Field::si("road.seed", ""),
+        Field::of("road.length"),
+        Field::of("road.harmonics"),
+        Field::of("road.seed"),
     ];
     match params.road.source {
         RoadSource::Gillespie => {
-            keys.push(Field::si("road.G0", "m/cycle"));
-            keys.push(Field::si("road.nu0", "cycles/m"));
-            keys.push(Field::si("road.nuMin", "cycles/m"));
+            keys.push(Field::of("road.G0"));
+            keys.push(Field::of("road.nu0"));
+            keys.push(Field::of("road.nuMin"));
             keys.extend(random);
         }
         RoadSource::Iso8608 => {
-            keys.push(Field::si("road.isoClass", ""));
+            keys.push(Field::of("road.isoClass"));
             keys.extend(random);
         }
         RoadSource::Profile | RoadSource::External => {}
         RoadSource::Bump | RoadSource::Pothole => {
-            keys.push(Field::si("road.eventHeight", "m"));
-            keys.push(Field::si("road.eventLength", "m"));
-            keys.push(Field::si("road.eventPosition", "m"));
-            keys.push(Field::si("road.eventShape", ""));
+            keys.push(Field::of("road.eventHeight"));
+            keys.push(Field::of("road.eventLength"));
+            keys.push(Field::of("road.eventPosition"));
+            keys.push(Field::of("road.eventShape"));
         }
         RoadSource::Step => {
-            keys.push(Field::si("road.eventHeight", "m"));
-            keys.push(Field::si("road.eventLength", "m"));
-            keys.push(Field::si("road.eventPosition", "m"));
+            keys.push(Field::of("road.eventHeight"));
+            keys.push(Field::of("road.eventLength"));
+            keys.push(Field::of("road.eventPosition"));
         }
     }
-    keys.push(Field::si("road.speed", "m/s"));
+    keys.push(Field::of("road.speed"));
     keys
 }
 

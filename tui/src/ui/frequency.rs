@@ -12,7 +12,7 @@ use super::App;
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::ride::not_linear;
 use super::time::render_signal_list;
-use halfcar_core::vocabulary::symbol;
+use halfcar_core::vocabulary::{si_symbol, symbol};
 
 /// The inputs `i` cycles through: the road, then each input of `InputKind::ALL` alone.
 pub const INPUTS: usize = 1 + InputKind::ALL.len();
@@ -25,17 +25,21 @@ pub fn single_input(app: &App) -> Option<InputKind> {
         .and_then(|i| InputKind::ALL.get(i).copied())
 }
 
-/// Per what the responses are: the input's unit, and its symbol.
+/// Per what the responses are: the input's unit (in SI, as the responses are ratios of SI
+/// values, spelled by the core's vocabulary), and its symbol.
 fn per(app: &App) -> (&'static str, &'static str) {
-    match single_input(app) {
-        None => ("m", "road"),
-        Some(InputKind::FrontRoad) => ("m", "y_pd"),
-        Some(InputKind::RearRoad) => ("m", "y_pt"),
-        Some(InputKind::FrontActuatorForce) => ("N", "F_ad"),
-        Some(InputKind::RearActuatorForce) => ("N", "F_at"),
-        Some(InputKind::BodyVerticalForce) => ("N", "F_v"),
-        Some(InputKind::BodyPitchMoment) => ("N·m", "M_v"),
-    }
+    let symbol = match single_input(app) {
+        None => "road",
+        Some(InputKind::FrontRoad) => "y_pd",
+        Some(InputKind::RearRoad) => "y_pt",
+        Some(InputKind::FrontActuatorForce) => "F_ad",
+        Some(InputKind::RearActuatorForce) => "F_at",
+        Some(InputKind::BodyVerticalForce) => "F_v",
+        Some(InputKind::BodyPitchMoment) => "M_v",
+    };
+    // The road is a length, as each tyre's input is.
+    let unit = single_input(app).map_or("m", InputKind::unit);
+    (si_symbol(unit), symbol)
 }
 
 /// Draws the screen.
@@ -85,7 +89,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
     } else {
         unit.to_string()
     };
-    let name = |s: Signal| format!("{} ({}/{unit})", symbol(s), s.unit());
+    let name = |s: Signal| format!("{} ({}/{unit})", symbol(s), si_symbol(s.unit()));
     let magnitude_series: Vec<Series> = shown
         .iter()
         .map(|&s| Series {

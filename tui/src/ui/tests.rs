@@ -806,6 +806,16 @@ fn frequency_inputs_include_the_forces_with_their_units() {
         text.contains("y_v (m/N)") && text.contains("θ (rad/N)"),
         "{text}"
     );
+    // Accelerations in the vocabulary's spelling of their SI unit, not the core's ASCII.
+    app.frequency.input = 0;
+    app.frequency.shown[Signal::BodyBounceAcceleration.index()] = true;
+    let names: Vec<String> = frequency::plots(&app)[0]
+        .1
+        .series
+        .iter()
+        .map(|s| s.name.clone())
+        .collect();
+    assert!(names.contains(&"ÿ_v (m/s²/m)".to_string()), "{names:?}");
 }
 
 /// The label column (label and unit) of the rows under the line that contains `header`,
@@ -901,13 +911,21 @@ fn each_ride_row_names_the_metrics_json_field_that_holds_its_value() {
 }
 
 #[test]
-fn a_scaled_form_field_uses_the_vocabulary_unit_and_factor() {
-    use halfcar_core::vocabulary::display_unit;
-    let fields = fields::vehicle_fields();
-    let scaled: Vec<_> = fields.iter().filter(|f| f.exponent != 0).collect();
-    assert!(!scaled.is_empty());
-    for field in scaled {
-        let shown = display_unit(field.spec().unit);
+fn every_form_field_uses_the_vocabulary_unit_and_factor() {
+    use halfcar_core::vocabulary::parameter_unit;
+    let mut params = Parameters::default();
+    let mut fields = fields::vehicle_screen_fields();
+    // Every road source's fields.
+    for source in ["gillespie", "iso8608", "bump", "step"] {
+        params.set_from_text("road.source", source).unwrap();
+        fields.extend(fields::road_fields(&params));
+    }
+    assert!(
+        fields.iter().any(|f| f.exponent != 0),
+        "stiffness is scaled"
+    );
+    for field in fields {
+        let shown = parameter_unit(field.spec().unit);
         assert_eq!(field.unit, shown.symbol, "{}", field.key);
         assert_eq!(10f64.powi(-field.exponent), shown.factor, "{}", field.key);
     }
