@@ -18,7 +18,7 @@ fn redraw(c: &mut Criterion) {
     };
     let mut app = App::new(Parameters::default(), None, options);
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("test backend");
-    for screen in Screen::ALL {
+    for &screen in Screen::ALL {
         app.screen = screen;
         c.bench_function(&format!("redraw {} 120x40", screen.slug()), |b| {
             b.iter(|| {

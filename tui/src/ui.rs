@@ -1,4 +1,7 @@
-//! The terminal UI: six screens over one [`Analysis`] of the current parameter set.
+//! The terminal UI: the screens of [`Screen::ALL`] over one [`Analysis`] of the current
+//! parameter set. Each screen is a [`View`] in its own module; its keys are declared once
+//! in `bindings`, from which the dispatch, the footer, the `?` help and the README's key
+//! table are made.
 //!
 //! The structure is ratatui's plain one: [`App`] holds the state, [`App::update`] turns a
 //! [`Msg`] (a key, a finished file operation) into a new state without doing any I/O, and
@@ -8,6 +11,7 @@
 //! another [`Msg`]. Every number on screen comes from `halfcar-core`.
 
 mod ansi;
+mod bindings;
 mod editor;
 mod fields;
 mod frequency;
@@ -18,6 +22,7 @@ mod modes;
 mod plot;
 mod ride;
 mod road;
+mod screen;
 mod theme;
 mod time;
 mod vehicle;
@@ -36,16 +41,18 @@ use halfcar_core::road::{ProfileRoad, Road};
 use halfcar_core::{Analysis, AnalysisOptions, ControlLaw, InputKind, Parameters};
 use ratatui::Frame;
 use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+    KeyCode, KeyEvent, KeyEventKind, MouseButton, MouseEvent, MouseEventKind,
 };
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 pub use ansi::Ansi16Backend;
+pub use bindings::{Action, Binding, Context, Hint, Key, readme_table};
 pub use editor::{Editor, MAX_FIELD_CHARS};
 pub use io::{perform, run};
 pub use plot::Plot;
+pub use screen::{Outcome, Screen, View};
 pub use theme::Theme;
 
 /// Smallest usable terminal.
@@ -74,61 +81,18 @@ impl Default for Options {
     }
 }
 
-/// The six screens, in tab order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Screen {
-    /// Vehicle parameters and a sketch of the car.
-    Vehicle,
-    /// Road source, its parameters, the profile and its PSD.
-    Road,
-    /// Time response.
-    Time,
-    /// Frequency response.
-    Frequency,
-    /// Natural frequencies, damping, mode shapes and statics.
-    Modes,
-    /// Ride metrics and the speed sweep.
-    Ride,
-}
-
 impl Screen {
-    /// Every screen, in tab order.
-    pub const ALL: [Screen; 6] = [
-        Screen::Vehicle,
-        Screen::Road,
-        Screen::Time,
-        Screen::Frequency,
-        Screen::Modes,
-        Screen::Ride,
+    /// Every screen, in tab order: the one list a screen is added to. The number keys
+    /// (1 to N), Tab and Shift-Tab, the tabs the mouse clicks, the help and the README's
+    /// key table follow it.
+    pub const ALL: &'static [Screen] = &[
+        vehicle::SCREEN,
+        road::SCREEN,
+        time::SCREEN,
+        frequency::SCREEN,
+        modes::SCREEN,
+        ride::SCREEN,
     ];
-
-    /// The tab title.
-    pub fn title(self) -> &'static str {
-        match self {
-            Screen::Vehicle => "Vehicle",
-            Screen::Road => "Road",
-            Screen::Time => "Time",
-            Screen::Frequency => "Frequency",
-            Screen::Modes => "Modes",
-            Screen::Ride => "Ride",
-        }
-    }
-
-    /// The word used in exported file names.
-    pub fn slug(self) -> &'static str {
-        match self {
-            Screen::Vehicle => "vehicle",
-            Screen::Road => "road",
-            Screen::Time => "time",
-            Screen::Frequency => "frequency",
-            Screen::Modes => "modes",
-            Screen::Ride => "ride",
-        }
-    }
-
-    fn index(self) -> usize {
-        self as usize
-    }
 }
 
 /// Something that happened: a key, a resize, a timer tick, or the answer of an [`Effect`].
@@ -483,7 +447,7 @@ impl App {
             params,
             profile,
             results,
-            screen: Screen::Vehicle,
+            screen: Screen::ALL[0],
             options,
             vehicle_cursor: 0,
             road_cursor: 0,
@@ -645,132 +609,139 @@ impl App {
         }
     }
 
-    // The global keys in the order they take precedence: dialogs first, then the screen.
-    #[allow(clippy::too_many_lines)]
+    // Every key goes through the declaration (`bindings`), in the order the contexts take
+    // precedence: Ctrl-C, the open dialog, the global keys, then the screen's own.
     fn key(&mut self, key: KeyEvent) -> Option<Effect> {
-        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
-        if ctrl && key.code == KeyCode::Char('c') {
-            self.quit = true;
-            return Some(Effect::Quit);
+        if let Some(action) = bindings::action(bindings::ANYWHERE, &key) {
+            return self.global(action, key).effect();
         }
         if self.help {
-            match key.code {
-                KeyCode::Char('q') => {
-                    self.quit = true;
-                    return Some(Effect::Quit);
-                }
-                KeyCode::Esc | KeyCode::Char('?') | KeyCode::Enter => self.help = false,
-                _ => {}
-            }
-            return None;
+            let action = bindings::action(bindings::HELP, &key)?;
+            return self.help_action(action).effect();
         }
-        if let Some(prompt) = &mut self.prompt {
-            match key.code {
-                KeyCode::Esc => {
-                    self.prompt = None;
-                    self.info("cancelled", StatusKind::Info);
-                }
-                KeyCode::Enter => {
-                    let prompt = self.prompt.take().expect("open");
-                    let path = PathBuf::from(prompt.buffer.trim());
-                    if path.as_os_str().is_empty() {
-                        self.info("no file name given", StatusKind::Error);
-                        return None;
-                    }
-                    return Some(if prompt.save {
-                        self.parameter_file.clone_from(&path);
-                        Effect::Write {
-                            what: "saved parameters".into(),
-                            files: vec![(path, self.params.to_toml_string())],
-                        }
-                    } else {
-                        Effect::Open(path)
-                    });
-                }
-                KeyCode::Backspace => {
-                    prompt.buffer.pop();
-                }
-                KeyCode::Char('u') if ctrl => prompt.buffer.clear(),
-                KeyCode::Char(_) if !ctrl && prompt.buffer.chars().count() >= MAX_FIELD_CHARS => {
-                    self.info(editor::too_long(), StatusKind::Error);
-                }
-                KeyCode::Char(c) if !ctrl => prompt.buffer.push(c),
-                _ => {}
-            }
-            return None;
+        if self.prompt.is_some() {
+            let action = bindings::action(bindings::TYPING, &key)?;
+            return self.prompt_action(action, key).effect();
         }
         if self.editor.is_some() {
-            return self.edit_key(key);
+            let action = bindings::action(bindings::TYPING, &key)?;
+            return self.edit_action(action, key).effect();
         }
-        match key.code {
-            KeyCode::Char('q') => {
-                self.quit = true;
-                return Some(Effect::Quit);
-            }
-            KeyCode::Char('?') => {
-                self.help = true;
-                return None;
-            }
-            KeyCode::Esc => {
-                self.status = None;
-                return None;
-            }
-            KeyCode::Tab => {
-                return self.switch(Screen::ALL[(self.screen.index() + 1) % Screen::ALL.len()]);
-            }
-            KeyCode::BackTab => {
-                let n = Screen::ALL.len();
-                return self.switch(Screen::ALL[(self.screen.index() + n - 1) % n]);
-            }
-            KeyCode::Char(c @ '1'..='6') => {
-                return self.switch(Screen::ALL[c as usize - '1' as usize]);
-            }
-            KeyCode::Char('s') => {
-                self.prompt = Some(Prompt {
-                    save: true,
-                    buffer: self.parameter_file.display().to_string(),
-                });
-                return None;
-            }
-            KeyCode::Char('o') => {
-                self.prompt = Some(Prompt {
-                    save: false,
-                    buffer: self.parameter_file.display().to_string(),
-                });
-                return None;
-            }
-            KeyCode::Char('e') => return self.export(),
-            KeyCode::Char('r') => {
-                let mut candidate = self.params.clone();
-                candidate.road.seed = next_seed(candidate.road.seed);
-                let seed = candidate.road.seed;
-                return self.apply(candidate, Some(format!("new road seed {seed}")));
-            }
-            _ => {}
+        if let Some(action) = bindings::action(bindings::GLOBAL, &key) {
+            return self.global(action, key).effect();
         }
-        match self.screen {
-            Screen::Vehicle | Screen::Road => self.form_key(key),
-            Screen::Time => {
-                time::key(self, key);
-                None
+        let view = self.screen.view();
+        let action = bindings::action(view.bindings(), &key)?;
+        view.update(self, action).effect()
+    }
+
+    /// The actions of the help overlay.
+    fn help_action(&mut self, action: Action) -> Outcome {
+        match action {
+            Action::Quit => self.global(action, KeyEvent::from(KeyCode::Null)),
+            Action::CloseHelp => {
+                self.help = false;
+                Outcome::DONE
             }
-            Screen::Frequency => {
-                frequency::key(self, key);
-                None
-            }
-            Screen::Modes => modes::key(self, key),
-            Screen::Ride => None,
+            _ => Outcome::Ignored,
         }
     }
 
-    fn switch(&mut self, screen: Screen) -> Option<Effect> {
-        let was_animating = self.animation.is_some();
-        self.screen = screen;
-        if screen != Screen::Modes && was_animating {
-            self.animation = None;
-            return Some(Effect::Animate(false));
+    /// The actions while a path is typed for `s` or `o`.
+    fn prompt_action(&mut self, action: Action, key: KeyEvent) -> Outcome {
+        let Some(prompt) = &mut self.prompt else {
+            return Outcome::Ignored;
+        };
+        match action {
+            Action::Cancel => {
+                self.prompt = None;
+                self.info("cancelled", StatusKind::Info);
+            }
+            Action::Confirm => {
+                let prompt = self.prompt.take().expect("open");
+                let path = PathBuf::from(prompt.buffer.trim());
+                if path.as_os_str().is_empty() {
+                    self.info("no file name given", StatusKind::Error);
+                    return Outcome::DONE;
+                }
+                return Outcome::Consumed(Some(if prompt.save {
+                    self.parameter_file.clone_from(&path);
+                    Effect::Write {
+                        what: "saved parameters".into(),
+                        files: vec![(path, self.params.to_toml_string())],
+                    }
+                } else {
+                    Effect::Open(path)
+                }));
+            }
+            Action::DeleteChar => {
+                prompt.buffer.pop();
+            }
+            Action::Clear => prompt.buffer.clear(),
+            Action::Type => {
+                if let KeyCode::Char(c) = key.code {
+                    if prompt.buffer.chars().count() >= MAX_FIELD_CHARS {
+                        self.info(editor::too_long(), StatusKind::Error);
+                    } else {
+                        prompt.buffer.push(c);
+                    }
+                }
+            }
+            _ => return Outcome::Ignored,
         }
-        None
+        Outcome::DONE
+    }
+
+    /// The actions of [`bindings::GLOBAL`] (and Ctrl-C).
+    fn global(&mut self, action: Action, key: KeyEvent) -> Outcome {
+        let n = Screen::ALL.len();
+        let effect = match action {
+            Action::Quit => {
+                self.quit = true;
+                Some(Effect::Quit)
+            }
+            Action::OpenHelp => {
+                self.help = true;
+                None
+            }
+            Action::ClearStatus => {
+                self.status = None;
+                None
+            }
+            Action::NextScreen => self.switch(Screen::ALL[(self.screen.index() + 1) % n]),
+            Action::PreviousScreen => self.switch(Screen::ALL[(self.screen.index() + n - 1) % n]),
+            Action::GoToScreen => match key.code {
+                KeyCode::Char(c) => {
+                    bindings::screen_number(c).and_then(|i| self.switch(Screen::ALL[i]))
+                }
+                _ => None,
+            },
+            Action::Save | Action::Open => {
+                self.prompt = Some(Prompt {
+                    save: action == Action::Save,
+                    buffer: self.parameter_file.display().to_string(),
+                });
+                None
+            }
+            Action::Export => self.export(),
+            Action::NewSeed => {
+                let mut candidate = self.params.clone();
+                candidate.road.seed = next_seed(candidate.road.seed);
+                let seed = candidate.road.seed;
+                self.apply(candidate, Some(format!("new road seed {seed}")))
+            }
+            _ => return Outcome::Ignored,
+        };
+        Outcome::Consumed(effect)
+    }
+
+    fn switch(&mut self, screen: Screen) -> Option<Effect> {
+        if screen == self.screen {
+            return None;
+        }
+        let left = self.screen.view().leave(self);
+        self.screen = screen;
+        left
     }
 
     fn mouse(&mut self, mouse: MouseEvent) -> Option<Effect> {
@@ -778,7 +749,7 @@ impl App {
             MouseEventKind::Down(MouseButton::Left) if mouse.row == 0 => {
                 let column = mouse.column as usize;
                 let mut start = TITLE.len();
-                for screen in Screen::ALL {
+                for &screen in Screen::ALL {
                     let width = tab_label(screen).chars().count();
                     if (start..start + width).contains(&column) {
                         return self.switch(screen);
@@ -821,30 +792,12 @@ impl App {
 
     /// The current screen's table as CSV, if it has one.
     pub fn table_csv(&self) -> Option<String> {
-        match self.screen {
-            Screen::Vehicle => Some(fields::csv(&self.params, &fields::vehicle_fields())),
-            Screen::Road => Some(fields::csv(
-                &self.params,
-                &fields::road_fields(&self.params),
-            )),
-            Screen::Modes => Some(modes::csv(self)),
-            Screen::Ride => Some(ride::csv(self)),
-            Screen::Time | Screen::Frequency => None,
-        }
+        self.screen.view().table_csv(self)
     }
 
     /// The current screen's charts, each with a short name for file names.
     pub fn plots(&self) -> Vec<(&'static str, Plot)> {
-        match self.screen {
-            Screen::Vehicle => Vec::new(),
-            Screen::Road => road::plots(self),
-            Screen::Time => time::plots(self),
-            Screen::Frequency => frequency::plots(self),
-            Screen::Modes => modes::shape_plot(self)
-                .map(|plot| vec![("shape", plot)])
-                .unwrap_or_default(),
-            Screen::Ride => ride::plots(self),
-        }
+        self.screen.view().plots(self)
     }
 
     /// Draws the whole UI. Never changes the state.
@@ -875,14 +828,7 @@ impl App {
         ])
         .areas(area);
         self.render_tabs(frame, tabs);
-        match self.screen {
-            Screen::Vehicle => vehicle::render(self, frame, body),
-            Screen::Road => road::render(self, frame, body),
-            Screen::Time => time::render(self, frame, body),
-            Screen::Frequency => frequency::render(self, frame, body),
-            Screen::Modes => modes::render(self, frame, body),
-            Screen::Ride => ride::render(self, frame, body),
-        }
+        self.screen.view().render(self, frame, body);
         self.render_status(frame, status);
         self.render_footer(frame, footer);
         if self.help {
@@ -893,7 +839,7 @@ impl App {
     fn render_tabs(&self, frame: &mut Frame, area: Rect) {
         let theme = self.theme();
         let mut spans = vec![Span::styled(TITLE, theme.title())];
-        for screen in Screen::ALL {
+        for &screen in Screen::ALL {
             let style = if screen == self.screen {
                 theme.selected().patch(theme.title())
             } else {
@@ -951,40 +897,23 @@ impl App {
         )
     }
 
-    /// The keys the footer offers now, as (key, action).
-    pub fn hints(&self) -> Vec<(&'static str, &'static str)> {
-        if self.prompt.is_some() {
-            return vec![("Enter", "confirm"), ("Esc", "cancel"), ("Ctrl-U", "clear")];
-        }
-        if self.editor.is_some() {
-            return vec![
-                ("Enter", "apply"),
-                ("Esc", "cancel"),
-                ("Ctrl-U", "clear"),
-                ("Bksp", "delete"),
-            ];
+    /// The keys the footer offers now: the open dialog's, else the screen's.
+    pub fn hints(&self) -> Vec<Hint> {
+        if self.prompt.is_some() || self.editor.is_some() {
+            return bindings::hints(bindings::TYPING);
         }
         if self.help {
-            return vec![("Esc/?", "close help"), ("q", "quit")];
+            return bindings::hints(bindings::HELP);
         }
-        let mut hints = match self.screen {
-            Screen::Vehicle => fields::hints(false),
-            Screen::Road => fields::hints(true),
-            Screen::Time => time::hints(),
-            Screen::Frequency => frequency::hints(),
-            Screen::Modes => modes::hints(self),
-            Screen::Ride => ride::hints(),
-        };
-        hints.extend([("e", "export"), ("?", "help"), ("q", "quit")]);
-        hints
+        self.screen.view().hints(self)
     }
 
     fn render_footer(&self, frame: &mut Frame, area: Rect) {
         let theme = self.theme();
         let mut spans = Vec::new();
-        for (key, action) in self.hints() {
-            spans.push(Span::styled(key, theme.key()));
-            spans.push(Span::styled(format!(" {action}  "), theme.dim()));
+        for hint in self.hints() {
+            spans.push(Span::styled(hint.label(), theme.key()));
+            spans.push(Span::styled(format!(" {}  ", hint.word), theme.dim()));
         }
         frame.render_widget(Line::from(spans), area);
     }

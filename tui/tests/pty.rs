@@ -319,7 +319,7 @@ fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
     );
     // Enter in the open-file prompt after a long paste: the file is tried at once.
     press(b"o\x15");
-    screen.wait_for("Enter confirm", wait);
+    screen.wait_for("open parameters from", wait);
     let mut paste = vec![b'x'; 3000];
     paste.push(b'\r');
     press(&paste);

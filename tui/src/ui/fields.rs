@@ -8,14 +8,15 @@ use halfcar_core::Parameters;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, RoadSource, Rule, Value, spec};
 use halfcar_core::vocabulary::parameter_unit;
 use ratatui::Frame;
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
+use super::bindings::Action;
 use super::editor::{MAX_FIELD_CHARS, too_long};
 use super::plot::csv_field;
-use super::{App, Editor, Effect, Screen};
+use super::{App, Editor, Effect, Outcome};
 
 /// One row of a form: a parameter key and its display unit, SI = display·10^exponent.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -185,57 +186,57 @@ pub fn csv(params: &Parameters, fields: &[Field]) -> String {
     out
 }
 
-/// Footer keys of a form.
-pub fn hints(road: bool) -> Vec<(&'static str, &'static str)> {
-    let mut hints = vec![("jk", "move"), ("Enter", "edit"), ("hl", "choose")];
-    if road {
-        hints.push(("r", "seed"));
-    }
-    hints.push(("s/o", "save/open"));
-    hints
+/// Which of the two forms.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FormKind {
+    /// The Vehicle screen's (vehicle and Control group).
+    Vehicle,
+    /// The Road screen's.
+    Road,
 }
 
 impl App {
-    fn form(&self) -> (Vec<Field>, usize) {
-        match self.screen {
-            Screen::Road => (road_fields(&self.params), self.road_cursor),
-            _ => (vehicle_screen_fields(), self.vehicle_cursor),
+    fn form(&self, kind: FormKind) -> (Vec<Field>, usize) {
+        match kind {
+            FormKind::Road => (road_fields(&self.params), self.road_cursor),
+            FormKind::Vehicle => (vehicle_screen_fields(), self.vehicle_cursor),
         }
     }
 
-    fn set_cursor(&mut self, cursor: usize) {
-        match self.screen {
-            Screen::Road => self.road_cursor = cursor,
-            _ => self.vehicle_cursor = cursor,
+    fn set_cursor(&mut self, kind: FormKind, cursor: usize) {
+        match kind {
+            FormKind::Road => self.road_cursor = cursor,
+            FormKind::Vehicle => self.vehicle_cursor = cursor,
         }
     }
 
-    /// Keys of the Vehicle and Road forms when no field is being edited.
-    pub(super) fn form_key(&mut self, key: KeyEvent) -> Option<Effect> {
-        let (fields, cursor) = self.form();
+    /// The actions of a form ([`super::bindings::FORM`]) when no field is being edited.
+    pub(super) fn form_action(&mut self, kind: FormKind, action: Action) -> Outcome {
+        let (fields, cursor) = self.form(kind);
         let cursor = cursor.min(fields.len() - 1);
         let field = fields[cursor];
-        match key.code {
-            KeyCode::Down | KeyCode::Char('j') => self.set_cursor((cursor + 1) % fields.len()),
-            KeyCode::Up | KeyCode::Char('k') => {
-                self.set_cursor((cursor + fields.len() - 1) % fields.len());
+        let n = fields.len();
+        match action {
+            Action::Down => self.set_cursor(kind, (cursor + 1) % n),
+            Action::Up => self.set_cursor(kind, (cursor + n - 1) % n),
+            Action::First => self.set_cursor(kind, 0),
+            Action::Last => self.set_cursor(kind, n - 1),
+            Action::Activate | Action::ChooseNext if field.is_choice() => {
+                return Outcome::Consumed(self.cycle(&field, true));
             }
-            KeyCode::Home | KeyCode::Char('g') => self.set_cursor(0),
-            KeyCode::End | KeyCode::Char('G') => self.set_cursor(fields.len() - 1),
-            KeyCode::Enter | KeyCode::Char(' ' | 'l') | KeyCode::Right if field.is_choice() => {
-                return self.cycle(&field, true);
+            Action::ChoosePrevious if field.is_choice() => {
+                return Outcome::Consumed(self.cycle(&field, false));
             }
-            KeyCode::Char('h') | KeyCode::Left if field.is_choice() => {
-                return self.cycle(&field, false);
-            }
-            KeyCode::Enter => {
+            Action::Activate => {
                 let mut editor = Editor::new(field, &self.params);
                 editor.validate(&self.params);
                 self.editor = Some(editor);
             }
-            _ => {}
+            // A word is chosen only on a choice field; elsewhere h and l do nothing.
+            Action::ChooseNext | Action::ChoosePrevious => {}
+            _ => return Outcome::Ignored,
         }
-        None
+        Outcome::DONE
     }
 
     /// Moves a choice field to the next (`forward`) or previous word and applies it.
@@ -278,45 +279,54 @@ impl App {
         self.apply(candidate, Some(done))
     }
 
-    /// Keys while a field is being edited.
-    pub(super) fn edit_key(&mut self, key: KeyEvent) -> Option<Effect> {
-        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
-        let editor = self.editor.as_mut().expect("editing");
-        match key.code {
-            KeyCode::Esc => {
+    /// The actions of [`super::bindings::TYPING`] while a field is being edited.
+    pub(super) fn edit_action(&mut self, action: Action, key: KeyEvent) -> Outcome {
+        let Some(editor) = self.editor.as_mut() else {
+            return Outcome::Ignored;
+        };
+        match action {
+            Action::Cancel => {
                 self.editor = None;
-                return None;
+                return Outcome::DONE;
             }
-            KeyCode::Enter => {
+            Action::Confirm => {
                 if editor.error.is_some() {
                     // Never applied; the reason is already on screen.
-                    return None;
+                    return Outcome::DONE;
                 }
                 if self.analysing {
                     // The text stays in the field, to be applied once the last change is in.
                     self.info(App::BUSY, super::StatusKind::Error);
-                    return None;
+                    return Outcome::DONE;
                 }
                 let editor = self.editor.take().expect("editing");
-                match candidate(&self.params, &editor.field, &editor.buffer) {
-                    Ok(c) => return self.apply_field(&editor.field, c),
-                    Err(e) => self.info(e, super::StatusKind::Error),
-                }
-                return None;
+                let effect = match candidate(&self.params, &editor.field, &editor.buffer) {
+                    Ok(c) => self.apply_field(&editor.field, c),
+                    Err(e) => {
+                        self.info(e, super::StatusKind::Error);
+                        None
+                    }
+                };
+                return Outcome::Consumed(effect);
             }
-            KeyCode::Backspace => {
+            Action::DeleteChar => {
                 editor.buffer.pop();
             }
-            KeyCode::Char('u') if ctrl => editor.buffer.clear(),
-            KeyCode::Char(_) if !ctrl && editor.buffer.chars().count() >= MAX_FIELD_CHARS => {
-                self.info(too_long(), super::StatusKind::Error);
-                return None;
+            Action::Clear => editor.buffer.clear(),
+            Action::Type => {
+                let KeyCode::Char(c) = key.code else {
+                    return Outcome::DONE;
+                };
+                if editor.buffer.chars().count() >= MAX_FIELD_CHARS {
+                    self.info(too_long(), super::StatusKind::Error);
+                    return Outcome::DONE;
+                }
+                editor.buffer.push(c);
             }
-            KeyCode::Char(c) if !ctrl => editor.buffer.push(c),
-            _ => return None,
+            _ => return Outcome::Ignored,
         }
         editor.validate(&self.params);
-        None
+        Outcome::DONE
     }
 }
 

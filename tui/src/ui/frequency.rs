@@ -5,13 +5,13 @@
 
 use halfcar_core::{InputKind, Signal};
 use ratatui::Frame;
-use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
 
-use super::App;
+use super::bindings::{Action, Binding, Key, hint};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::ride::not_linear;
-use super::time::render_signal_list;
+use super::time::{SIGNAL_LIST, render_signal_list};
+use super::{App, Outcome, Screen, View};
 use halfcar_core::vocabulary::{si_symbol, symbol};
 
 /// The inputs `i` cycles through: the road, then each input of `InputKind::ALL` alone.
@@ -182,25 +182,57 @@ pub fn input_name(app: &App) -> String {
     }
 }
 
-/// Footer keys.
-pub fn hints() -> Vec<(&'static str, &'static str)> {
-    vec![
-        ("jk", "signal"),
-        ("Space", "show"),
-        ("i", "input"),
-        ("Tab/1-6", "screen"),
-    ]
-}
+/// The Frequency screen in the tab list.
+pub const SCREEN: Screen = Screen(&Frequency);
 
-/// Keys of the screen.
-pub fn key(app: &mut App, key: KeyEvent) {
-    let n = Signal::ALL.len();
-    let view = &mut app.frequency;
-    match key.code {
-        KeyCode::Down | KeyCode::Char('j') => view.cursor = (view.cursor + 1) % n,
-        KeyCode::Up | KeyCode::Char('k') => view.cursor = (view.cursor + n - 1) % n,
-        KeyCode::Char(' ') | KeyCode::Enter => view.shown[view.cursor] = !view.shown[view.cursor],
-        KeyCode::Char('i') => view.input = (view.input + 1) % INPUTS,
-        _ => {}
+const BINDINGS: &[Binding] = &[
+    SIGNAL_LIST[0],
+    SIGNAL_LIST[1],
+    Binding {
+        keys: &[(Key::Char('i'), Action::NextInput)],
+        what: "next input: road, a tyre, a force",
+        hint: Some(hint(&[Key::Char('i')], "", "input")),
+    },
+];
+
+/// The Frequency screen: responses against log frequency.
+pub struct Frequency;
+
+impl View for Frequency {
+    fn title(&self) -> &'static str {
+        "Frequency"
+    }
+
+    fn slug(&self) -> &'static str {
+        "frequency"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        BINDINGS
+    }
+
+    fn footer_globals(&self) -> &'static [Action] {
+        &[Action::GoToScreen]
+    }
+
+    fn update(&self, app: &mut App, action: Action) -> Outcome {
+        let n = Signal::ALL.len();
+        let view = &mut app.frequency;
+        match action {
+            Action::Down => view.cursor = (view.cursor + 1) % n,
+            Action::Up => view.cursor = (view.cursor + n - 1) % n,
+            Action::Toggle => view.shown[view.cursor] = !view.shown[view.cursor],
+            Action::NextInput => view.input = (view.input + 1) % INPUTS,
+            _ => return Outcome::Ignored,
+        }
+        Outcome::DONE
+    }
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        render(app, frame, area);
+    }
+
+    fn plots(&self, app: &App) -> Vec<(&'static str, Plot)> {
+        plots(app)
     }
 }

@@ -1,4 +1,5 @@
-//! The `?` overlay: every key of every screen.
+//! The `?` overlay, written from the key declaration (`bindings`): the current screen's
+//! own keys, the keys of every screen, and the keys while typing.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -6,50 +7,45 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph};
 
 use super::App;
+use super::bindings::{ANYWHERE, Binding, GLOBAL, TYPING};
 
-/// Every key, as (keys, what they do).
-pub const KEYS: [(&str, &str); 19] = [
-    ("1-6 Tab S-Tab", "switch screen"),
-    ("↑↓ jk", "move in a list or form"),
-    ("Enter", "edit the field / apply the edit"),
-    ("Esc", "cancel the edit, close a dialog"),
-    ("←→ hl Space", "choose a word (road source, class)"),
-    ("Ctrl-U Bksp", "clear / delete while typing"),
-    ("r", "new road seed"),
-    ("s / o", "save / open parameters (TOML)"),
-    ("e", "export screen: CSV data, SVG chart"),
-    ("Space", "Time, Frequency: show a signal"),
-    ("i", "Frequency: road / front / rear input"),
-    ("+ - 0", "Time: zoom in, out, whole run"),
-    ("←→ hl", "Time: pan when zoomed"),
-    ("a", "Modes: animate the mode shape"),
-    ("?", "this help"),
-    ("q Ctrl-C", "quit"),
-    ("--params F", "start from a parameter file"),
-    ("--no-color", "no colours (also NO_COLOR)"),
-    ("--ascii --mouse", "charts without Braille; mouse"),
-];
+/// Width of the keys column.
+const KEYS_WIDTH: usize = 16;
+
+/// The overlay's sections for `app`'s screen: a title and its bindings each.
+pub fn sections(app: &App) -> Vec<(&'static str, Vec<Binding>)> {
+    let everywhere: Vec<Binding> = GLOBAL.iter().chain(ANYWHERE).copied().collect();
+    vec![
+        (app.screen.title(), app.screen.view().bindings().to_vec()),
+        ("Every screen", everywhere),
+        ("Typing a value or a path", TYPING.to_vec()),
+    ]
+}
 
 /// Draws the overlay over `area`.
 pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     let theme = app.theme();
-    let height = (KEYS.len() as u16 + 2).min(area.height);
-    let width = 58.min(area.width);
+    let mut lines = Vec::new();
+    for (title, bindings) in sections(app) {
+        if bindings.is_empty() {
+            continue;
+        }
+        lines.push(Line::styled(format!(" {title}"), theme.title()));
+        for binding in bindings {
+            lines.push(Line::from(vec![
+                Span::styled(format!("  {:<KEYS_WIDTH$} ", binding.label()), theme.key()),
+                Span::raw(binding.what),
+            ]));
+        }
+    }
+    let height = (lines.len() as u16 + 2).min(area.height);
+    let width = 60.min(area.width);
     let popup = Rect {
         x: area.x + (area.width - width) / 2,
         y: area.y + (area.height - height) / 2,
         width,
         height,
     };
-    let lines: Vec<Line> = KEYS
-        .iter()
-        .map(|(keys, what)| {
-            Line::from(vec![
-                Span::styled(format!(" {keys:<16}"), theme.key()),
-                Span::raw(*what),
-            ])
-        })
-        .collect();
     frame.render_widget(Clear, popup);
     frame.render_widget(
         Paragraph::new(lines).block(

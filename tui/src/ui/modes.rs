@@ -7,14 +7,15 @@ use halfcar_core::Signal;
 use halfcar_core::modes::COORDINATE_KEYS;
 use halfcar_core::vocabulary::{display_unit, symbol};
 use ratatui::Frame;
-use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
+use super::bindings::{self, Action, Binding, Hint, Key, hint};
 use super::plot::{Axis, Plot, PlotWidget, Series};
 use super::ride::not_linear;
-use super::{App, Effect};
+use super::screen::footer;
+use super::{App, Effect, Outcome, Screen, View};
 
 /// Steps of one animated period.
 pub const ANIMATION_STEPS: u32 = 24;
@@ -253,32 +254,92 @@ pub fn csv(app: &App) -> String {
     out
 }
 
-/// Footer keys (no mode to select or animate on a semi-active car).
-pub fn hints(app: &App) -> Vec<(&'static str, &'static str)> {
-    if app.results.analysis.modes().is_err() {
-        return vec![("Tab/1-6", "screen")];
-    }
-    vec![("jk", "mode"), ("a", "animate"), ("Tab/1-6", "screen")]
-}
+/// The Modes screen in the tab list.
+pub const SCREEN: Screen = Screen(&Modes);
 
-/// Keys of the screen.
-pub fn key(app: &mut App, key: KeyEvent) -> Option<Effect> {
-    let n = app.results.analysis.modes().map_or(0, <[_]>::len);
-    if n == 0 {
-        // Nothing to select or animate.
-        return None;
+const BINDINGS: &[Binding] = &[
+    Binding {
+        keys: &[
+            (Key::Up, Action::Up),
+            (Key::Down, Action::Down),
+            (Key::Char('j'), Action::Down),
+            (Key::Char('k'), Action::Up),
+        ],
+        what: "select a mode",
+        hint: Some(hint(&[Key::Char('j'), Key::Char('k')], "", "mode")),
+    },
+    Binding {
+        keys: &[(Key::Char('a'), Action::Animate)],
+        what: "animate the mode shape (or stop)",
+        hint: Some(hint(&[Key::Char('a')], "", "animate")),
+    },
+];
+
+/// The Modes screen: frequencies, damping, the shape and the statics.
+pub struct Modes;
+
+impl View for Modes {
+    fn title(&self) -> &'static str {
+        "Modes"
     }
-    match key.code {
-        KeyCode::Down | KeyCode::Char('j') => app.mode_cursor = (app.mode_cursor + 1) % n,
-        KeyCode::Up | KeyCode::Char('k') => app.mode_cursor = (app.mode_cursor + n - 1) % n,
-        KeyCode::Char('a') => {
-            app.animation = match app.animation {
-                Some(_) => None,
-                None => Some(0),
-            };
-            return Some(Effect::Animate(app.animation.is_some()));
+
+    fn slug(&self) -> &'static str {
+        "modes"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        BINDINGS
+    }
+
+    fn footer_globals(&self) -> &'static [Action] {
+        &[Action::GoToScreen]
+    }
+
+    fn hints(&self, app: &App) -> Vec<Hint> {
+        // Without modes (a semi-active car) there is nothing to select or animate.
+        let own = if app.results.analysis.modes().is_err() {
+            Vec::new()
+        } else {
+            bindings::hints(BINDINGS)
+        };
+        footer(own, self.footer_globals())
+    }
+
+    fn update(&self, app: &mut App, action: Action) -> Outcome {
+        let n = app.results.analysis.modes().map_or(0, <[_]>::len);
+        match action {
+            // Nothing to select or animate without modes.
+            Action::Down | Action::Up | Action::Animate if n == 0 => {}
+            Action::Down => app.mode_cursor = (app.mode_cursor + 1) % n,
+            Action::Up => app.mode_cursor = (app.mode_cursor + n - 1) % n,
+            Action::Animate => {
+                app.animation = match app.animation {
+                    Some(_) => None,
+                    None => Some(0),
+                };
+                return Outcome::Consumed(Some(Effect::Animate(app.animation.is_some())));
+            }
+            _ => return Outcome::Ignored,
         }
-        _ => {}
+        Outcome::DONE
     }
-    None
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        render(app, frame, area);
+    }
+
+    fn table_csv(&self, app: &App) -> Option<String> {
+        Some(csv(app))
+    }
+
+    fn plots(&self, app: &App) -> Vec<(&'static str, Plot)> {
+        shape_plot(app)
+            .map(|plot| vec![("shape", plot)])
+            .unwrap_or_default()
+    }
+
+    fn leave(&self, app: &mut App) -> Option<Effect> {
+        // The animation belongs to this screen: its timer stops with it.
+        app.animation.take().map(|_| Effect::Animate(false))
+    }
 }

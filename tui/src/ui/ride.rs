@@ -17,8 +17,9 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
+use super::bindings::{Action, Binding};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
-use super::{App, SweepPoint};
+use super::{App, Outcome, Screen, SweepPoint, View};
 
 /// A shown ride metric: one row of the core's table, read by the CLI summary too.
 type Row = RideRow;
@@ -514,7 +515,43 @@ pub fn csv(app: &App) -> String {
     out
 }
 
-/// Footer keys.
-pub fn hints() -> Vec<(&'static str, &'static str)> {
-    vec![("r", "new seed"), ("Tab/1-6", "screen")]
+/// The Ride screen in the tab list.
+pub const SCREEN: Screen = Screen(&Ride);
+
+/// The Ride screen: the ride triad and the speed sweep. It has no keys of its own.
+pub struct Ride;
+
+impl View for Ride {
+    fn title(&self) -> &'static str {
+        "Ride"
+    }
+
+    fn slug(&self) -> &'static str {
+        "ride"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        &[]
+    }
+
+    fn footer_globals(&self) -> &'static [Action] {
+        // A new seed is a new random road: the figures here are the ones it changes.
+        &[Action::NewSeed, Action::GoToScreen]
+    }
+
+    fn update(&self, _app: &mut App, _action: Action) -> Outcome {
+        Outcome::Ignored
+    }
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        render(app, frame, area);
+    }
+
+    fn table_csv(&self, app: &App) -> Option<String> {
+        Some(csv(app))
+    }
+
+    fn plots(&self, app: &App) -> Vec<(&'static str, Plot)> {
+        plots(app)
+    }
 }

@@ -7,9 +7,10 @@ use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 
-use super::App;
-use super::fields::{Form, render_form, road_fields};
+use super::bindings::{Action, Binding, FORM};
+use super::fields::{self, Form, FormKind, render_form, road_fields};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
+use super::{App, Outcome, Screen, View};
 
 /// Draws the screen.
 pub fn render(app: &App, frame: &mut Frame, area: Rect) {
@@ -180,4 +181,44 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
         horizontal: Vec::new(),
     };
     vec![("profile", profile), ("psd", psd)]
+}
+
+/// The Road screen in the tab list.
+pub const SCREEN: Screen = Screen(&RoadScreen);
+
+/// The Road screen: the road form, the profile and its PSD.
+pub struct RoadScreen;
+
+impl View for RoadScreen {
+    fn title(&self) -> &'static str {
+        "Road"
+    }
+
+    fn slug(&self) -> &'static str {
+        "road"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        FORM
+    }
+
+    fn footer_globals(&self) -> &'static [Action] {
+        &[Action::NewSeed, Action::Save]
+    }
+
+    fn update(&self, app: &mut App, action: Action) -> Outcome {
+        app.form_action(FormKind::Road, action)
+    }
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        render(app, frame, area);
+    }
+
+    fn table_csv(&self, app: &App) -> Option<String> {
+        Some(fields::csv(&app.params, &road_fields(&app.params)))
+    }
+
+    fn plots(&self, app: &App) -> Vec<(&'static str, Plot)> {
+        plots(app)
+    }
 }

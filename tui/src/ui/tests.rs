@@ -82,7 +82,7 @@ fn keys(app: &mut App, script: &str) -> Vec<Effect> {
 #[test]
 fn every_screen_at_80x24_and_120x40() {
     let mut app = app();
-    for screen in Screen::ALL {
+    for &screen in Screen::ALL {
         app.screen = screen;
         for (w, h) in [(80, 24), (120, 40)] {
             insta::assert_snapshot!(
@@ -129,13 +129,13 @@ fn ascii_charts_and_help_and_small_terminal() {
 fn tabs_switch_screens_and_q_quits() {
     let mut app = app();
     keys(&mut app, "<Tab><Tab>");
-    assert_eq!(app.screen, Screen::Time);
+    assert_eq!(app.screen, time::SCREEN);
     keys(&mut app, "<BackTab>");
-    assert_eq!(app.screen, Screen::Road);
+    assert_eq!(app.screen, road::SCREEN);
     keys(&mut app, "6");
-    assert_eq!(app.screen, Screen::Ride);
+    assert_eq!(app.screen, ride::SCREEN);
     keys(&mut app, "<Tab>");
-    assert_eq!(app.screen, Screen::Vehicle);
+    assert_eq!(app.screen, vehicle::SCREEN);
     assert_eq!(keys(&mut app, "q"), [Effect::Quit]);
     let mut app = self::app();
     assert_eq!(keys(&mut app, "<C-c>"), [Effect::Quit]);
@@ -415,7 +415,7 @@ fn modes_select_and_animate() {
 #[test]
 fn colours_are_16_ansi_only() {
     let app = App::new(Parameters::default(), None, Options::default());
-    for screen in Screen::ALL {
+    for &screen in Screen::ALL {
         let mut app = app.clone();
         app.screen = screen;
         let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
@@ -460,7 +460,7 @@ fn extreme_values_never_break_the_screens() {
                 app.update(reply);
             }
             assert!(!app.analysing);
-            for shown in Screen::ALL {
+            for &shown in Screen::ALL {
                 app.screen = shown;
                 let text = screen(&app, 80, 24);
                 assert!(text.contains("HalfCar"), "{} = {value}\n{text}", field.key);
@@ -488,9 +488,9 @@ fn an_applied_edit_says_so_and_the_mouse_switches_tabs() {
     };
     // " HalfCar " is 9 columns, then " 1 Vehicle " (11), then " 2 Road ".
     app.update(Msg::Mouse(at(22)));
-    assert_eq!(app.screen, Screen::Road);
+    assert_eq!(app.screen, road::SCREEN);
     app.update(Msg::Mouse(at(3)));
-    assert_eq!(app.screen, Screen::Road, "the title is not a tab");
+    assert_eq!(app.screen, road::SCREEN, "the title is not a tab");
 }
 
 #[test]
@@ -727,7 +727,7 @@ fn a_semi_active_car_says_why_it_has_no_frequency_response_or_modes() {
         .map(|p| p.1.abs())
         .fold(0.0, f64::max);
     assert!(peak > 0.0, "a semi-active damper pushes");
-    for screen_ in Screen::ALL {
+    for &screen_ in Screen::ALL {
         app.screen = screen_;
         screen(&app, 80, 24);
         screen(&app, 120, 40);
@@ -929,4 +929,183 @@ fn every_form_field_uses_the_vocabulary_unit_and_factor() {
         assert_eq!(field.unit, shown.symbol, "{}", field.key);
         assert_eq!(10f64.powi(-field.exponent), shown.factor, "{}", field.key);
     }
+}
+
+/// Every action a context declares is answered by its handler: a binding cannot be
+/// documented without doing something. (The other way round holds by construction: the
+/// dispatch only hands a handler actions it resolved through the declaration.)
+#[test]
+fn every_declared_key_is_handled_in_its_context() {
+    use super::bindings::{ANYWHERE, GLOBAL, HELP, TYPING};
+    for &screen in Screen::ALL {
+        for binding in screen.view().bindings() {
+            for &(key, action) in binding.keys {
+                let mut app = app();
+                app.screen = screen;
+                assert_ne!(
+                    screen.view().update(&mut app, action),
+                    Outcome::Ignored,
+                    "{} declares {} ({action:?}) but ignores it",
+                    screen.title(),
+                    key.label()
+                );
+            }
+        }
+    }
+    for binding in GLOBAL.iter().chain(ANYWHERE) {
+        for &(key, action) in binding.keys {
+            let mut app = app();
+            assert_ne!(
+                app.global(action, key.example()),
+                Outcome::Ignored,
+                "{}",
+                key.label()
+            );
+        }
+    }
+    for binding in HELP {
+        for &(key, action) in binding.keys {
+            let mut app = app();
+            app.help = true;
+            assert_ne!(app.help_action(action), Outcome::Ignored, "{}", key.label());
+        }
+    }
+    for binding in TYPING {
+        for &(key, action) in binding.keys {
+            let mut app = app();
+            keys(&mut app, "s");
+            assert_ne!(
+                app.prompt_action(action, key.example()),
+                Outcome::Ignored,
+                "path: {}",
+                key.label()
+            );
+            let mut app = self::app();
+            // Row 2 of the vehicle form is a number (the sprung mass).
+            keys(&mut app, "jj<Enter>");
+            assert!(app.editor.is_some());
+            assert_ne!(
+                app.edit_action(action, key.example()),
+                Outcome::Ignored,
+                "field: {}",
+                key.label()
+            );
+        }
+    }
+}
+
+#[test]
+fn no_screen_key_is_taken_by_a_global_one_and_hints_name_declared_keys() {
+    use super::bindings::{self, ANYWHERE, GLOBAL};
+    let mut slugs: Vec<&str> = Screen::ALL.iter().map(|s| s.slug()).collect();
+    slugs.sort_unstable();
+    slugs.dedup();
+    assert_eq!(slugs.len(), Screen::ALL.len(), "slugs tell screens apart");
+    assert!(Screen::ALL.len() <= 9, "one number key per screen");
+    for &screen in Screen::ALL {
+        for binding in screen.view().bindings() {
+            for &(key, action) in binding.keys {
+                let event = key.example();
+                assert_eq!(
+                    bindings::action(screen.view().bindings(), &event),
+                    Some(action),
+                    "{}: {} is declared twice",
+                    screen.title(),
+                    key.label()
+                );
+                assert_eq!(
+                    bindings::action(GLOBAL, &event).or(bindings::action(ANYWHERE, &event)),
+                    None,
+                    "{}: {} is a global key, so the screen never sees it",
+                    screen.title(),
+                    key.label()
+                );
+            }
+            if let Some(hint) = binding.hint {
+                for key in hint.keys {
+                    assert!(
+                        binding.keys.iter().any(|(k, _)| k == key),
+                        "{}: the hint {} names an undeclared key",
+                        screen.title(),
+                        hint.label()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_number_keys_follow_the_tab_list() {
+    let mut app = app();
+    for (i, &screen) in Screen::ALL.iter().enumerate() {
+        keys(&mut app, &(i + 1).to_string());
+        assert_eq!(app.screen, screen);
+        assert_eq!(Screen::named(screen.slug()), Some(screen));
+    }
+    let beyond = char::from_digit(Screen::ALL.len() as u32 + 1, 10).unwrap();
+    keys(&mut app, &beyond.to_string());
+    assert_eq!(app.screen, *Screen::ALL.last().unwrap(), "no such screen");
+}
+
+/// What a new screen must keep: its help and footer fit the smallest terminal.
+#[test]
+fn help_and_footer_fit_80x24_on_every_screen() {
+    for &screen in Screen::ALL {
+        let mut app = app();
+        app.screen = screen;
+        let footer = app
+            .hints()
+            .iter()
+            .map(|h| h.label().chars().count() + h.word.chars().count() + 3)
+            .sum::<usize>()
+            // The last hint's two spaces of separation are not needed.
+            - 2;
+        assert!(
+            footer <= 80,
+            "{}: footer of {footer} columns",
+            screen.title()
+        );
+        let rows: usize = help::sections(&app)
+            .iter()
+            .filter(|(_, b)| !b.is_empty())
+            .map(|(_, b)| 1 + b.len())
+            .sum();
+        // 24 rows less tabs, status, footer and the overlay's border.
+        assert!(rows <= 19, "{}: help of {rows} rows", screen.title());
+        keys(&mut app, "?");
+        let text = screen_text(&app, 80, 24);
+        for (_, bindings) in help::sections(&app) {
+            for binding in bindings {
+                assert!(text.contains(binding.what), "{}\n{text}", binding.what);
+            }
+        }
+    }
+}
+
+/// The README's key table is the declaration's; `UPDATE_README=1` rewrites it.
+#[test]
+fn the_readme_key_table_is_the_declaration() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md");
+    let readme = std::fs::read_to_string(&path).unwrap();
+    let section = readme.find("### Keys\n").expect("a Keys section");
+    let start = section + readme[section..].find("\n| keys |").expect("a key table") + 1;
+    let end = start
+        + readme[start..]
+            .find("\n\n")
+            .expect("a blank line after the table")
+        + 1;
+    let expected = readme_table();
+    if readme[start..end] == expected {
+        return;
+    }
+    if std::env::var_os("UPDATE_README").is_some() {
+        let updated = format!("{}{expected}{}", &readme[..start], &readme[end..]);
+        std::fs::write(&path, updated).unwrap();
+        return;
+    }
+    panic!(
+        "README.md's key table differs from the declaration (tui/src/ui/bindings.rs and each \
+         screen's bindings); rerun with UPDATE_README=1 to rewrite it. Expected:\n{expected}"
+    );
 }

@@ -5,13 +5,13 @@ use halfcar_core::Signal;
 use halfcar_core::model::SIGNALS;
 use halfcar_core::vocabulary::{self, symbol};
 use ratatui::Frame;
-use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
-use super::App;
+use super::bindings::{Action, Binding, Key, hint};
 use super::plot::{Axis, Plot, Series, draw_plots, range_or};
+use super::{App, Outcome, Screen, View};
 
 /// The display unit of a signal and the factor from its SI value (the core's vocabulary).
 pub fn display_unit(signal: Signal) -> (&'static str, f64) {
@@ -161,19 +161,91 @@ fn unit_slug(unit: &str) -> &'static str {
     }
 }
 
-/// Footer keys.
-pub fn hints() -> Vec<(&'static str, &'static str)> {
-    vec![
-        ("jk", "signal"),
-        ("Space", "show"),
-        ("+-", "zoom"),
-        ("hl", "pan"),
-        ("0", "all"),
-    ]
+/// The Time screen in the tab list.
+pub const SCREEN: Screen = Screen(&Time);
+
+/// The keys of a list of signals (Time and Frequency).
+pub const SIGNAL_LIST: [Binding; 2] = [
+    Binding {
+        keys: &[
+            (Key::Up, Action::Up),
+            (Key::Down, Action::Down),
+            (Key::Char('j'), Action::Down),
+            (Key::Char('k'), Action::Up),
+        ],
+        what: "highlight a signal",
+        hint: Some(hint(&[Key::Char('j'), Key::Char('k')], "", "signal")),
+    },
+    Binding {
+        keys: &[
+            (Key::Char(' '), Action::Toggle),
+            (Key::Enter, Action::Toggle),
+        ],
+        what: "show or hide the highlighted signal",
+        hint: Some(hint(&[Key::Char(' ')], "", "show")),
+    },
+];
+
+const BINDINGS: &[Binding] = &[
+    SIGNAL_LIST[0],
+    SIGNAL_LIST[1],
+    Binding {
+        keys: &[
+            (Key::Char('+'), Action::ZoomIn),
+            (Key::Char('='), Action::ZoomIn),
+            (Key::Char('-'), Action::ZoomOut),
+        ],
+        what: "zoom in, zoom out",
+        hint: Some(hint(&[Key::Char('+'), Key::Char('-')], "", "zoom")),
+    },
+    Binding {
+        keys: &[
+            (Key::Left, Action::PanLeft),
+            (Key::Right, Action::PanRight),
+            (Key::Char('h'), Action::PanLeft),
+            (Key::Char('l'), Action::PanRight),
+        ],
+        what: "pan along time when zoomed",
+        hint: Some(hint(&[Key::Char('h'), Key::Char('l')], "", "pan")),
+    },
+    Binding {
+        keys: &[(Key::Char('0'), Action::WholeRun)],
+        what: "the whole run",
+        hint: Some(hint(&[Key::Char('0')], "", "all")),
+    },
+];
+
+/// The Time screen: signals against time.
+pub struct Time;
+
+impl View for Time {
+    fn title(&self) -> &'static str {
+        "Time"
+    }
+
+    fn slug(&self) -> &'static str {
+        "time"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        BINDINGS
+    }
+
+    fn update(&self, app: &mut App, action: Action) -> Outcome {
+        update(app, action)
+    }
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        render(app, frame, area);
+    }
+
+    fn plots(&self, app: &App) -> Vec<(&'static str, Plot)> {
+        plots(app)
+    }
 }
 
-/// Keys of the screen.
-pub fn key(app: &mut App, key: KeyEvent) {
+/// The actions of the screen.
+fn update(app: &mut App, action: Action) -> Outcome {
     let n = Signal::ALL.len();
     let (start, end) = run_span(app);
     let (w0, w1) = window(app);
@@ -182,28 +254,28 @@ pub fn key(app: &mut App, key: KeyEvent) {
         let l = l.min(end - start);
         (s.clamp(start, end - l), l)
     };
-    match key.code {
-        KeyCode::Down | KeyCode::Char('j') => app.time.cursor = (app.time.cursor + 1) % n,
-        KeyCode::Up | KeyCode::Char('k') => app.time.cursor = (app.time.cursor + n - 1) % n,
-        KeyCode::Char(' ') | KeyCode::Enter => {
+    let zoomed = app.time.window.is_some();
+    match action {
+        Action::Down => app.time.cursor = (app.time.cursor + 1) % n,
+        Action::Up => app.time.cursor = (app.time.cursor + n - 1) % n,
+        Action::Toggle => {
             app.time.shown[app.time.cursor] = !app.time.shown[app.time.cursor];
         }
-        KeyCode::Char('+' | '=') => {
+        Action::ZoomIn => {
             let l = (length / 2.0).max(0.05);
             app.time.window = Some(clamp(w0 + (length - l) / 2.0, l));
         }
-        KeyCode::Char('-') => {
+        Action::ZoomOut => {
             let l = length * 2.0;
             let (s, l) = clamp(w0 - (l - length) / 2.0, l);
             app.time.window = if l >= end - start { None } else { Some((s, l)) };
         }
-        KeyCode::Right | KeyCode::Char('l') if app.time.window.is_some() => {
-            app.time.window = Some(clamp(w0 + length / 4.0, length));
-        }
-        KeyCode::Left | KeyCode::Char('h') if app.time.window.is_some() => {
-            app.time.window = Some(clamp(w0 - length / 4.0, length));
-        }
-        KeyCode::Char('0') => app.time.window = None,
-        _ => {}
+        Action::PanRight if zoomed => app.time.window = Some(clamp(w0 + length / 4.0, length)),
+        Action::PanLeft if zoomed => app.time.window = Some(clamp(w0 - length / 4.0, length)),
+        // The whole run shows: nothing to pan.
+        Action::PanLeft | Action::PanRight => {}
+        Action::WholeRun => app.time.window = None,
+        _ => return Outcome::Ignored,
     }
+    Outcome::DONE
 }

@@ -7,9 +7,10 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
-use super::App;
-use super::fields::{Form, render_form, vehicle_fields, vehicle_screen_fields};
+use super::bindings::{Action, Binding, FORM};
+use super::fields::{self, Form, FormKind, render_form, vehicle_fields, vehicle_screen_fields};
 use super::ride::{control_name, judged, percent_change};
+use super::{App, Outcome, Screen, View};
 
 /// Rows the sketch needs.
 const SKETCH_ROWS: u16 = 7;
@@ -226,4 +227,40 @@ pub fn sketch_lines(app: &App, width: usize) -> Vec<String> {
 
 fn kilo(stiffness: f64) -> String {
     format!("{} kN/m", stiffness / 1000.0)
+}
+
+/// The Vehicle screen in the tab list.
+pub const SCREEN: Screen = Screen(&Vehicle);
+
+/// The Vehicle screen: the vehicle form with its Control group.
+pub struct Vehicle;
+
+impl View for Vehicle {
+    fn title(&self) -> &'static str {
+        "Vehicle"
+    }
+
+    fn slug(&self) -> &'static str {
+        "vehicle"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        FORM
+    }
+
+    fn footer_globals(&self) -> &'static [Action] {
+        &[Action::Save]
+    }
+
+    fn update(&self, app: &mut App, action: Action) -> Outcome {
+        app.form_action(FormKind::Vehicle, action)
+    }
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        render(app, frame, area);
+    }
+
+    fn table_csv(&self, app: &App) -> Option<String> {
+        Some(fields::csv(&app.params, &vehicle_fields()))
+    }
 }

@@ -1,0 +1,141 @@
+//! The one shape of a screen, as gitui's components have one: a [`View`] says its title and
+//! slug, declares its keys ([`View::bindings`]), answers the actions they ask for, draws
+//! itself from `&App` and exports its table and charts. [`Screen::ALL`] (in `ui.rs`) is the
+//! tab order; the number keys, Tab and Shift-Tab, the mouse's tab clicks, the help and the
+//! README's key table all follow from it.
+
+use std::fmt;
+
+use ratatui::Frame;
+use ratatui::layout::Rect;
+
+use super::bindings::{self, Action, Binding, FOOTER_END, GLOBAL, Hint};
+use super::{App, Effect, Plot};
+
+/// Whether a screen took an action (gitui's `EventState`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// The action is the screen's: done, perhaps with an effect for the event loop.
+    Consumed(Option<Effect>),
+    /// Not an action of this screen.
+    Ignored,
+}
+
+impl Outcome {
+    /// Taken, nothing for the event loop.
+    pub const DONE: Outcome = Outcome::Consumed(None);
+
+    /// The effect, if any.
+    pub fn effect(self) -> Option<Effect> {
+        match self {
+            Outcome::Consumed(effect) => effect,
+            Outcome::Ignored => None,
+        }
+    }
+}
+
+/// One screen. Implemented by a unit struct in the screen's module; the state it needs is in
+/// [`App`], which every method reads or (only `update` and `leave`) changes.
+pub trait View: Sync {
+    /// The tab title, e.g. "Frequency".
+    fn title(&self) -> &'static str;
+
+    /// The word used in exported file names and snapshot names, e.g. "frequency".
+    fn slug(&self) -> &'static str;
+
+    /// The screen's own keys (the global ones are [`bindings::GLOBAL`]).
+    fn bindings(&self) -> &'static [Binding];
+
+    /// The global actions the footer offers on this screen after the screen's own hints
+    /// (`e`, `?` and `q` always come last). A footer has 80 columns at most.
+    fn footer_globals(&self) -> &'static [Action] {
+        &[]
+    }
+
+    /// The footer now: the screen's hints, then its global ones, then export, help, quit.
+    fn hints(&self, _app: &App) -> Vec<Hint> {
+        footer(bindings::hints(self.bindings()), self.footer_globals())
+    }
+
+    /// Answers one action of [`View::bindings`]; [`Outcome::Ignored`] for any other.
+    fn update(&self, app: &mut App, action: Action) -> Outcome;
+
+    /// Draws the screen's body.
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect);
+
+    /// The screen's table as CSV, if it has one.
+    fn table_csv(&self, _app: &App) -> Option<String> {
+        None
+    }
+
+    /// The screen's charts, each with a short name for file names.
+    fn plots(&self, _app: &App) -> Vec<(&'static str, Plot)> {
+        Vec::new()
+    }
+
+    /// Called when another screen is chosen: stop what only this screen shows.
+    fn leave(&self, _app: &mut App) -> Option<Effect> {
+        None
+    }
+}
+
+/// A footer of `own` hints, then the hints of the `globals`, then export, help and quit.
+pub fn footer(mut own: Vec<Hint>, globals: &[Action]) -> Vec<Hint> {
+    own.extend(
+        globals
+            .iter()
+            .chain(&FOOTER_END)
+            .filter_map(|a| bindings::hint_of(GLOBAL, *a)),
+    );
+    own
+}
+
+/// A screen of the tab list: a handle on its [`View`].
+#[derive(Clone, Copy)]
+pub struct Screen(pub &'static dyn View);
+
+impl Screen {
+    /// The screen's view.
+    pub fn view(self) -> &'static dyn View {
+        self.0
+    }
+
+    /// The tab title.
+    pub fn title(self) -> &'static str {
+        self.0.title()
+    }
+
+    /// The word used in exported file names.
+    pub fn slug(self) -> &'static str {
+        self.0.slug()
+    }
+
+    /// The place in the tab order (0-based).
+    pub fn index(self) -> usize {
+        Screen::ALL
+            .iter()
+            .position(|s| *s == self)
+            .expect("every screen is in Screen::ALL")
+    }
+
+    /// The screen with this slug.
+    pub fn named(slug: &str) -> Option<Screen> {
+        Screen::ALL.iter().copied().find(|s| s.slug() == slug)
+    }
+}
+
+// Screens are told apart by their slug, which is unique (a test checks it): two
+// references to one unit struct need not have the same address.
+impl PartialEq for Screen {
+    fn eq(&self, other: &Self) -> bool {
+        self.slug() == other.slug()
+    }
+}
+
+impl Eq for Screen {}
+
+impl fmt::Debug for Screen {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.title())
+    }
+}
