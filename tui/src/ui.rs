@@ -34,7 +34,6 @@ use halfcar_core::analysis::NotLinear;
 use halfcar_core::analysis::RoadSummary;
 use halfcar_core::frequency::{Excitation, FrequencyResponse};
 use halfcar_core::metrics::spectral_metrics;
-use halfcar_core::model::SIGNALS;
 use halfcar_core::params::RoadSource;
 use halfcar_core::road::spectrum::{Spectrum, welch};
 use halfcar_core::road::{ProfileRoad, Road};
@@ -50,10 +49,12 @@ use ratatui::widgets::Paragraph;
 pub use ansi::Ansi16Backend;
 pub use bindings::{Action, Binding, Context, Hint, Key, readme_table};
 pub use editor::{Editor, MAX_FIELD_CHARS};
+pub use frequency::FrequencyView;
 pub use io::{perform, run};
 pub use plot::Plot;
 pub use screen::{Outcome, Screen, View};
 pub use theme::Theme;
+pub use time::TimeView;
 
 /// Smallest usable terminal.
 pub const MIN_WIDTH: u16 = 80;
@@ -354,34 +355,6 @@ impl Results {
     }
 }
 
-/// State of the Time screen.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TimeView {
-    /// Which signals are drawn, in `Signal::ALL` order.
-    pub shown: [bool; SIGNALS],
-    /// The highlighted signal of the list.
-    pub cursor: usize,
-    /// Visible window: start and length, s (None: the whole run).
-    pub window: Option<(f64, f64)>,
-}
-
-/// State of the Frequency screen.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FrequencyView {
-    /// Which responses are drawn, in `Signal::ALL` order.
-    pub shown: [bool; SIGNALS],
-    /// The highlighted signal of the list.
-    pub cursor: usize,
-    /// Which input drives the response: 0 the road (rear one wheelbase later), then
-    /// 1 + the index of one input of `InputKind::ALL` alone (front tyre, rear tyre, front
-    /// and rear actuator, body force, body moment).
-    pub input: usize,
-}
-
-fn first_four() -> [bool; SIGNALS] {
-    std::array::from_fn(|i| i < 4)
-}
-
 /// The whole state of the UI.
 #[derive(Debug, Clone)]
 pub struct App {
@@ -452,16 +425,8 @@ impl App {
             vehicle_cursor: 0,
             road_cursor: 0,
             editor: None,
-            time: TimeView {
-                shown: first_four(),
-                cursor: 0,
-                window: None,
-            },
-            frequency: FrequencyView {
-                shown: first_four(),
-                cursor: 0,
-                input: 0,
-            },
+            time: TimeView::default(),
+            frequency: FrequencyView::default(),
             mode_cursor: 0,
             animation: None,
             help: false,
@@ -638,7 +603,7 @@ impl App {
     /// The actions of the help overlay.
     fn help_action(&mut self, action: Action) -> Outcome {
         match action {
-            Action::Quit => self.global(action, KeyEvent::from(KeyCode::Null)),
+            Action::Quit => Outcome::Consumed(Some(self.quit())),
             Action::CloseHelp => {
                 self.help = false;
                 Outcome::DONE
@@ -696,10 +661,7 @@ impl App {
     fn global(&mut self, action: Action, key: KeyEvent) -> Outcome {
         let n = Screen::ALL.len();
         let effect = match action {
-            Action::Quit => {
-                self.quit = true;
-                Some(Effect::Quit)
-            }
+            Action::Quit => Some(self.quit()),
             Action::OpenHelp => {
                 self.help = true;
                 None
@@ -733,6 +695,11 @@ impl App {
             _ => return Outcome::Ignored,
         };
         Outcome::Consumed(effect)
+    }
+
+    fn quit(&mut self) -> Effect {
+        self.quit = true;
+        Effect::Quit
     }
 
     fn switch(&mut self, screen: Screen) -> Option<Effect> {

@@ -3,6 +3,7 @@
 //! against log frequency, gridlines on the decades, natural frequencies marked. A
 //! semi-active car has no frequency response: the screen says why instead.
 
+use halfcar_core::model::SIGNALS;
 use halfcar_core::{InputKind, Signal};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -10,9 +11,33 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use super::bindings::{Action, Binding, Key, hint};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::ride::not_linear;
-use super::time::{SIGNAL_LIST, render_signal_list};
+use super::time::{SIGNAL_LIST, first_four, render_signal_list};
 use super::{App, Outcome, Screen, View};
 use halfcar_core::vocabulary::{si_symbol, symbol};
+
+/// State of the Frequency screen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyView {
+    /// Which responses are drawn, in `Signal::ALL` order.
+    pub shown: [bool; SIGNALS],
+    /// The highlighted signal of the list.
+    pub cursor: usize,
+    /// Which input drives the response: 0 the road (rear one wheelbase later), then
+    /// 1 + the index of one input of `InputKind::ALL` alone (front tyre, rear tyre, front
+    /// and rear actuator, body force, body moment).
+    pub input: usize,
+}
+
+impl Default for FrequencyView {
+    /// The four coordinates' responses to the road.
+    fn default() -> Self {
+        Self {
+            shown: first_four(),
+            cursor: 0,
+            input: 0,
+        }
+    }
+}
 
 /// The inputs `i` cycles through: the road, then each input of `InputKind::ALL` alone.
 pub const INPUTS: usize = 1 + InputKind::ALL.len();

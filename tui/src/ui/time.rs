@@ -13,6 +13,34 @@ use super::bindings::{Action, Binding, Key, hint};
 use super::plot::{Axis, Plot, Series, draw_plots, range_or};
 use super::{App, Outcome, Screen, View};
 
+/// State of the Time screen.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeView {
+    /// Which signals are drawn, in `Signal::ALL` order.
+    pub shown: [bool; SIGNALS],
+    /// The highlighted signal of the list.
+    pub cursor: usize,
+    /// Visible window: start and length, s (None: the whole run).
+    pub window: Option<(f64, f64)>,
+}
+
+impl Default for TimeView {
+    /// The body's four coordinates shown, the whole run.
+    fn default() -> Self {
+        Self {
+            shown: first_four(),
+            cursor: 0,
+            window: None,
+        }
+    }
+}
+
+/// The four coordinates of the body and wheels shown, the other signals hidden: the
+/// first state of the Time and Frequency lists.
+pub fn first_four() -> [bool; SIGNALS] {
+    std::array::from_fn(|i| i < 4)
+}
+
 /// The display unit of a signal and the factor from its SI value (the core's vocabulary).
 pub fn display_unit(signal: Signal) -> (&'static str, f64) {
     let unit = vocabulary::signal_unit(signal);
