@@ -15,7 +15,7 @@ use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value};
 use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::statics::StaticEquilibrium;
-use halfcar_core::vocabulary::{RIDE_ROWS, display_unit};
+use halfcar_core::vocabulary::{RIDE_ROWS, display_unit, parameter_unit};
 use halfcar_core::{
     Analysis, AnalysisOptions, ControlLaw, HalfCarModel, InputKind, Parameters, Signal,
 };
@@ -900,15 +900,17 @@ fn write_control(out: &mut String, c: &halfcar_core::Control) {
         ControlLaw::Passive => "passive (no controller)".to_string(),
         law => {
             let (sky, ground) = c.gains();
+            // Damping coefficients in the unit the parameter forms show them in.
+            let damping = parameter_unit("N.s/m").symbol;
             let kind = if c.semi_active {
                 format!(
-                    "semi-active, damping {} to {} N·s/m",
+                    "semi-active, damping {} to {} {damping}",
                     c.min_damping, c.max_damping
                 )
             } else {
                 "active".to_string()
             };
-            format!("{law}, {kind}; c_sky = {sky} N·s/m, c_gnd = {ground} N·s/m")
+            format!("{law}, {kind}; c_sky = {sky} {damping}, c_gnd = {ground} {damping}")
         }
     };
     let _ = writeln!(out, "Control: {law}\n");
@@ -965,9 +967,11 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
     let report = MetricsReport::from(analysis);
     let (length, angle) = (display_unit("m"), display_unit("rad"));
     let mut out = String::new();
+    // The parameters in the units the parameter forms show (SI values: lengths in m).
+    let inertia = parameter_unit("kg.m2").symbol;
     let _ = writeln!(
         out,
-        "HalfCar: m_v = {} kg, J_v = {} kg·m², l_d = {} m, l_t = {} m; road {} at {} m/s over {} m\n",
+        "HalfCar: m_v = {} kg, J_v = {} {inertia}, l_d = {} m, l_t = {} m; road {} at {} m/s over {} m\n",
         p.vehicle.body_mass,
         p.vehicle.pitch_inertia,
         p.vehicle.front_distance,
