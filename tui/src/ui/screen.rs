@@ -3,6 +3,14 @@
 //! itself from `&App` and exports its table and charts. [`Screen::ALL`] (in `ui.rs`) is the
 //! tab order; the number keys, Tab and Shift-Tab, the mouse's tab clicks, the help and the
 //! README's key table all follow from it.
+//!
+//! Adding a screen: a module `ui/<slug>.rs` with a unit struct implementing [`View`] and a
+//! `pub const SCREEN: Screen = Screen(&TheStruct);`, declared in `ui.rs` (`mod <slug>;`) and
+//! its `SCREEN` put in `Screen::ALL`. Its keys are a `&'static [Binding]` in the module (an
+//! `Action` variant added to `bindings::Action` if none fits; a binding several screens
+//! share is one `const`, as `time::SIGNAL_LIST`); `update` answers each of them with
+//! [`Outcome::Consumed`]. Its state goes in a type of the module and a field of `App`.
+//! Then `UPDATE_README=1 cargo test -p halfcar --lib readme` and the snapshots.
 
 use std::fmt;
 
