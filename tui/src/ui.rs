@@ -11,6 +11,7 @@
 //! another [`Msg`]. Every number on screen comes from `halfcar-core`.
 
 mod ansi;
+mod baseline;
 mod bindings;
 mod editor;
 mod fields;
@@ -47,6 +48,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 pub use ansi::Ansi16Backend;
+pub use baseline::Baseline;
 pub use bindings::{Action, Binding, Context, Hint, Key, readme_table};
 pub use editor::{Editor, MAX_FIELD_CHARS};
 pub use frequency::FrequencyView;
@@ -396,6 +398,8 @@ pub struct App {
     pub quit: bool,
     /// An analysis is running: the values in force are still the last ones.
     pub analysing: bool,
+    /// The design pinned with `b`, drawn beside the one in force (None: none pinned).
+    pub baseline: Option<Baseline>,
 }
 
 impl App {
@@ -436,6 +440,7 @@ impl App {
             export_dir: PathBuf::from("."),
             quit: false,
             analysing: false,
+            baseline: None,
         }
     }
 
@@ -686,6 +691,30 @@ impl App {
                 None
             }
             Action::Export => self.export(),
+            Action::PinBaseline => {
+                let replaced = self.baseline.is_some();
+                // The results in force belong to `params` (they change together in
+                // `analysed`), so nothing is recomputed, even while an analysis runs.
+                let pinned = Baseline::pin(&self.params, &self.results);
+                let text = format!(
+                    "baseline {}: {} (B clears it)",
+                    if replaced { "replaced" } else { "pinned" },
+                    pinned.describe()
+                );
+                self.baseline = Some(pinned);
+                self.info(text, StatusKind::Ok);
+                None
+            }
+            Action::ClearBaseline => {
+                if self.baseline.take().is_some() {
+                    // The time axis covered the baseline's run too: back to the whole run.
+                    self.time.window = None;
+                    self.info("baseline cleared", StatusKind::Ok);
+                } else {
+                    self.info("no baseline pinned (b pins one)", StatusKind::Info);
+                }
+                None
+            }
             Action::NewSeed => {
                 let mut candidate = self.params.clone();
                 candidate.road.seed = next_seed(candidate.road.seed);
@@ -814,7 +843,15 @@ impl App {
             };
             spans.push(Span::styled(tab_label(screen), style));
         }
-        frame.render_widget(Line::from(spans), area);
+        let tabs = Line::from(spans);
+        // The baseline at the right end of the tab row, where it fits beside the tabs.
+        let mark = " [baseline] ";
+        let free = usize::from(area.width).saturating_sub(tabs.width());
+        let shown = self.baseline.is_some() && free >= mark.chars().count();
+        frame.render_widget(tabs, area);
+        if shown {
+            frame.render_widget(Line::styled(mark, theme.key()).right_aligned(), area);
+        }
     }
 
     fn render_status(&self, frame: &mut Frame, area: Rect) {
@@ -855,8 +892,13 @@ impl App {
         } else {
             format!(" · control {}", ride::control_name(p))
         };
+        let baseline = if self.baseline.is_some() {
+            "baseline pinned · "
+        } else {
+            ""
+        };
         format!(
-            "road {road}, {} m at {} m/s, seed {}{control} · parameters: {}",
+            "{baseline}road {road}, {} m at {} m/s, seed {}{control} · parameters: {}",
             p.road.length,
             p.road.speed,
             p.road.seed,

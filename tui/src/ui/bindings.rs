@@ -189,6 +189,10 @@ pub enum Action {
     NextInput,
     /// Start or stop the mode animation.
     Animate,
+    /// Pin the design in force as the baseline.
+    PinBaseline,
+    /// Clear the baseline.
+    ClearBaseline,
 }
 
 /// A footer hint: some of a binding's keys, how they are joined, and one word.
@@ -347,6 +351,14 @@ pub const GLOBAL: &[Binding] = &[
         keys: &[(Key::Char('e'), Action::Export)],
         what: "export: table CSV, charts CSV+SVG",
         hint: Some(hint(&[Key::Char('e')], "", "export")),
+    },
+    Binding {
+        keys: &[
+            (Key::Char('b'), Action::PinBaseline),
+            (Key::Char('B'), Action::ClearBaseline),
+        ],
+        what: "pin the design as baseline / clear it",
+        hint: Some(hint(&[Key::Char('b'), Key::Char('B')], "/", "baseline")),
     },
     Binding {
         keys: &[(Key::Esc, Action::ClearStatus)],

@@ -12,7 +12,8 @@ use super::bindings::{Action, Binding, Key, hint};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::ride::not_linear;
 use super::time::{SIGNAL_LIST, first_four, render_signal_list};
-use super::{App, Outcome, Screen, View};
+use super::{App, Outcome, Results, Screen, View};
+use halfcar_core::frequency::FrequencyResponse;
 use halfcar_core::vocabulary::{si_symbol, symbol};
 
 /// State of the Frequency screen.
@@ -90,17 +91,25 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     draw_plots(app, frame, &plots, [magnitude, phase]);
 }
 
-/// Magnitude and phase charts (none for a semi-active car).
-pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
-    let Ok(road) = app.results.analysis.frequency_response() else {
-        return Vec::new();
-    };
-    let frf = match (single_input(app), &app.results.single_inputs) {
+/// The response to the chosen input of `results` (None for a semi-active car).
+fn response<'a>(app: &App, results: &'a Results) -> Option<&'a FrequencyResponse> {
+    let road = results.analysis.frequency_response().ok()?;
+    Some(match (single_input(app), &results.single_inputs) {
         (Some(input), Ok(singles)) => &singles[input.index()],
         _ => road,
+    })
+}
+
+/// Magnitude and phase charts (none for a semi-active car); with a baseline that has a
+/// frequency response, its curves for the same input and signals, dimmed.
+pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
+    let Some(frf) = response(app, &app.results) else {
+        return Vec::new();
     };
-    let f = &frf.frequency_hz;
-    let log_f: Vec<f64> = f.iter().map(|v| v.log10()).collect();
+    let before = app
+        .baseline
+        .as_ref()
+        .and_then(|b| response(app, &b.results));
     let shown: Vec<Signal> = Signal::ALL
         .iter()
         .enumerate()
@@ -115,32 +124,11 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
         unit.to_string()
     };
     let name = |s: Signal| format!("{} ({}/{unit})", symbol(s), si_symbol(s.unit()));
-    let magnitude_series: Vec<Series> = shown
-        .iter()
-        .map(|&s| Series {
-            name: name(s),
-            points: log_f
-                .iter()
-                .zip(&frf.signal(s).magnitude)
-                .map(|(x, m)| (*x, m.log10()))
-                .collect(),
-        })
-        .collect();
-    let phase_series: Vec<Series> = shown
-        .iter()
-        .map(|&s| Series {
-            name: name(s),
-            points: log_f
-                .iter()
-                .copied()
-                .zip(frf.signal(s).phase_deg.iter().copied())
-                .collect(),
-        })
-        .collect();
-    let (fmin, fmax) = (
-        f.first().copied().unwrap_or(0.1),
-        f.last().copied().unwrap_or(25.0),
-    );
+    let (magnitude_series, phase_series) = curves(frf, &shown, &name);
+    let (magnitude_baseline, phase_baseline) =
+        before.map(|b| curves(b, &shown, &name)).unwrap_or_default();
+    let grids = || std::iter::once(frf).chain(before).map(|r| &r.frequency_hz);
+    let (fmin, fmax) = range_or(grids().flatten().copied(), (0.1, 25.0));
     let marks: Vec<Mark> = app
         .results
         .analysis
@@ -154,14 +142,17 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
         .collect();
     let magnitude_y = Axis::log_fit(
         "|H|",
-        shown
-            .iter()
-            .flat_map(|&s| frf.signal(s).magnitude.iter().copied()),
+        std::iter::once(frf).chain(before).flat_map(|r| {
+            shown
+                .iter()
+                .flat_map(|&s| r.signal(s).magnitude.iter().copied())
+        }),
         6,
     );
     let phase_range = range_or(
         phase_series
             .iter()
+            .chain(&phase_baseline)
             .flat_map(|s| s.points.iter().map(|p| p.1)),
         (-180.0, 180.0),
     );
@@ -175,6 +166,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
                 series: magnitude_series,
                 vertical: marks.clone(),
                 horizontal: Vec::new(),
+                baseline: magnitude_baseline,
             },
         ),
         (
@@ -186,9 +178,43 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
                 series: phase_series,
                 vertical: marks,
                 horizontal: Vec::new(),
+                baseline: phase_baseline,
             },
         ),
     ]
+}
+
+/// The magnitude (log10) and phase curves of the `shown` signals of `frf` against log10 f,
+/// on its own frequency grid (the baseline's may differ).
+fn curves(
+    frf: &FrequencyResponse,
+    shown: &[Signal],
+    name: &dyn Fn(Signal) -> String,
+) -> (Vec<Series>, Vec<Series>) {
+    let log_f: Vec<f64> = frf.frequency_hz.iter().map(|f| f.log10()).collect();
+    let magnitudes = shown
+        .iter()
+        .map(|&s| Series {
+            name: name(s),
+            points: log_f
+                .iter()
+                .zip(&frf.signal(s).magnitude)
+                .map(|(x, m)| (*x, m.log10()))
+                .collect(),
+        })
+        .collect();
+    let phases = shown
+        .iter()
+        .map(|&s| Series {
+            name: name(s),
+            points: log_f
+                .iter()
+                .copied()
+                .zip(frf.signal(s).phase_deg.iter().copied())
+                .collect(),
+        })
+        .collect();
+    (magnitudes, phases)
 }
 
 /// What drives the response shown.
@@ -237,7 +263,8 @@ impl View for Frequency {
     }
 
     fn footer_globals(&self) -> &'static [Action] {
-        &[Action::GoToScreen]
+        // The baseline's hint in the room the screen keys' hint had: 80 columns at most.
+        &[Action::PinBaseline]
     }
 
     fn update(&self, app: &mut App, action: Action) -> Outcome {

@@ -4,15 +4,16 @@
 use std::fmt::Write as _;
 
 use halfcar_core::Signal;
-use halfcar_core::modes::COORDINATE_KEYS;
+use halfcar_core::modes::{COORDINATE_KEYS, Mode};
 use halfcar_core::vocabulary::{display_unit, symbol};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
+use super::baseline::{self, change_text};
 use super::bindings::{self, Action, Binding, Hint, Key, hint};
-use super::plot::{Axis, Plot, PlotWidget, Series};
+use super::plot::{Axis, Plot, PlotWidget, Series, number};
 use super::ride::not_linear;
 use super::screen::footer;
 use super::{App, Effect, Outcome, Screen, View};
@@ -36,22 +37,31 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
             return;
         }
     };
-    let [top, shape] = Layout::vertical([Constraint::Length(7), Constraint::Min(0)]).areas(area);
-    let [table, statics] =
-        Layout::horizontal([Constraint::Min(42), Constraint::Length(34)]).areas(top);
-    let mut lines = vec![Line::styled(
-        "   mode            f (Hz) f_d (Hz)  ζ (%)",
-        theme.dim(),
-    )];
+    let before = app.baseline.as_ref().map(|b| {
+        b.results
+            .analysis
+            .modes()
+            .map(<[Mode]>::to_vec)
+            .unwrap_or_default()
+    });
+    // With a baseline the table is wider (BASELINE_WIDTH): the statics beside it only
+    // where both fit, so at 80 columns the comparison takes their room.
+    let (height, width) = match before {
+        Some(_) => (8, BASELINE_WIDTH),
+        None => (7, 42),
+    };
+    let [top, shape] =
+        Layout::vertical([Constraint::Length(height), Constraint::Min(0)]).areas(area);
+    let statics_fit = before.is_none() || area.width >= BASELINE_WIDTH + 34;
+    let [table, statics] = if statics_fit {
+        Layout::horizontal([Constraint::Min(width), Constraint::Length(34)]).areas(top)
+    } else {
+        [top, Rect::default()]
+    };
+    let mut lines = header_lines(app, before.is_some());
     for (i, m) in modes.iter().enumerate() {
-        let line = Line::raw(format!(
-            " {} {:<15} {:>6.3} {:>8.3} {:>6.2}",
-            i + 1,
-            m.label.key(),
-            m.frequency_hz,
-            m.damped_frequency_hz,
-            100.0 * m.damping_ratio
-        ));
+        let text = row_text(i, m, before.as_deref());
+        let line = Line::raw(text);
         lines.push(if i == app.mode_cursor {
             line.style(theme.selected())
         } else {
@@ -66,7 +76,9 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
         ),
         table,
     );
-    render_statics(app, frame, statics);
+    if statics_fit {
+        render_statics(app, frame, statics);
+    }
     if let Some(plot) = shape_plot(app) {
         frame.render_widget(
             PlotWidget {
@@ -78,6 +90,79 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
         );
     }
 }
+
+/// The table's heading rows: with a baseline, a group per quantity of now, base and Δ%.
+fn header_lines(app: &App, baseline: bool) -> Vec<Line<'static>> {
+    let theme = app.theme();
+    if !baseline {
+        return vec![Line::styled(
+            "   mode            f (Hz) f_d (Hz)  ζ (%)",
+            theme.dim(),
+        )];
+    }
+    let group = |name: &str| format!("{:─^20}", format!(" {name} "));
+    let columns = format!("{:>7}{:>7}{:>6}", "now", "base", "Δ%");
+    vec![
+        Line::styled(
+            format!(
+                "{:<18}{}{}{}",
+                "   mode",
+                group("f (Hz)"),
+                group("f_d (Hz)"),
+                group("ζ (%)")
+            ),
+            theme.dim(),
+        ),
+        Line::styled(
+            format!("{:<18}{columns}{columns}{columns}", ""),
+            theme.dim(),
+        ),
+    ]
+}
+
+/// Mode `i`'s row; with the baseline's modes, each quantity beside the baseline's mode of
+/// the same label (`-` where it has none) and the change in %.
+fn row_text(i: usize, m: &Mode, before: Option<&[Mode]>) -> String {
+    let Some(before) = before else {
+        return format!(
+            " {} {:<15} {:>6.3} {:>8.3} {:>6.2}",
+            i + 1,
+            m.label.key(),
+            m.frequency_hz,
+            m.damped_frequency_hz,
+            100.0 * m.damping_ratio
+        );
+    };
+    let base = before.iter().find(|b| b.label == m.label);
+    let mut text = format!(" {} {:<15} ", i + 1, m.label.key());
+    for (quantity, decimals) in QUANTITIES {
+        let now = quantity(m);
+        let _ = write!(text, "{now:>7.decimals$}");
+        match base.map(quantity) {
+            Some(b) => {
+                let _ = write!(text, "{b:>7.decimals$}{:>6}", change_text(b, now));
+            }
+            None => {
+                let _ = write!(text, "{:>7}{:>6}", "-", "");
+            }
+        }
+    }
+    text
+}
+
+/// Width of the modes table with a baseline: number and label, then now, baseline and the
+/// change in % of each of f, f_d and ζ.
+const BASELINE_WIDTH: u16 = 2 + 18 + 3 * 20;
+
+/// A quantity of a mode.
+type Quantity = fn(&Mode) -> f64;
+
+/// The quantities the table compares, as shown (ζ in %), with their decimals.
+const QUANTITIES: [(Quantity, usize); 3] = [
+    (|m| m.frequency_hz, 3),
+    (|m| m.damped_frequency_hz, 3),
+    (|m| 100.0 * m.damping_ratio, 2),
+];
 
 /// The static deflections (defined for every car).
 fn render_statics(app: &App, frame: &mut Frame, area: Rect) {
@@ -216,16 +301,28 @@ pub fn shape_plot(app: &App) -> Option<Plot> {
         ],
         vertical: Vec::new(),
         horizontal: Vec::new(),
+        baseline: Vec::new(),
     })
 }
 
-/// The modes table as CSV (the header alone for a semi-active car).
+/// The modes table as CSV (the header alone for a semi-active car); with a baseline, its
+/// f, f_d and ζ of the mode with the same label and the change from each in % at the end.
 pub fn csv(app: &App) -> String {
     let mut out = String::from("mode,label,frequency_hz,damped_frequency_hz,damping_ratio");
     for key in COORDINATE_KEYS {
         let _ = write!(
             out,
             ",{key}.magnitude,{key}.phase_deg,{key}.energy_fraction"
+        );
+    }
+    let before = app
+        .baseline
+        .as_ref()
+        .map(|b| b.results.analysis.modes().unwrap_or_default());
+    if before.is_some() {
+        out.push_str(
+            ",baseline_frequency_hz,baseline_damped_frequency_hz,baseline_damping_ratio,\
+             frequency_change_pct,damped_frequency_change_pct,damping_ratio_change_pct",
         );
     }
     out.push('\n');
@@ -248,6 +345,25 @@ pub fn csv(app: &App) -> String {
         );
         for (c, e) in m.shape.iter().zip(m.energy_fraction) {
             let _ = write!(out, ",{},{},{}", c.norm(), c.arg().to_degrees(), e);
+        }
+        if let Some(before) = &before {
+            let quantities: [Quantity; 3] = [
+                |m| m.frequency_hz,
+                |m| m.damped_frequency_hz,
+                |m| m.damping_ratio,
+            ];
+            match before.iter().find(|b| b.label == m.label) {
+                Some(b) => {
+                    for q in quantities {
+                        let _ = write!(out, ",{}", q(b));
+                    }
+                    for q in quantities {
+                        let change = baseline::change(q(b), q(m));
+                        let _ = write!(out, ",{}", change.map(number).unwrap_or_default());
+                    }
+                }
+                None => out.push_str(",,,,,,"),
+            }
         }
         out.push('\n');
     }
@@ -292,7 +408,7 @@ impl View for Modes {
     }
 
     fn footer_globals(&self) -> &'static [Action] {
-        &[Action::GoToScreen]
+        &[Action::GoToScreen, Action::PinBaseline]
     }
 
     fn hints(&self, app: &App) -> Vec<Hint> {

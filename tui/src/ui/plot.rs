@@ -109,6 +109,9 @@ pub struct Plot {
     pub vertical: Vec<Mark>,
     /// Horizontal reference lines (comfort thresholds).
     pub horizontal: Vec<Mark>,
+    /// The pinned baseline's lines (`b`), drawn dimmed under `series` and named once in
+    /// the legend; empty without a baseline.
+    pub baseline: Vec<Series>,
 }
 
 /// `bounds` made non-empty and finite.
@@ -322,6 +325,14 @@ impl Widget for PlotWidget<'_> {
             legend.push(Span::styled(format!(" {symbol} "), theme.series(i)));
             legend.push(Span::styled(s.name.clone(), theme.text()));
         }
+        if !plot.baseline.is_empty() {
+            let symbol = baseline_symbol(theme, self.ascii);
+            legend.push(Span::styled(
+                format!(" {symbol}{symbol} "),
+                theme.baseline(),
+            ));
+            legend.push(Span::styled("baseline", theme.text()));
+        }
         buf.set_line(inner.x, inner.y, &Line::from(legend), inner.width);
 
         let label_width = plot
@@ -408,44 +419,58 @@ impl Widget for PlotWidget<'_> {
                 }
             }
         }
-        // The data.
-        let mut raster = Raster::new(canvas.width as usize, canvas.height as usize, self.ascii);
-        let (dots_x, dots_y) = raster.dots();
-        let to_dots = |(x, y): (f64, f64)| {
-            (
-                (x - x0) / (x1 - x0) * (dots_x - 1.0),
-                (y1 - y) / (y1 - y0) * (dots_y - 1.0),
-            )
-        };
-        for (i, s) in plot.series.iter().enumerate() {
-            let mut previous: Option<(f64, f64)> = None;
-            for &p in &s.points {
-                if !(p.0.is_finite() && p.1.is_finite()) {
-                    previous = None;
-                    continue;
+        // The data: the baseline's lines first, so that the current ones are drawn over them.
+        let rasterise = |series: &[Series]| {
+            let mut raster = Raster::new(canvas.width as usize, canvas.height as usize, self.ascii);
+            let (dots_x, dots_y) = raster.dots();
+            let to_dots = |(x, y): (f64, f64)| {
+                (
+                    (x - x0) / (x1 - x0) * (dots_x - 1.0),
+                    (y1 - y) / (y1 - y0) * (dots_y - 1.0),
+                )
+            };
+            for (i, s) in series.iter().enumerate() {
+                let mut previous: Option<(f64, f64)> = None;
+                for &p in &s.points {
+                    if !(p.0.is_finite() && p.1.is_finite()) {
+                        previous = None;
+                        continue;
+                    }
+                    let d = to_dots(p);
+                    match previous {
+                        Some(q) => raster.segment(q, d, i),
+                        None => raster.set(d.0.round(), d.1.round(), i),
+                    }
+                    previous = Some(d);
                 }
-                let d = to_dots(p);
-                match previous {
-                    Some(q) => raster.segment(q, d, i),
-                    None => raster.set(d.0.round(), d.1.round(), i),
-                }
-                previous = Some(d);
             }
-        }
-        for cy in 0..raster.height {
-            for cx in 0..raster.width {
-                let cell = cy * raster.width + cx;
-                let Some(series) = raster.owner[cell] else {
-                    continue;
-                };
-                let symbol = if self.ascii {
-                    SERIES_SYMBOLS[series % SERIES_SYMBOLS.len()]
-                } else {
-                    char::from_u32(0x2800 + u32::from(raster.bits[cell])).unwrap_or(' ')
-                };
-                buf[(canvas.x + cx as u16, canvas.y + cy as u16)]
-                    .set_char(symbol)
-                    .set_style(theme.series(series));
+            raster
+        };
+        let baseline = rasterise(&plot.baseline);
+        let current = rasterise(&plot.series);
+        for cy in 0..current.height {
+            for cx in 0..current.width {
+                let cell = cy * current.width + cx;
+                let position = (canvas.x + cx as u16, canvas.y + cy as u16);
+                if let Some(series) = current.owner[cell] {
+                    let symbol = if self.ascii {
+                        SERIES_SYMBOLS[series % SERIES_SYMBOLS.len()]
+                    } else {
+                        char::from_u32(0x2800 + u32::from(current.bits[cell])).unwrap_or(' ')
+                    };
+                    buf[position]
+                        .set_char(symbol)
+                        .set_style(theme.series(series));
+                } else if baseline.owner[cell].is_some() {
+                    // Dimmed Braille in colour; without colour (or in ASCII) Braille would
+                    // look like a current line, so a dot of its own marks the baseline.
+                    let symbol = if theme.color && !self.ascii {
+                        char::from_u32(0x2800 + u32::from(baseline.bits[cell])).unwrap_or(' ')
+                    } else {
+                        baseline_symbol(theme, self.ascii)
+                    };
+                    buf[position].set_char(symbol).set_style(theme.baseline());
+                }
             }
         }
         // Labels of the vertical marks along the top row, where they fit.
@@ -484,6 +509,16 @@ impl Widget for PlotWidget<'_> {
         if title_x >= free_from {
             buf.set_string(title_x, ticks_row, title, theme.dim());
         }
+    }
+}
+
+/// The character of a baseline line where Braille cannot tell it from a current one (and
+/// of its legend entry): `.` in ASCII, `·` otherwise; a Braille pair in colour.
+fn baseline_symbol(theme: Theme, ascii: bool) -> char {
+    match (ascii, theme.color) {
+        (true, _) => '.',
+        (false, false) => '·',
+        (false, true) => '⠒',
     }
 }
 
@@ -562,9 +597,19 @@ fn draw_svg(
         }
     }
     let clip = |p: (f64, f64)| (px(p.0.clamp(x0, x1)), py(p.1.clamp(y0.min(y1), y0.max(y1))));
-    for (i, s) in plot.series.iter().enumerate() {
-        let (r, g, b) = series_rgb(i);
-        let colour = RGBColor(r, g, b);
+    // The baseline's lines first, thin and in the series' hue faded towards white, under
+    // the current ones; each has its own legend row, after the current lines'.
+    let lines = plot
+        .baseline
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s, faded(series_rgb(i)), 1, format!("{} (baseline)", s.name)))
+        .chain(plot.series.iter().enumerate().map(|(i, s)| {
+            let (r, g, b) = series_rgb(i);
+            (s, RGBColor(r, g, b), 2, s.name.clone())
+        }));
+    let current = plot.series.len();
+    for (row, (s, colour, width, name)) in lines.enumerate() {
         let mut run: Vec<(i32, i32)> = Vec::new();
         for p in &s.points {
             if p.0.is_finite() && p.1.is_finite() {
@@ -572,25 +617,38 @@ fn draw_svg(
             } else if !run.is_empty() {
                 root.draw(&PathElement::new(
                     std::mem::take(&mut run),
-                    colour.stroke_width(2),
+                    colour.stroke_width(width),
                 ))?;
             }
         }
         if !run.is_empty() {
-            root.draw(&PathElement::new(run, colour.stroke_width(2)))?;
+            root.draw(&PathElement::new(run, colour.stroke_width(width)))?;
         }
-        let y = top + 16 * i32::try_from(i).unwrap_or(0) + 4;
+        // Current lines on the first legend rows, baseline ones after them.
+        let slot = if row < plot.baseline.len() {
+            current + row
+        } else {
+            row - plot.baseline.len()
+        };
+        let y = top + 16 * i32::try_from(slot).unwrap_or(0) + 4;
         root.draw(&PathElement::new(
             vec![(left + w - 200, y + 6), (left + w - 180, y + 6)],
-            colour.stroke_width(2),
+            colour.stroke_width(width),
         ))?;
-        root.draw(&Text::new(s.name.clone(), (left + w - 175, y), font(12)))?;
+        root.draw(&Text::new(name, (left + w - 175, y), font(12)))?;
     }
     Ok(())
 }
 
+/// A colour two thirds of the way to white: the SVG's baseline lines.
+fn faded((r, g, b): (u8, u8, u8)) -> RGBColor {
+    let fade = |c: u8| 255 - (255 - c) / 3;
+    RGBColor(fade(r), fade(g), fade(b))
+}
+
 /// The plotted data as CSV: one block per series (`series,x,y`), in the values the axes
-/// label (10^x on a log axis).
+/// label (10^x on a log axis); the baseline's series after the current ones, named
+/// `baseline <name>`.
 pub fn to_csv(plot: &Plot) -> String {
     let value = |axis: &Axis, v: f64| if axis.log { 10f64.powf(v) } else { v };
     let mut out = format!(
@@ -598,12 +656,17 @@ pub fn to_csv(plot: &Plot) -> String {
         csv_field(&plot.x.title),
         csv_field(&plot.y.title)
     );
-    for s in &plot.series {
+    let named = plot.series.iter().map(|s| (s.name.clone(), s)).chain(
+        plot.baseline
+            .iter()
+            .map(|s| (format!("baseline {}", s.name), s)),
+    );
+    for (name, s) in named {
         for &(x, y) in &s.points {
             let _ = writeln!(
                 out,
                 "{},{},{}",
-                csv_field(&s.name),
+                csv_field(&name),
                 number(value(&plot.x, x)),
                 number(value(&plot.y, y))
             );
@@ -657,6 +720,7 @@ mod tests {
             }],
             vertical: vec![],
             horizontal: vec![],
+            baseline: vec![],
         };
         let svg = to_svg(&plot, 400, 300).unwrap();
         assert!(svg.starts_with("<svg"), "{svg}");

@@ -117,6 +117,10 @@ const COMPARED_WIDTH: u16 = 2 + 28 + 2 * (9 + 9 + 7);
 
 /// Draws the screen.
 pub fn render(app: &App, frame: &mut Frame, area: Rect) {
+    if app.baseline.is_some() {
+        render_with_baseline(app, frame, area);
+        return;
+    }
     if app.results.passive.is_some() {
         render_compared(app, frame, area);
         return;
@@ -302,22 +306,231 @@ fn render_compared(app: &App, frame: &mut Frame, area: Rect) {
                 theme.key(),
             ),
         ];
-        for band in &COMFORT_BANDS {
-            let in_controlled = band.contains(jc.weighted_acceleration_rms);
-            let in_passive = band.contains(jp.weighted_acceleration_rms);
-            let mark = match (in_controlled, in_passive) {
+        lines.extend(band_lines(
+            app,
+            jc.weighted_acceleration_rms,
+            jp.weighted_acceleration_rms,
+        ));
+        render_comfort(app, frame, comfort, lines);
+    }
+    render_sweep(app, frame, charts);
+}
+
+/// The comfort bands, marked ▶ where `now` falls and ▷ where `other` does.
+fn band_lines(app: &App, now: f64, other: f64) -> Vec<Line<'static>> {
+    let theme = app.theme();
+    COMFORT_BANDS
+        .iter()
+        .map(|band| {
+            let mark = match (band.contains(now), band.contains(other)) {
                 (true, true) => "▶▷",
                 (true, false) => "▶ ",
                 (false, true) => "▷ ",
                 (false, false) => "  ",
             };
             let text = format!("{mark} {:<11}{}", band.range_text(), band.short);
-            lines.push(if mark.trim().is_empty() {
+            if mark.trim().is_empty() {
                 Line::styled(text, theme.dim())
             } else {
                 Line::styled(text, theme.key())
-            });
+            }
+        })
+        .collect()
+}
+
+/// One column of the table with a baseline: figures, or the change in % from one column
+/// of figures to another (by their place in the group).
+enum Column<'a> {
+    /// A heading, the CSV column's suffix, and the metrics shown (None: `-`).
+    Figures(&'static str, &'static str, Option<&'a RideMetrics>),
+    /// From, to, and the CSV column's suffix.
+    Change(usize, usize, &'static str),
+}
+
+impl Column<'_> {
+    fn width(&self) -> usize {
+        match self {
+            Column::Figures(..) => 9,
+            Column::Change(..) => 7,
         }
+    }
+}
+
+/// The columns of one group (spectral or time) with a baseline: the baseline, the design in
+/// force and the change; with a controller, the passive car and the controlled one and
+/// their change first, then the baseline and the change from it to the controlled car.
+fn baseline_columns(app: &App, spectral: bool) -> Vec<Column<'_>> {
+    fn pick(a: &Analysis, spectral: bool) -> Option<&RideMetrics> {
+        if spectral {
+            a.spectral_metrics().ok().flatten()
+        } else {
+            Some(&a.time_metrics)
+        }
+    }
+    let pick = |a| pick(a, spectral);
+    let now = pick(&app.results.analysis);
+    let base = app
+        .baseline
+        .as_ref()
+        .and_then(|b| pick(&b.results.analysis));
+    match app.results.passive.as_deref() {
+        Some(passive) => vec![
+            Column::Figures("passive", "passive", pick(passive)),
+            Column::Figures("control", "controlled", now),
+            Column::Change(0, 1, "change_pct"),
+            Column::Figures("base", "baseline", base),
+            Column::Change(3, 1, "change_vs_baseline_pct"),
+        ],
+        None => vec![
+            Column::Figures("base", "baseline", base),
+            Column::Figures("now", "", now),
+            Column::Change(0, 1, "change_vs_baseline_pct"),
+        ],
+    }
+}
+
+/// The cells of `row` in `columns`, as the table shows them.
+fn baseline_cells(columns: &[Column<'_>], row: &Row) -> Vec<String> {
+    let figures = |i: usize| match columns.get(i) {
+        Some(Column::Figures(_, _, m)) => *m,
+        _ => None,
+    };
+    columns
+        .iter()
+        .map(|c| match c {
+            Column::Figures(_, _, m) => m.map_or("-".to_string(), |m| row.format(m)),
+            Column::Change(from, to, _) => match (figures(*from), figures(*to)) {
+                (Some(before), Some(after)) => change(row, before, after),
+                _ => String::new(),
+            },
+        })
+        .collect()
+}
+
+/// The heading rows and the metric rows of the table with a baseline.
+fn baseline_table(
+    app: &App,
+    groups: &[(&str, Vec<Column<'_>>)],
+    group_width: usize,
+) -> Vec<Line<'static>> {
+    let theme = app.theme();
+    let mut head = format!("{:<28}", "");
+    let mut columns = format!("{:<28}", "");
+    for (name, group) in groups {
+        let _ = write!(head, "{:─^group_width$}", format!(" {name} "));
+        for c in group {
+            let width = c.width();
+            let heading = match c {
+                Column::Figures(heading, ..) => *heading,
+                Column::Change(_, _, suffix) if suffix.contains("baseline") => "Δ%base",
+                Column::Change(..) => "Δ%",
+            };
+            let _ = write!(columns, "{heading:>width$}");
+        }
+    }
+    let mut lines = vec![
+        Line::styled(head, theme.dim()),
+        Line::styled(columns, theme.dim()),
+    ];
+    for row in rows() {
+        let mut text = format!("{:<28}", row.heading());
+        for (_, group) in groups {
+            for (c, cell) in group.iter().zip(baseline_cells(group, row)) {
+                let width = c.width();
+                let _ = write!(text, "{cell:>width$}");
+            }
+        }
+        lines.push(Line::raw(text));
+    }
+    lines
+}
+
+/// The screen with a baseline pinned: each group of figures gets the baseline's column and
+/// the change from it in %, after the passive comparison when a controller is on. Where
+/// both groups do not fit (a controller at 80 columns) the group comfort is judged by is
+/// shown, and a line says where the other is; the comfort box goes under the table as one
+/// line when there is no room beside it.
+fn render_with_baseline(app: &App, frame: &mut Frame, area: Rect) {
+    let theme = app.theme();
+    let baseline = app.baseline.as_ref().expect("a baseline is pinned");
+    let now = &app.results.analysis;
+    let before = &baseline.results.analysis;
+    let spectral = ("spectral", baseline_columns(app, true));
+    let time = ("time", baseline_columns(app, false));
+    let group_width: usize = time.1.iter().map(Column::width).sum();
+    let both = 30 + 2 * group_width <= usize::from(area.width);
+    let judged_spectral = matches!(now.spectral_metrics(), Ok(Some(_)));
+    let (groups, hidden) = if both {
+        (vec![spectral, time], None)
+    } else if judged_spectral {
+        (vec![spectral], Some("time"))
+    } else {
+        (vec![time], Some("spectral"))
+    };
+    let table_width = 30 + groups.len() * group_width;
+    let beside = usize::from(area.width) >= table_width + 32;
+    let mut lines = baseline_table(app, &groups, group_width);
+    let (b, n) = (&before.time_metrics, &now.time_metrics);
+    lines.push(Line::raw(format!(
+        "first lift-off, baseline → now: front {} → {}, rear {} → {}",
+        first(b.front_first_lift_off),
+        first(n.front_first_lift_off),
+        first(b.rear_first_lift_off),
+        first(n.rear_first_lift_off)
+    )));
+    if let Some(hidden) = hidden {
+        lines.push(Line::styled(
+            format!(
+                "{hidden} figures: {} columns or more, or e (export)",
+                30 + 2 * group_width
+            ),
+            theme.dim(),
+        ));
+    }
+    let (jb, jn) = (judged(before), judged(now));
+    if !beside {
+        let passive = compared(app).map_or(String::new(), |(p, _, _)| {
+            format!(" (passive {})", p.comfort)
+        });
+        lines.push(Line::styled(
+            format!(
+                "ISO 2631-1: baseline {} → now {}{passive}",
+                jb.comfort, jn.comfort
+            ),
+            theme.key(),
+        ));
+    }
+    let height = u16::try_from(lines.len() + 2).unwrap_or(u16::MAX);
+    let [top, charts] =
+        Layout::vertical([Constraint::Length(height), Constraint::Min(0)]).areas(area);
+    let [table, comfort] = if beside {
+        Layout::horizontal([Constraint::Min(48), Constraint::Length(32)]).areas(top)
+    } else {
+        [top, Rect::default()]
+    };
+    frame.render_widget(
+        Paragraph::new(lines).block(Block::bordered().border_style(theme.dim()).title(
+            Span::styled(
+                format!("{}, vs baseline ", title(app).trim_end()),
+                theme.title(),
+            ),
+        )),
+        table,
+    );
+    if beside {
+        let mut lines = vec![
+            Line::raw(format!("a_w, {}:", acceleration_unit())),
+            Line::raw(format!("▷ baseline {:.3}", jb.weighted_acceleration_rms)),
+            Line::styled(
+                format!("▶ now      {:.3}", jn.weighted_acceleration_rms),
+                theme.key(),
+            ),
+        ];
+        lines.extend(band_lines(
+            app,
+            jn.weighted_acceleration_rms,
+            jb.weighted_acceleration_rms,
+        ));
         render_comfort(app, frame, comfort, lines);
     }
     render_sweep(app, frame, charts);
@@ -369,9 +582,16 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
         label: "V".into(),
     }];
     let (comfort_series, load_series) = sweep_series(sweep, passive, app.params.control.law.key());
+    // The baseline's own curves (controlled, if it had a controller), without its passive
+    // twin's: the passive car is the current one's.
+    let (comfort_baseline, load_baseline) = match app.baseline.as_ref().map(|b| &b.results.sweep) {
+        Some(Ok(Some(before))) => sweep_series(before, &[], ""),
+        _ => (Vec::new(), Vec::new()),
+    };
     let (_, top) = range_or(
         comfort_series
             .iter()
+            .chain(&comfort_baseline)
             .flat_map(|s| s.points.iter().map(|p| p.1)),
         (0.0, 1.0),
     );
@@ -385,6 +605,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
     let (_, load_top) = range_or(
         load_series
             .iter()
+            .chain(&load_baseline)
             .flat_map(|s| s.points.iter().map(|p| p.1)),
         (0.0, 1.0),
     );
@@ -398,6 +619,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
                 series: comfort_series,
                 vertical: now.clone(),
                 horizontal: thresholds,
+                baseline: comfort_baseline,
             },
         ),
         (
@@ -409,6 +631,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
                 series: load_series,
                 vertical: now,
                 horizontal: Vec::new(),
+                baseline: load_baseline,
             },
         ),
     ]
@@ -462,6 +685,9 @@ pub fn csv(app: &App) -> String {
         |m: &Option<RideMetrics>| m.as_ref().map(|m| m.comfort.clone()).unwrap_or_default();
     let spectral = spectral_of(a);
     let mut out = String::new();
+    if app.baseline.is_some() {
+        return baseline_csv(app);
+    }
     if let Some(passive) = app.results.passive.as_deref() {
         let passive_spectral = spectral_of(passive);
         out.push_str(
@@ -515,6 +741,51 @@ pub fn csv(app: &App) -> String {
     out
 }
 
+/// The metrics as CSV with a baseline: the columns of the screen's table, both groups.
+fn baseline_csv(app: &App) -> String {
+    let groups = [
+        ("spectral", baseline_columns(app, true)),
+        ("time", baseline_columns(app, false)),
+    ];
+    let mut out = String::from("quantity");
+    for (name, group) in &groups {
+        for c in group {
+            let suffix = match c {
+                Column::Figures(_, suffix, _) | Column::Change(_, _, suffix) => *suffix,
+            };
+            if suffix.is_empty() {
+                let _ = write!(out, ",{name}");
+            } else {
+                let _ = write!(out, ",{name}_{suffix}");
+            }
+        }
+    }
+    out.push('\n');
+    for row in rows() {
+        let _ = write!(out, "\"{}\"", row.heading());
+        for (_, group) in &groups {
+            for cell in baseline_cells(group, row) {
+                let cell = if cell == "-" { String::new() } else { cell };
+                let _ = write!(out, ",{}", cell.replace('—', ""));
+            }
+        }
+        out.push('\n');
+    }
+    out.push_str("comfort");
+    for (_, group) in &groups {
+        for c in group {
+            match c {
+                Column::Figures(_, _, Some(m)) => {
+                    let _ = write!(out, ",\"{}\"", m.comfort);
+                }
+                _ => out.push(','),
+            }
+        }
+    }
+    out.push('\n');
+    out
+}
+
 /// The Ride screen in the tab list.
 pub const SCREEN: Screen = Screen(&Ride);
 
@@ -536,7 +807,7 @@ impl View for Ride {
 
     fn footer_globals(&self) -> &'static [Action] {
         // A new seed is a new random road: the figures here are the ones it changes.
-        &[Action::NewSeed, Action::GoToScreen]
+        &[Action::NewSeed, Action::GoToScreen, Action::PinBaseline]
     }
 
     fn update(&self, _app: &mut App, _action: Action) -> Outcome {

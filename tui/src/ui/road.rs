@@ -116,6 +116,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
         }],
         vertical: Vec::new(),
         horizontal: Vec::new(),
+        baseline: Vec::new(),
     };
     let mut series = Vec::new();
     let mut wavenumbers: Vec<f64> = Vec::new();
@@ -179,6 +180,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
             })
             .unwrap_or_default(),
         horizontal: Vec::new(),
+        baseline: Vec::new(),
     };
     vec![("profile", profile), ("psd", psd)]
 }

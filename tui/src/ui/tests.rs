@@ -516,6 +516,7 @@ fn decade_gridlines_are_drawn_where_the_decades_fall() {
         series: Vec::new(),
         vertical: Vec::new(),
         horizontal: Vec::new(),
+        baseline: Vec::new(),
     };
     let area = ratatui::layout::Rect::new(0, 0, 60, 10);
     let mut buffer = ratatui::buffer::Buffer::empty(area);

@@ -73,6 +73,12 @@ impl Theme {
         self.fg(Color::Yellow)
     }
 
+    /// A pinned baseline's lines on a chart and its columns in a table: dimmer than
+    /// any current line (without colour, charts mark it with a dot of its own).
+    pub fn baseline(self) -> Style {
+        self.fg(Color::DarkGray)
+    }
+
     /// The colour of chart series number `index`.
     pub fn series(self, index: usize) -> Style {
         self.fg(SERIES[index % SERIES.len()])

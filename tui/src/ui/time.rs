@@ -3,6 +3,7 @@
 
 use halfcar_core::Signal;
 use halfcar_core::model::SIGNALS;
+use halfcar_core::simulation::TimeResponse;
 use halfcar_core::vocabulary::{self, symbol};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -110,13 +111,23 @@ pub fn render(app: &App, frame: &mut Frame, area: Rect) {
     draw_plots(app, frame, &plots, rows.iter().copied());
 }
 
-/// The whole run's time span, s.
+/// The whole run's time span, s: with a baseline, the span that covers both runs (each is
+/// drawn on its own time, which differs with the road length or the speed).
 fn run_span(app: &App) -> (f64, f64) {
-    let t = &app.results.analysis.time_response.time;
-    (
-        t.first().copied().unwrap_or(0.0),
-        t.last().copied().unwrap_or(1.0),
-    )
+    let span = |t: &[f64]| {
+        (
+            t.first().copied().unwrap_or(0.0),
+            t.last().copied().unwrap_or(1.0),
+        )
+    };
+    let now = span(&app.results.analysis.time_response.time);
+    match &app.baseline {
+        Some(b) => {
+            let before = span(&b.results.analysis.time_response.time);
+            (now.0.min(before.0), now.1.max(before.1))
+        }
+        None => now,
+    }
 }
 
 /// The visible window (start, end), s.
@@ -127,38 +138,52 @@ pub fn window(app: &App) -> (f64, f64) {
     }
 }
 
-/// One chart per display unit of the shown signals, over the window.
+/// One chart per display unit of the shown signals, over the window; with a baseline, its
+/// run of each signal under the current one, on its own time.
 pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
-    let response = &app.results.analysis.time_response;
     let (t0, t1) = window(app);
-    let mut groups: Vec<(&'static str, Vec<Series>)> = Vec::new();
-    for (i, signal) in Signal::ALL.iter().enumerate() {
-        if !app.time.shown[i] {
-            continue;
-        }
-        let (unit, factor) = display_unit(*signal);
-        let points: Vec<(f64, f64)> = response
+    // The signal's values over the window, in its display unit.
+    let curve = |response: &TimeResponse, i: usize, factor: f64| -> Vec<(f64, f64)> {
+        response
             .time
             .iter()
             .zip(&response.values)
             .filter(|(t, _)| (t0..=t1).contains(*t))
             .map(|(t, v)| (*t, v[i] * factor))
-            .collect();
+            .collect()
+    };
+    let mut groups: Vec<(&'static str, Vec<Series>, Vec<Series>)> = Vec::new();
+    for (i, signal) in Signal::ALL.iter().enumerate() {
+        if !app.time.shown[i] {
+            continue;
+        }
+        let (unit, factor) = display_unit(*signal);
+        // The list beside the chart gives each symbol's key.
+        let name = symbol(*signal).to_string();
         let series = Series {
-            // The list beside the chart gives each symbol's key.
-            name: symbol(*signal).to_string(),
-            points,
+            name: name.clone(),
+            points: curve(&app.results.analysis.time_response, i, factor),
         };
+        let baseline = app.baseline.as_ref().map(|b| Series {
+            name,
+            points: curve(&b.results.analysis.time_response, i, factor),
+        });
         match groups.iter_mut().find(|g| g.0 == unit) {
-            Some(group) => group.1.push(series),
-            None => groups.push((unit, vec![series])),
+            Some(group) => {
+                group.1.push(series);
+                group.2.extend(baseline);
+            }
+            None => groups.push((unit, vec![series], baseline.into_iter().collect())),
         }
     }
     groups
         .into_iter()
-        .map(|(unit, series)| {
+        .map(|(unit, series, baseline)| {
             let y = range_or(
-                series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
+                series
+                    .iter()
+                    .chain(&baseline)
+                    .flat_map(|s| s.points.iter().map(|p| p.1)),
                 (-1.0, 1.0),
             );
             (
@@ -170,6 +195,7 @@ pub fn plots(app: &App) -> Vec<(&'static str, Plot)> {
                     series,
                     vertical: Vec::new(),
                     horizontal: Vec::new(),
+                    baseline,
                 },
             )
         })
@@ -217,13 +243,16 @@ pub const SIGNAL_LIST: [Binding; 2] = [
 const BINDINGS: &[Binding] = &[
     SIGNAL_LIST[0],
     SIGNAL_LIST[1],
+    // One binding for the zoom and the whole run, so that the help keeps to 80×24 with
+    // the baseline's global keys; the footer names + and -, the help all three.
     Binding {
         keys: &[
             (Key::Char('+'), Action::ZoomIn),
             (Key::Char('='), Action::ZoomIn),
             (Key::Char('-'), Action::ZoomOut),
+            (Key::Char('0'), Action::WholeRun),
         ],
-        what: "zoom in, zoom out",
+        what: "zoom in, zoom out, the whole run",
         hint: Some(hint(&[Key::Char('+'), Key::Char('-')], "", "zoom")),
     },
     Binding {
@@ -235,11 +264,6 @@ const BINDINGS: &[Binding] = &[
         ],
         what: "pan along time when zoomed",
         hint: Some(hint(&[Key::Char('h'), Key::Char('l')], "", "pan")),
-    },
-    Binding {
-        keys: &[(Key::Char('0'), Action::WholeRun)],
-        what: "the whole run",
-        hint: Some(hint(&[Key::Char('0')], "", "all")),
     },
 ];
 
@@ -257,6 +281,10 @@ impl View for Time {
 
     fn bindings(&self) -> &'static [Binding] {
         BINDINGS
+    }
+
+    fn footer_globals(&self) -> &'static [Action] {
+        &[Action::PinBaseline]
     }
 
     fn update(&self, app: &mut App, action: Action) -> Outcome {
