@@ -65,7 +65,17 @@ pub fn change(before: f64, after: f64) -> Option<f64> {
     (before != 0.0 && change.is_finite()).then_some(change)
 }
 
-/// [`change`] as a table shows it: signed, one decimal, `-` where undefined.
+/// [`change`] as a table shows it: signed, one decimal below ±100 % and whole percent from
+/// there (so that a cell keeps to five characters up to ±9999 %), `-` where undefined.
 pub fn change_text(before: f64, after: f64) -> String {
-    change(before, after).map_or_else(|| "-".to_string(), |c| format!("{c:+.1}"))
+    change(before, after).map_or_else(
+        || "-".to_string(),
+        |c| {
+            if c.abs() < 99.95 {
+                format!("{c:+.1}")
+            } else {
+                format!("{c:+.0}")
+            }
+        },
+    )
 }

@@ -134,7 +134,7 @@ fn row_text(i: usize, m: &Mode, before: Option<&[Mode]>) -> String {
         );
     };
     let base = before.iter().find(|b| b.label == m.label);
-    let mut text = format!(" {} {:<15} ", i + 1, m.label.key());
+    let mut text = format!(" {} {:<15}", i + 1, m.label.key());
     for (quantity, decimals) in QUANTITIES {
         let now = quantity(m);
         let _ = write!(text, "{now:>7.decimals$}");

@@ -412,12 +412,21 @@ fn baseline_table(
     app: &App,
     groups: &[(&str, Vec<Column<'_>>)],
     group_width: usize,
+    hidden: Option<&str>,
 ) -> Vec<Line<'static>> {
     let theme = app.theme();
     let mut head = format!("{:<28}", "");
     let mut columns = format!("{:<28}", "");
     for (name, group) in groups {
-        let _ = write!(head, "{:─^group_width$}", format!(" {name} "));
+        // The group left out says where it is, in the heading of the one shown.
+        let name = match hidden {
+            Some(hidden) => format!(
+                " {name} · {hidden}: ≥{} columns, or e ",
+                30 + 2 * group_width
+            ),
+            None => format!(" {name} "),
+        };
+        let _ = write!(head, "{name:─^group_width$}");
         for c in group {
             let width = c.width();
             let heading = match c {
@@ -469,7 +478,7 @@ fn render_with_baseline(app: &App, frame: &mut Frame, area: Rect) {
     };
     let table_width = 30 + groups.len() * group_width;
     let beside = usize::from(area.width) >= table_width + 32;
-    let mut lines = baseline_table(app, &groups, group_width);
+    let mut lines = baseline_table(app, &groups, group_width, hidden);
     let (b, n) = (&before.time_metrics, &now.time_metrics);
     lines.push(Line::raw(format!(
         "first lift-off, baseline → now: front {} → {}, rear {} → {}",
@@ -478,23 +487,20 @@ fn render_with_baseline(app: &App, frame: &mut Frame, area: Rect) {
         first(b.rear_first_lift_off),
         first(n.rear_first_lift_off)
     )));
-    if let Some(hidden) = hidden {
-        lines.push(Line::styled(
-            format!(
-                "{hidden} figures: {} columns or more, or e (export)",
-                30 + 2 * group_width
-            ),
-            theme.dim(),
-        ));
-    }
     let (jb, jn) = (judged(before), judged(now));
     if !beside {
-        let passive = compared(app).map_or(String::new(), |(p, _, _)| {
-            format!(" (passive {})", p.comfort)
-        });
+        if let Some((p, c, _)) = compared(app) {
+            lines.push(Line::styled(
+                format!(
+                    "ISO 2631-1, passive → control: {} → {}",
+                    p.comfort, c.comfort
+                ),
+                theme.key(),
+            ));
+        }
         lines.push(Line::styled(
             format!(
-                "ISO 2631-1: baseline {} → now {}{passive}",
+                "ISO 2631-1, baseline → now: {} → {}",
                 jb.comfort, jn.comfort
             ),
             theme.key(),

@@ -1110,3 +1110,263 @@ fn the_readme_key_table_is_the_declaration() {
          screen's bindings); rerun with UPDATE_README=1 to rewrite it. Expected:\n{expected}"
     );
 }
+
+/// Types `value` (in the form's display unit) into the Vehicle form's field `key`.
+fn set_vehicle_field(app: &mut App, key: &str, value: &str) {
+    let row = fields::vehicle_screen_fields()
+        .iter()
+        .position(|f| f.key == key)
+        .expect("a Vehicle field");
+    let script = format!("1g{}<Enter><C-u>{value}<Enter>", "<Down>".repeat(row));
+    keys(app, &script);
+    assert!(app.editor.is_none(), "{key} = {value} applied");
+}
+
+/// Doubles the Vehicle form's field `key` (the teacher's "double the damping").
+fn double_vehicle_field(app: &mut App, key: &str) {
+    let field = fields::vehicle_screen_fields()
+        .into_iter()
+        .find(|f| f.key == key)
+        .expect("a Vehicle field");
+    let value: f64 = field.display_value(&app.params).parse().expect("a number");
+    set_vehicle_field(app, key, &(2.0 * value).to_string());
+}
+
+/// The defaults pinned, then both dampers doubled.
+fn doubled_damping_over_a_baseline() -> App {
+    let mut app = app();
+    keys(&mut app, "b");
+    double_vehicle_field(&mut app, "front.damping");
+    double_vehicle_field(&mut app, "rear.damping");
+    keys(&mut app, "<Esc>");
+    app
+}
+
+#[test]
+fn b_pins_the_design_an_edit_leaves_it_and_capital_b_clears_it() {
+    let mut app = app();
+    keys(&mut app, "b");
+    let (text, kind) = app.status.clone().expect("a status");
+    assert_eq!(kind, StatusKind::Ok);
+    assert_eq!(text, "baseline pinned: the defaults (B clears it)");
+    let pinned = app.baseline.clone().expect("pinned");
+    assert_eq!(pinned.params, Parameters::default());
+    double_vehicle_field(&mut app, "front.damping");
+    assert_eq!(app.params.vehicle.front_damping, 1000.0);
+    // The edit changed the design in force only.
+    let baseline = app.baseline.as_ref().expect("still pinned");
+    assert_eq!(baseline.params, Parameters::default());
+    let defaults = Results::compute(&Parameters::default(), None).unwrap();
+    assert_eq!(
+        baseline.results.analysis.modes().unwrap(),
+        defaults.analysis.modes().unwrap()
+    );
+    assert_ne!(
+        app.results.analysis.modes().unwrap(),
+        defaults.analysis.modes().unwrap()
+    );
+    // Pinning again replaces it, and names what differs from the defaults.
+    keys(&mut app, "b");
+    let (text, _) = app.status.clone().unwrap();
+    assert!(
+        text.starts_with("baseline replaced: front.damping 1"),
+        "{text}"
+    );
+    assert_eq!(app.baseline.as_ref().unwrap().params, app.params);
+    keys(&mut app, "B");
+    assert!(app.baseline.is_none());
+    assert_eq!(app.status.clone().unwrap().0, "baseline cleared");
+    keys(&mut app, "B");
+    assert_eq!(
+        app.status.clone().unwrap().0,
+        "no baseline pinned (b pins one)"
+    );
+}
+
+#[test]
+fn the_modes_and_ride_changes_are_the_change_from_the_baseline_analysis() {
+    let app = doubled_damping_over_a_baseline();
+    // Both analyses again, independently of the UI's.
+    let before = Results::compute(&Parameters::default(), None).unwrap();
+    let now = Results::compute(&app.params, None).unwrap();
+    let mut app = app;
+    keys(&mut app, "5");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("[baseline]"), "{text}");
+    for m in now.analysis.modes().unwrap() {
+        let b = before
+            .analysis
+            .modes()
+            .unwrap()
+            .iter()
+            .find(|b| b.label == m.label)
+            .unwrap();
+        // One decimal below ±100 %, whole percent from there (the cells keep to 5 characters).
+        let expected = |now: f64, base: f64| {
+            let change = 100.0 * (now - base) / base;
+            if change.abs() < 99.95 {
+                format!("{change:+.1}")
+            } else {
+                format!("{change:+.0}")
+            }
+        };
+        let row = text
+            .lines()
+            .find(|l| l.contains(m.label.key()))
+            .expect("a row per mode");
+        let cells: Vec<&str> = row.trim_matches('│').split_whitespace().collect();
+        // number, label, then f now, base, Δ%, f_d now, base, Δ%, ζ now, base, Δ%.
+        let label_words = m.label.key().split_whitespace().count();
+        let cells = &cells[1 + label_words..];
+        assert_eq!(cells[0], format!("{:.3}", m.frequency_hz), "{row}");
+        assert_eq!(cells[1], format!("{:.3}", b.frequency_hz), "{row}");
+        assert_eq!(cells[2], expected(m.frequency_hz, b.frequency_hz), "{row}");
+        assert_eq!(
+            cells[8],
+            expected(m.damping_ratio, b.damping_ratio),
+            "{row}"
+        );
+        // Doubling both dampers doubles every ζ of this lightly damped car, about.
+        assert!(m.damping_ratio > 1.5 * b.damping_ratio, "{row}");
+    }
+    keys(&mut app, "6");
+    let text = screen(&app, 80, 24);
+    let shown = |m: &RideMetrics| format!("{:.4}", m.weighted_acceleration_rms);
+    let (b, n) = (ride::judged(&before.analysis), ride::judged(&now.analysis));
+    let (sb, sn) = (shown(b), shown(n));
+    let change = 100.0 * (sn.parse::<f64>().unwrap() - sb.parse::<f64>().unwrap())
+        / sb.parse::<f64>().unwrap();
+    let row = text
+        .lines()
+        .find(|l| l.contains("Wk-weighted a_w"))
+        .expect("a_w row");
+    assert!(
+        row.contains(&format!("{sb}   {sn}")) && row.contains(&format!("{change:+.1}")),
+        "{row} ({sb} → {sn}, {change:+.1})"
+    );
+}
+
+#[test]
+fn a_baseline_on_time_frequency_modes_and_ride() {
+    let mut app = doubled_damping_over_a_baseline();
+    for screen in ["3", "4", "5", "6"] {
+        keys(&mut app, screen);
+        let slug = app.screen.slug();
+        for (w, h) in [(80, 24), (120, 40)] {
+            let text = screen_text(&app, w, h);
+            assert!(text.contains("[baseline]"), "{slug} {w}x{h}\n{text}");
+            insta::assert_snapshot!(format!("{slug}_baseline_{w}x{h}"), text);
+        }
+    }
+    // The charts carry the baseline's curves, dimmed under the current ones.
+    for screen in ["3", "4", "6"] {
+        keys(&mut app, screen);
+        for (name, plot) in app.plots() {
+            assert_eq!(plot.baseline.len(), plot.series.len(), "{name}");
+            assert_ne!(plot.baseline, plot.series, "{name}");
+        }
+    }
+}
+
+#[test]
+fn a_baseline_beside_a_controller_keeps_the_passive_comparison() {
+    let mut app = app();
+    keys(&mut app, "b");
+    keys(&mut app, TO_LAW);
+    keys(&mut app, "l<Esc>6");
+    assert_eq!(app.params.control.law, ControlLaw::Skyhook);
+    let wide = screen(&app, 120, 40);
+    for heading in ["passive", "control", "base", "Δ%base", "time", "spectral"] {
+        assert!(wide.contains(heading), "{heading}\n{wide}");
+    }
+    insta::assert_snapshot!("ride_skyhook_baseline_120x40", wide);
+    // At 80 columns one group: the spectral one comfort is judged by, and where the other is.
+    let narrow = screen(&app, 80, 24);
+    assert!(
+        narrow.contains("spectral · time: ≥112 columns, or e"),
+        "{narrow}"
+    );
+    assert!(
+        narrow.contains("passive") && narrow.contains("Δ%base"),
+        "{narrow}"
+    );
+    insta::assert_snapshot!("ride_skyhook_baseline_80x24", narrow);
+}
+
+#[test]
+fn a_baseline_on_another_time_axis_is_drawn_on_its_own_and_files_keep_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = app();
+    keys(&mut app, "b");
+    let before_end = *app.results.analysis.time_response.time.last().unwrap();
+    // A slower car takes longer over the same road: a longer time axis.
+    let speed_row = fields::road_fields(&app.params)
+        .iter()
+        .position(|f| f.key == "road.speed")
+        .unwrap();
+    keys(
+        &mut app,
+        &format!("2g{}<Enter><C-u>10<Enter>", "<Down>".repeat(speed_row)),
+    );
+    assert_eq!(app.params.road.speed, 10.0);
+    let now_end = *app.results.analysis.time_response.time.last().unwrap();
+    assert!(now_end > 1.5 * before_end, "{now_end} vs {before_end}");
+    keys(&mut app, "3");
+    let plots = app.plots();
+    let (_, plot) = &plots[0];
+    assert!(plot.x.bounds.1 >= now_end && plot.x.bounds.0 <= 0.0);
+    let last = |s: &plot::Series| s.points.last().unwrap().0;
+    assert_eq!(last(&plot.baseline[0]), before_end);
+    assert_eq!(last(&plot.series[0]), now_end);
+    // Saving and opening a file changes the design in force, never the baseline.
+    let file = dir.path().join("slow.toml");
+    let path = file.display().to_string();
+    keys(&mut app, &format!("s<C-u>{path}<Enter>o<C-u>{path}<Enter>"));
+    assert_eq!(app.parameter_file, file);
+    let baseline = app.baseline.clone().expect("opening keeps the baseline");
+    assert_eq!(baseline.params, Parameters::default());
+    // Export: the charts' CSV and SVG and the tables carry the baseline.
+    app.export_dir = dir.path().to_path_buf();
+    keys(&mut app, "3e");
+    let read = |name: &str| std::fs::read_to_string(dir.path().join(name)).unwrap();
+    let csv = read("halfcar-time-displacement.csv");
+    let baseline_rows = csv.lines().filter(|l| l.starts_with("baseline ")).count();
+    assert_eq!(
+        baseline_rows,
+        3 * baseline.results.analysis.time_response.time.len(),
+        "three displacements of the whole baseline run"
+    );
+    assert!(read("halfcar-time-displacement.svg").contains("(baseline)"));
+    keys(&mut app, "4e5e6e");
+    assert!(read("halfcar-frequency-magnitude.csv").contains("\nbaseline y_v"));
+    let modes = read("halfcar-modes.csv");
+    let header: Vec<&str> = modes.lines().next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let first: Vec<&str> = modes.lines().nth(1).unwrap().split(',').collect();
+    let m = &app.results.analysis.modes().unwrap()[0];
+    let b = baseline
+        .results
+        .analysis
+        .modes()
+        .unwrap()
+        .iter()
+        .find(|b| b.label == m.label)
+        .unwrap();
+    let parsed = |name: &str| first[column(name)].parse::<f64>().unwrap();
+    assert_eq!(parsed("baseline_frequency_hz"), b.frequency_hz);
+    assert!(
+        (parsed("frequency_change_pct")
+            - 100.0 * (m.frequency_hz - b.frequency_hz) / b.frequency_hz)
+            .abs()
+            < 1e-9
+    );
+    let ride = read("halfcar-ride.csv");
+    assert!(
+        ride.starts_with(
+            "quantity,spectral_baseline,spectral,spectral_change_vs_baseline_pct,\
+             time_baseline,time,time_change_vs_baseline_pct\n"
+        ),
+        "{ride}"
+    );
+    assert!(read("halfcar-ride-comfort.csv").contains("\nbaseline a_w,"));
+}
