@@ -1370,3 +1370,83 @@ fn a_baseline_on_another_time_axis_is_drawn_on_its_own_and_files_keep_it() {
     );
     assert!(read("halfcar-ride-comfort.csv").contains("\nbaseline a_w,"));
 }
+
+#[test]
+fn baseline_lines_are_dimmed_in_colour_and_dotted_without() {
+    use ratatui::style::Color;
+    // Doubled damping against the defaults: the curves differ, so baseline cells show.
+    let plain_app = doubled_damping_over_a_baseline();
+    let mut coloured = App::new(Parameters::default(), None, Options::default());
+    keys(&mut coloured, "b");
+    double_vehicle_field(&mut coloured, "front.damping");
+    keys(&mut coloured, "3");
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|frame| coloured.render(frame)).unwrap();
+    let buffer = terminal.backend().buffer();
+    let braille = |s: &str| s.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c));
+    let dim_braille = buffer
+        .content()
+        .iter()
+        .filter(|c| c.fg == Color::DarkGray && braille(c.symbol()))
+        .count();
+    assert!(dim_braille > 20, "{dim_braille} dimmed Braille cells");
+    // Without colour a dot of its own, with --ascii a full stop: never a current symbol.
+    let mut app = plain_app;
+    keys(&mut app, "3");
+    let text = screen(&app, 120, 40);
+    assert!(text.matches('·').count() > 20, "{text}");
+    app.options.ascii = true;
+    let text = screen(&app, 120, 40);
+    assert!(
+        text.contains(". baseline") || text.contains(".. baseline"),
+        "{text}"
+    );
+    let chart_rows: Vec<&str> = text.lines().skip(3).take(14).collect();
+    assert!(
+        chart_rows.iter().any(|l| l.contains('.')),
+        "{}",
+        chart_rows.join("\n")
+    );
+}
+
+#[test]
+fn a_baseline_never_breaks_a_screen_whatever_the_two_designs_are() {
+    // Each pair: the design pinned, then the keys that make the current one.
+    let semi_active = format!("{TO_LAW}l<Down> ");
+    // From gillespie back through external, step and pothole to a bump (a shorter run).
+    let bump = "2ghhhh<Esc>".to_string();
+    let cases = [
+        (String::new(), semi_active.clone()),
+        (semi_active.clone(), format!("{TO_LAW}h<Esc>")),
+        (bump.clone(), "2gllll<Esc>".to_string()),
+        (String::new(), bump.clone()),
+    ];
+    let mut on_a_bump = app();
+    keys(&mut on_a_bump, &bump);
+    assert_eq!(on_a_bump.params.road.source, RoadSource::Bump);
+    for (pinned, then) in cases {
+        let mut app = app();
+        keys(&mut app, &pinned);
+        keys(&mut app, "<Esc>b");
+        let before = app.params.clone();
+        keys(&mut app, &then);
+        assert_eq!(app.baseline.as_ref().unwrap().params, before);
+        assert_ne!(app.params, before, "{then}");
+        for screen in ["3", "4", "5", "6"] {
+            keys(&mut app, screen);
+            for (w, h) in [(80, 24), (120, 40)] {
+                let text = screen_text(&app, w, h);
+                assert!(text.contains("[baseline]"), "{pinned} → {then}\n{text}");
+            }
+            // Every row of a table has the header's columns (no field holds a comma).
+            if let Some(table) = app.table_csv() {
+                let columns = |l: &str| l.matches(',').count();
+                let header = columns(table.lines().next().unwrap());
+                assert!(table.lines().all(|l| columns(l) == header), "{table}");
+            }
+            for (_, plot) in app.plots() {
+                plot::to_svg(&plot, 900, 560).unwrap();
+            }
+        }
+    }
+}
