@@ -1,7 +1,8 @@
 //! Screen 4, Frequency: magnitude and phase of the chosen responses to the chosen input
 //! (the road with the wheelbase delay, one tyre, an actuator, a force or moment on the body)
 //! against log frequency, gridlines on the decades, natural frequencies marked. A
-//! semi-active car has no frequency response: the screen says why instead.
+//! semi-active car has no frequency response: the screen says why instead. A pinned
+//! baseline's responses to the same input are drawn dimmed under the current ones.
 
 use halfcar_core::model::SIGNALS;
 use halfcar_core::{InputKind, Signal};

@@ -1,5 +1,6 @@
 //! Screen 5, Modes: natural frequencies and damping ratios, the selected mode's shape drawn
-//! as the body and wheels displaced (animated with `a`), and the static displacements.
+//! as the body and wheels displaced (animated with `a`), and the static displacements. With
+//! a baseline pinned (`b`), f, f_d and ζ beside the baseline's and the change in %.
 
 use std::fmt::Write as _;
 

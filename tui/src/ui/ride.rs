@@ -3,7 +3,9 @@
 //! the time response, and the speed sweep of comfort and road holding. With a controller,
 //! the passive car (the same vehicle with control.law = passive, on the same road) beside
 //! the controlled one, with the change in %; a semi-active car has no spectral figures, and
-//! the screen says why where they would be.
+//! the screen says why where they would be. With a baseline pinned (`b`), each group gets
+//! the baseline's column and the change from it (after the passive comparison, which
+//! stays), and the sweep draws the baseline's curves dimmed.
 
 use std::fmt::Write as _;
 

@@ -1,5 +1,6 @@
 //! Screen 3, Time: the time response over the road. Each shown signal is drawn in its
-//! display unit, one chart per unit; the window zooms and pans along time.
+//! display unit, one chart per unit; the window zooms and pans along time. A pinned
+//! baseline's run is drawn dimmed under each signal, on its own time.
 
 use halfcar_core::Signal;
 use halfcar_core::model::SIGNALS;
