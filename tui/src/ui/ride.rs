@@ -489,7 +489,12 @@ fn render_with_baseline(app: &App, frame: &mut Frame, area: Rect) {
         first(b.rear_first_lift_off),
         first(n.rear_first_lift_off)
     )));
-    let (jb, jn) = (judged(before), judged(now));
+    // Comfort from one source for both, as the passive comparison does: a baseline on an
+    // event road (time figures only) is not judged against a spectral figure.
+    let (jb, jn) = match (before.spectral_metrics(), now.spectral_metrics()) {
+        (Ok(Some(b)), Ok(Some(n))) => (b, n),
+        _ => (&before.time_metrics, &now.time_metrics),
+    };
     if !beside {
         if let Some((p, c, _)) = compared(app) {
             lines.push(Line::styled(
