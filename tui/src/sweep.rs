@@ -586,6 +586,35 @@ impl Plan {
     }
 }
 
+/// The CSV `halfcar sweep --csv` writes for `results` of `sweep` (every metric, the whole
+/// study, no Pareto marks), for a front end that ran the study itself: the same columns
+/// and cells, from the same code.
+pub fn csv(sweep: &Sweep, options: &SweepOptions, results: &[DesignResult]) -> String {
+    let plan = Plan {
+        sweep: sweep.clone(),
+        profiles: Profiles::new(),
+        options: options.clone(),
+        selection: Selection::all(),
+        pareto: None,
+        shard: None,
+        range: 0..sweep.len(),
+        format: Format::Csv,
+    };
+    let mut out = Vec::new();
+    let mut writer = RowWriter {
+        plan: &plan,
+        out: &mut out,
+        written: 0,
+        failure: None,
+    };
+    writer.write(&plan.head());
+    for result in results {
+        // Writing into memory cannot fail.
+        let _ = writer.row(plan.row(result));
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
 /// Writes rows as they come; the first write error stops it.
 struct RowWriter<'a, W: Write> {
     plan: &'a Plan,

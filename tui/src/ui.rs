@@ -18,6 +18,7 @@ mod modes;
 mod plot;
 mod ride;
 mod road;
+pub mod study;
 mod theme;
 mod time;
 mod vehicle;

@@ -1,0 +1,480 @@
+//! Screen 7, Study: a design study of one or two keys around the parameters in force.
+//!
+//! One key gives curves of the ride metrics against it; two keys give a heat map of the
+//! chosen metric, with the current design, the cursor and the cells that break a limit on
+//! a second metric marked, and a Pareto chart (a_w against front relative tyre load) of
+//! every design. The study runs in a [`worker::Worker`] thread; the view drains its
+//! results on each [`StudyView::poll`], so keys are answered while it runs.
+//!
+//! The module is self-contained: it takes what it needs as arguments (the parameters in
+//! force, the theme and options, a frame and a rectangle) and answers keys with a
+//! [`StudyAction`] that the host carries out (adopting a design, writing files). It does
+//! no I/O itself and computes no physics: every number comes from the core's sweep.
+
+mod draw;
+mod form;
+mod heatmap;
+mod worker;
+
+#[cfg(test)]
+mod tests;
+
+use std::path::{Path, PathBuf};
+
+use halfcar_core::Parameters;
+use halfcar_core::metrics::RideMetrics;
+use halfcar_core::params::{RoadSource, Value};
+use halfcar_core::sweep::{Completion, DesignResult, Level, Profiles, Sweep, SweepOptions};
+use halfcar_core::vocabulary::RideRow;
+use ratatui::Frame;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::layout::Rect;
+
+pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, numeric_keys};
+pub use heatmap::HeatMap;
+pub use worker::Worker;
+
+use super::{Options, Theme};
+
+/// What the host must do after a key.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StudyAction {
+    /// The key was used (or ignored on purpose); nothing for the host to do.
+    None,
+    /// The key means nothing here: the host may use it (screen switching, help, quit).
+    Unhandled,
+    /// Put these parameters in force (the design under the cursor, adopted with Enter).
+    Adopt(Box<Parameters>),
+    /// Put these parameters back in force (`u`: the design before the last adoption).
+    Undo(Box<Parameters>),
+    /// The user asked for an export (`e`): call [`StudyView::export`] with the folder.
+    Export,
+}
+
+/// Which chart the body shows for two keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum View {
+    /// The heat map of the metric.
+    Map,
+    /// The Pareto chart of every design.
+    Pareto,
+}
+
+/// The state of the Study screen.
+pub struct StudyView {
+    /// The keys, ranges, metric and limit.
+    pub form: Form,
+    /// The form field being edited, or None when keys move the cursor.
+    pub editing: Option<Field>,
+    /// Map or Pareto chart (two keys).
+    pub view: View,
+    /// The cursor: a level index of each key (the second is 0 for one key).
+    pub cursor: (usize, usize),
+    /// The study whose results are held, when one was started.
+    sweep: Option<Sweep>,
+    /// Its options (whether the time response is simulated).
+    options: SweepOptions,
+    /// Its results so far, in design order (a prefix of the study).
+    results: Vec<DesignResult>,
+    /// The run, while it goes on and after it ended (for its completion).
+    worker: Option<Worker>,
+    /// Profile roads by file name, for a base that drives one.
+    profiles: Profiles,
+    /// Designs put in force before each adoption, the latest last.
+    undo: Vec<Parameters>,
+    /// A one-line note: why a run did not start, what `u` did.
+    pub status: Option<String>,
+}
+
+impl StudyView {
+    /// The default study around `params` (front × rear damping, a_w mapped, front travel
+    /// RMS ≤ 30 mm); nothing runs until [`StudyView::start`] or `r`.
+    pub fn new(params: &Parameters) -> Self {
+        Self {
+            form: Form::new(params),
+            editing: None,
+            view: View::Map,
+            cursor: (0, 0),
+            sweep: None,
+            options: SweepOptions::default(),
+            results: Vec::new(),
+            worker: None,
+            profiles: Profiles::new(),
+            undo: Vec::new(),
+            status: None,
+        }
+    }
+
+    /// The samples of profile roads the base may drive, by `road.profileFile` value (the
+    /// host reads the files).
+    pub fn set_profiles(&mut self, profiles: Profiles) {
+        self.profiles = profiles;
+    }
+
+    /// Starts the form's study around `params`, cancelling a running one. Returns false
+    /// (with the reason in [`StudyView::status`]) when the form is not valid.
+    pub fn start(&mut self, params: &Parameters) -> bool {
+        self.form.validate();
+        if let Some(reason) = self.form.error() {
+            self.status = Some(reason.to_string());
+            return false;
+        }
+        let sweep = match self.form.sweep(params) {
+            Ok(s) => s,
+            Err(e) => {
+                self.status = Some(e.to_string());
+                return false;
+            }
+        };
+        if let Some(old) = &self.worker {
+            old.cancel();
+        }
+        // On a road that is not random there is no spectral metric: the time response
+        // gives them.
+        let random = matches!(
+            params.road.source,
+            RoadSource::Gillespie | RoadSource::Iso8608
+        );
+        self.options = SweepOptions {
+            time: !random,
+            ..SweepOptions::default()
+        };
+        let counts = level_counts(&sweep);
+        self.cursor = (
+            self.cursor.0.min(counts.0 - 1),
+            self.cursor.1.min(counts.1 - 1),
+        );
+        self.results.clear();
+        self.worker = Some(Worker::start(
+            sweep.clone(),
+            self.profiles.clone(),
+            self.options.clone(),
+        ));
+        self.sweep = Some(sweep);
+        self.status = None;
+        true
+    }
+
+    /// Takes the results that arrived; call on every tick and before drawing. Returns
+    /// whether anything changed (the host redraws then).
+    pub fn poll(&mut self) -> bool {
+        let Some(worker) = &mut self.worker else {
+            return false;
+        };
+        let was_running = worker.ended().is_none();
+        let new = worker.poll();
+        let changed = !new.is_empty() || (was_running && worker.ended().is_some());
+        self.results.extend(new);
+        changed
+    }
+
+    /// Blocks until the run ends and takes every result (tests, benches, scripts).
+    pub fn wait(&mut self) {
+        if let Some(worker) = &mut self.worker {
+            let rest = worker.wait();
+            self.results.extend(rest);
+        }
+    }
+
+    /// Whether a study is running: the host keeps its tick going while it is.
+    pub fn is_running(&self) -> bool {
+        self.worker.as_ref().is_some_and(|w| w.ended().is_none())
+    }
+
+    /// Whether a form field is being edited: the host then gives every key to the view
+    /// (a `q` is typed, not a quit).
+    pub fn is_editing(&self) -> bool {
+        self.editing.is_some()
+    }
+
+    /// Designs finished and in the study, while or after it runs.
+    pub fn progress(&self) -> Option<(usize, usize)> {
+        self.worker.as_ref().map(|w| (w.done(), w.total()))
+    }
+
+    /// How the last run ended, once it has.
+    pub fn completion(&self) -> Option<Completion> {
+        self.worker.as_ref().and_then(Worker::ended)
+    }
+
+    /// The study of the results held.
+    pub fn sweep(&self) -> Option<&Sweep> {
+        self.sweep.as_ref()
+    }
+
+    /// The results so far, in design order.
+    pub fn results(&self) -> &[DesignResult] {
+        &self.results
+    }
+
+    /// Whether the results held are of two keys (a map) rather than one (curves).
+    pub fn is_map(&self) -> bool {
+        self.sweep.as_ref().is_some_and(|s| s.varied().len() == 2)
+    }
+
+    /// Designs adopted that `u` can undo.
+    pub fn undo_depth(&self) -> usize {
+        self.undo.len()
+    }
+
+    /// The design under the cursor, once it has arrived.
+    pub fn cursor_design(&self) -> Option<&DesignResult> {
+        let sweep = self.sweep.as_ref()?;
+        let (_, n2) = level_counts(sweep);
+        self.results.get(self.cursor.0 * n2 + self.cursor.1)
+    }
+
+    /// The map's cells: the mapped metric of each design of a two-key study (in its
+    /// display unit), `[first * rows + second]`, None where a design is not done or has no
+    /// finite value. For one key, the points of its curve.
+    pub fn map_values(&self) -> Vec<Option<f64>> {
+        let Some(sweep) = &self.sweep else {
+            return Vec::new();
+        };
+        let row = self.form.metric_row();
+        (0..sweep.len())
+            .map(|i| self.results.get(i).and_then(|r| shown(row, r)))
+            .collect()
+    }
+
+    /// Whether each design breaks the limit (indexed as [`StudyView::map_values`]).
+    pub fn map_breaks(&self) -> Vec<bool> {
+        let Some(sweep) = &self.sweep else {
+            return Vec::new();
+        };
+        let (row, limit) = (self.form.limit_row(), self.form.limit());
+        (0..sweep.len())
+            .map(|i| {
+                let value = self.results.get(i).and_then(|r| shown(row, r));
+                value.zip(limit).is_some_and(|(v, l)| v > l)
+            })
+            .collect()
+    }
+
+    /// The key hints for the footer, from the same table as [`StudyView::on_key`].
+    pub fn hints(&self) -> Vec<(&'static str, &'static str)> {
+        if let Some(field) = self.editing {
+            let change = if field.is_text() {
+                ("type", "edit")
+            } else {
+                ("←→", "choose")
+            };
+            return vec![("↑↓", "field"), change, ("Enter", "run"), ("Esc", "done")];
+        }
+        let mut hints = vec![("←→↑↓", "cell"), ("Enter", "adopt"), ("u", "undo")];
+        hints.extend([("f", "form"), ("r", "run")]);
+        if self.is_map() {
+            hints.push(("p", "map/Pareto"));
+        }
+        if self.is_running() {
+            hints.push(("Esc", "cancel"));
+        }
+        hints
+    }
+
+    /// Answers a key. `params` are the parameters in force (the base of a new study, the
+    /// design `u` returns to).
+    pub fn on_key(&mut self, key: KeyEvent, params: &Parameters) -> StudyAction {
+        if let Some(field) = self.editing {
+            self.edit_key(field, key, params);
+            return StudyAction::None;
+        }
+        let counts = self.sweep.as_ref().map_or((1, 1), level_counts);
+        match key.code {
+            KeyCode::Left => self.cursor.0 = self.cursor.0.saturating_sub(1),
+            KeyCode::Right => self.cursor.0 = (self.cursor.0 + 1).min(counts.0 - 1),
+            // Up raises the second key: the map's rows grow upwards, as a y axis does.
+            KeyCode::Up => self.cursor.1 = (self.cursor.1 + 1).min(counts.1 - 1),
+            KeyCode::Down => self.cursor.1 = self.cursor.1.saturating_sub(1),
+            KeyCode::Enter => return self.adopt(params),
+            KeyCode::Char('u') => {
+                if let Some(previous) = self.undo.pop() {
+                    return StudyAction::Undo(Box::new(previous));
+                }
+                self.status = Some("nothing to undo: no design was adopted".into());
+            }
+            KeyCode::Char('f') => self.editing = Some(Field::FirstKey),
+            KeyCode::Char('r') => {
+                self.start(params);
+            }
+            KeyCode::Char('p') if self.is_map() => {
+                self.view = match self.view {
+                    View::Map => View::Pareto,
+                    View::Pareto => View::Map,
+                };
+            }
+            KeyCode::Char('e') => return StudyAction::Export,
+            KeyCode::Esc if self.is_running() => {
+                if let Some(w) = &self.worker {
+                    w.cancel();
+                }
+            }
+            _ => return StudyAction::Unhandled,
+        }
+        StudyAction::None
+    }
+
+    fn edit_key(&mut self, field: Field, key: KeyEvent, params: &Parameters) {
+        let at = Field::ALL.iter().position(|f| *f == field).unwrap_or(0);
+        match key.code {
+            KeyCode::Esc => self.editing = None,
+            KeyCode::Enter => {
+                // A form that does not run stays open, its reason shown.
+                if !self.start(params) {
+                    return;
+                }
+                self.editing = None;
+            }
+            KeyCode::Up => self.editing = Some(Field::ALL[at.saturating_sub(1)]),
+            KeyCode::Down => self.editing = Some(Field::ALL[(at + 1).min(Field::ALL.len() - 1)]),
+            KeyCode::Left | KeyCode::Right if !field.is_text() => {
+                self.form.cycle(field, key.code == KeyCode::Right, params);
+            }
+            KeyCode::Backspace => {
+                if let Some(text) = self.form.text_mut(field) {
+                    text.pop();
+                }
+                self.form.validate();
+            }
+            KeyCode::Char('u') if key.modifiers.contains(KeyModifiers::CONTROL) => {
+                if let Some(text) = self.form.text_mut(field) {
+                    text.clear();
+                }
+                self.form.validate();
+            }
+            KeyCode::Char(c) if !key.modifiers.contains(KeyModifiers::CONTROL) => {
+                if let Some(text) = self.form.text_mut(field)
+                    && text.chars().count() < super::MAX_FIELD_CHARS
+                {
+                    text.push(c);
+                }
+                self.form.validate();
+            }
+            _ => {}
+        }
+    }
+
+    fn adopt(&mut self, params: &Parameters) -> StudyAction {
+        match self.cursor_design().map(|d| &d.ride) {
+            Some(Ok(ride)) => {
+                let design = ride.parameters.clone();
+                self.undo.push(params.clone());
+                self.status = None;
+                StudyAction::Adopt(Box::new(design))
+            }
+            Some(Err(e)) => {
+                self.status = Some(format!("this design cannot be adopted: {e}"));
+                StudyAction::None
+            }
+            None => {
+                self.status = Some("no result under the cursor yet".into());
+                StudyAction::None
+            }
+        }
+    }
+
+    /// Draws the screen into `area`. `params` are the parameters in force (their design is
+    /// marked).
+    pub fn render(
+        &self,
+        frame: &mut Frame,
+        area: Rect,
+        params: &Parameters,
+        theme: Theme,
+        options: Options,
+    ) {
+        draw::render(self, frame, area, params, theme, options);
+    }
+
+    /// The files of an export into `dir`: the study as the CSV of `halfcar sweep --csv`,
+    /// and each chart shown as CSV and SVG (`params`, those in force, marked as on screen). An error when there is nothing to export or a
+    /// chart cannot be drawn.
+    pub fn export(
+        &self,
+        dir: &Path,
+        params: &Parameters,
+    ) -> Result<Vec<(PathBuf, String)>, String> {
+        let Some(sweep) = &self.sweep else {
+            return Err("no study to export: press r to run one".into());
+        };
+        let mut files = vec![(
+            dir.join("halfcar-study.csv"),
+            crate::sweep::csv(sweep, &self.options, &self.results),
+        )];
+        for (slug, plot) in draw::plots(self, Some(params)) {
+            let stem = format!("halfcar-study-{slug}");
+            files.push((dir.join(format!("{stem}.csv")), super::plot::to_csv(&plot)));
+            files.push((
+                dir.join(format!("{stem}.svg")),
+                super::plot::to_svg(&plot, 900, 560)?,
+            ));
+        }
+        Ok(files)
+    }
+}
+
+/// Number of values of the first and second key (1 when there is none).
+fn level_counts(sweep: &Sweep) -> (usize, usize) {
+    let varied = sweep.varied();
+    (
+        varied[0].levels.len(),
+        varied.get(1).map_or(1, |v| v.levels.len()),
+    )
+}
+
+/// The ride metrics of a design: the spectral ones on a random road, else those of the
+/// time response.
+fn metrics(result: &DesignResult) -> Option<&RideMetrics> {
+    let ride = result.ride.as_ref().ok()?;
+    match &ride.spectral_metrics {
+        Ok(Some(m)) => Some(m),
+        _ => ride.time.as_ref().map(|t| &t.metrics),
+    }
+}
+
+/// A metric row's shown value of a design, when it has a finite one.
+fn shown(row: &RideRow, result: &DesignResult) -> Option<f64> {
+    metrics(result)
+        .map(|m| row.scale * (row.value)(m))
+        .filter(|v| v.is_finite())
+}
+
+/// A level as a number (every key of this screen is real-valued).
+fn level_value(level: &Level) -> f64 {
+    match level {
+        Level::Number(x) => *x,
+        Level::Text(t) => t.parse().unwrap_or(f64::NAN),
+    }
+}
+
+/// The level of each key nearest to its value in `params`, when that value lies within
+/// the key's range: the design in force, as far as the study has it.
+fn current_cell(sweep: &Sweep, params: &Parameters) -> Option<(usize, usize)> {
+    let nearest = |i: usize| -> Option<usize> {
+        let vary = sweep.varied().get(i)?;
+        let Ok(Value::Real(x)) = params.get(vary.key) else {
+            return None;
+        };
+        let values: Vec<f64> = vary.levels.iter().map(level_value).collect();
+        let (lo, hi) = values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(*v), hi.max(*v))
+            });
+        if !(lo..=hi).contains(&x) {
+            return None;
+        }
+        values
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1 - x).abs().total_cmp(&(b.1 - x).abs()))
+            .map(|(i, _)| i)
+    };
+    let first = nearest(0)?;
+    let second = if sweep.varied().len() > 1 {
+        nearest(1)?
+    } else {
+        0
+    };
+    Some((first, second))
+}

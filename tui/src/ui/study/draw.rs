@@ -1,0 +1,437 @@
+//! Drawing the Study screen from `&StudyView`: the form on top, the chart in the middle
+//! (curves for one key, the heat map or the Pareto chart for two) and the cursor design's
+//! numbers on the right. Drawing reads the view and never changes it.
+
+use halfcar_core::Parameters;
+use halfcar_core::params::{Value, spec};
+use halfcar_core::sweep::{DesignResult, Sweep, non_dominated};
+use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph};
+
+use super::super::plot::{Axis, Mark, Plot, PlotWidget, Series, finite_range};
+use super::super::{Options, Theme};
+use super::form::{Field, metric_index};
+use super::heatmap::{HeatMap, short};
+use super::{StudyView, View, current_cell, level_counts, level_value, metrics, shown};
+
+/// The metrics of the Pareto chart: comfort against road holding.
+const PARETO_X: &str = "weighted_acceleration_rms_m_s2";
+const PARETO_Y: &str = "front_relative_tire_load";
+
+/// Draws the whole screen into `area`.
+pub fn render(
+    view: &StudyView,
+    frame: &mut Frame,
+    area: Rect,
+    params: &Parameters,
+    theme: Theme,
+    options: Options,
+) {
+    let [form_area, body] =
+        Layout::vertical([Constraint::Length(4), Constraint::Min(0)]).areas(area);
+    render_form(view, frame, form_area, theme);
+    let side_width = if area.width >= 110 { 40 } else { 32 };
+    let [main, side] =
+        Layout::horizontal([Constraint::Min(0), Constraint::Length(side_width)]).areas(body);
+    render_side(view, frame, side, theme);
+    let Some(sweep) = view.sweep() else {
+        let text = Paragraph::new(vec![
+            Line::from(""),
+            Line::styled(
+                " Press r to run this study, f to edit it first.",
+                theme.text(),
+            ),
+        ])
+        .block(Block::bordered().border_style(theme.dim()));
+        frame.render_widget(text, main);
+        return;
+    };
+    if view.is_map() && view.view == View::Map {
+        let (columns, rows) = level_counts(sweep);
+        let metric = view.form.metric_row();
+        let values = view.map_values();
+        let breaks = view.map_breaks();
+        let labels = |k: usize| {
+            let vary = &sweep.varied()[k];
+            let unit = spec(vary.key).map_or("", |s| s.unit);
+            (
+                short(level_value(&vary.levels[0])),
+                short(level_value(&vary.levels[vary.levels.len() - 1])),
+                format!("{} ({unit})", vary.key),
+            )
+        };
+        let map = HeatMap {
+            title: map_title(view, main.width),
+            values: &values,
+            breaks: &breaks,
+            columns,
+            rows,
+            x_labels: labels(0),
+            y_labels: labels(1),
+            unit: metric.unit.to_string(),
+            cursor: view.cursor,
+            current: current_cell(sweep, params),
+            theme,
+            ascii: options.ascii,
+        };
+        frame.render_widget(map, main);
+        return;
+    }
+    let plots = plots(view, Some(params));
+    let areas =
+        Layout::vertical(vec![Constraint::Ratio(1, plots.len() as u32); plots.len()]).split(main);
+    for ((_, plot), rect) in plots.iter().zip(areas.iter()) {
+        frame.render_widget(
+            PlotWidget {
+                plot,
+                theme,
+                ascii: options.ascii,
+            },
+            *rect,
+        );
+    }
+}
+
+/// The map's title: the metric, and the limit (`front travel RMS ≤ 30 mm`) when it fits
+/// in `width` (the form above always shows it).
+fn map_title(view: &StudyView, width: u16) -> String {
+    let row = view.form.limit_row();
+    let metric = view.form.metric_row().heading();
+    let full = format!(
+        "{metric}; × where {} > {} {}",
+        row.label,
+        view.form.limit_text.trim(),
+        row.unit
+    );
+    if full.chars().count() + 4 <= usize::from(width) {
+        full
+    } else {
+        metric
+    }
+}
+
+fn render_form(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
+    let form = &view.form;
+    let style = |field: Field, bad: bool| {
+        let base = if bad { theme.error() } else { theme.text() };
+        if view.editing == Some(field) {
+            base.patch(theme.selected())
+        } else {
+            base
+        }
+    };
+    let dim = |text: &str| Span::styled(text.to_string(), theme.dim());
+    let (second_key, second_range, second_bad) = match &form.second {
+        Some(s) => (s.key.to_string(), s.text.clone(), s.error.is_some()),
+        None => ("none".to_string(), "(curves over x)".to_string(), false),
+    };
+    let first = Line::from(vec![
+        dim(" x "),
+        Span::styled(form.first.key, style(Field::FirstKey, false)),
+        dim(" = "),
+        Span::styled(
+            form.first.text.clone(),
+            style(Field::FirstRange, form.first.error.is_some()),
+        ),
+        dim("   y "),
+        Span::styled(second_key, style(Field::SecondKey, false)),
+        dim(" = "),
+        Span::styled(second_range, style(Field::SecondRange, second_bad)),
+    ]);
+    let second = Line::from(vec![
+        dim(" map "),
+        Span::styled(form.metric_row().heading(), style(Field::Metric, false)),
+        dim("   limit "),
+        Span::styled(form.limit_row().heading(), style(Field::LimitMetric, false)),
+        dim(" ≤ "),
+        Span::styled(
+            form.limit_text.clone(),
+            style(Field::Limit, form.limit_error.is_some()),
+        ),
+    ]);
+    let mut block = Block::bordered()
+        .border_style(if form.error().is_some() {
+            theme.error()
+        } else {
+            theme.dim()
+        })
+        .title(Span::styled(" Study ", theme.title()));
+    if let Some(reason) = form.error() {
+        block = block.title_bottom(Span::styled(format!(" {reason} "), theme.error()));
+    }
+    frame.render_widget(Paragraph::new(vec![first, second]).block(block), area);
+}
+
+fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
+    let mut lines: Vec<Line> = Vec::new();
+    let pair = |name: String, value: String| {
+        Line::from(vec![
+            Span::styled(format!("{name} "), theme.dim()),
+            Span::styled(value, theme.text()),
+        ])
+    };
+    if let (Some(sweep), Some(design)) = (view.sweep(), view.cursor_design()) {
+        for (vary, value) in sweep.varied().iter().zip(&design.values) {
+            let unit = spec(vary.key).map_or("", |s| s.unit);
+            let value = match value {
+                Value::Real(x) => short(*x),
+                other => other.to_string(),
+            };
+            lines.push(pair(vary.key.to_string(), format!("{value} {unit}")));
+        }
+        match &design.ride {
+            Err(e) => lines.push(Line::styled(e.to_string(), theme.error())),
+            Ok(_) if metrics(design).is_none() => {
+                lines.push(Line::styled("no ride metrics", theme.error()));
+            }
+            Ok(_) => {
+                let metric = view.form.metric_row();
+                lines.push(pair(metric.label.into(), value_text(metric, design)));
+                let limit = view.form.limit_row();
+                lines.push(pair(limit.label.into(), value_text(limit, design)));
+                if let (Some(v), Some(l)) = (shown(limit, design), view.form.limit()) {
+                    let bound = format!("limit ≤ {} {}: ", short(l), limit.unit);
+                    let (verdict, style) = if v > l {
+                        ("broken", theme.error())
+                    } else {
+                        ("kept", theme.ok())
+                    };
+                    lines.push(Line::from(vec![
+                        Span::styled(bound, theme.dim()),
+                        Span::styled(verdict, style),
+                    ]));
+                }
+                let tyre = |key: &str| value_text(&RIDE_ROWS[metric_index(key)], design);
+                lines.push(Line::styled("tyre load RMS/static", theme.dim()));
+                lines.push(Line::styled(
+                    format!(
+                        "  front {}  rear {}",
+                        tyre("front_relative_tire_load"),
+                        tyre("rear_relative_tire_load")
+                    ),
+                    theme.text(),
+                ));
+                if view.is_map() {
+                    let front = pareto_front(view.results());
+                    let on = front.get(design.index).copied().unwrap_or(false);
+                    lines.push(pair(
+                        "Pareto front".into(),
+                        if on { "yes" } else { "no" }.into(),
+                    ));
+                }
+            }
+        }
+    } else {
+        lines.push(Line::styled("no design under the cursor yet", theme.dim()));
+    }
+    lines.push(Line::from(""));
+    if let Some((done, total)) = view.progress() {
+        let state = match view.completion() {
+            None => format!("running: {done} of {total} designs"),
+            Some(halfcar_core::sweep::Completion::Complete) => format!("{total} designs done"),
+            Some(halfcar_core::sweep::Completion::Cancelled { handed }) => {
+                format!("cancelled: {handed} of {total} designs")
+            }
+        };
+        lines.push(Line::styled(state, theme.text()));
+    }
+    if view.undo_depth() > 0 {
+        lines.push(Line::styled(
+            format!("u undoes {} adoption(s)", view.undo_depth()),
+            theme.dim(),
+        ));
+    }
+    if let Some(status) = &view.status {
+        lines.push(Line::styled(status.clone(), theme.error()));
+    }
+    let block = Block::bordered()
+        .border_style(theme.dim())
+        .title(Span::styled(" Cursor design ", theme.title()));
+    frame.render_widget(
+        Paragraph::new(lines)
+            .block(block)
+            .wrap(ratatui::widgets::Wrap { trim: true }),
+        area,
+    );
+}
+
+/// A row's value of a design with its unit, as the vocabulary formats it.
+fn value_text(row: &RideRow, design: &DesignResult) -> String {
+    match metrics(design) {
+        Some(m) => format!("{} {}", row.format(m), row.unit)
+            .trim_end()
+            .to_string(),
+        None => "–".into(),
+    }
+}
+
+/// Whether each result is on the Pareto front of a_w and front relative tyre load.
+fn pareto_front(results: &[DesignResult]) -> Vec<bool> {
+    let (x, y) = (
+        &RIDE_ROWS[metric_index(PARETO_X)],
+        &RIDE_ROWS[metric_index(PARETO_Y)],
+    );
+    let points: Vec<Option<(f64, f64)>> = results
+        .iter()
+        .map(|r| shown(x, r).zip(shown(y, r)))
+        .collect();
+    non_dominated(&points)
+}
+
+/// The charts of the view, each with the slug of its exported file: the curves of the
+/// metric's and the limit's unit over one key, or the Pareto chart of two. `params`, when
+/// given, marks the design in force.
+pub fn plots(view: &StudyView, params: Option<&Parameters>) -> Vec<(&'static str, Plot)> {
+    let Some(sweep) = view.sweep() else {
+        return Vec::new();
+    };
+    let current = params.and_then(|p| current_cell(sweep, p));
+    if view.is_map() {
+        return vec![("pareto", pareto_plot(view, sweep, current))];
+    }
+    curve_plots(view, sweep, current)
+}
+
+/// The Pareto chart: every design's a_w against its front relative tyre load, the front
+/// as a line, the cursor and current designs as points of their own.
+fn pareto_plot(view: &StudyView, sweep: &Sweep, current: Option<(usize, usize)>) -> Plot {
+    let results = view.results();
+    let (x_row, y_row) = (
+        &RIDE_ROWS[metric_index(PARETO_X)],
+        &RIDE_ROWS[metric_index(PARETO_Y)],
+    );
+    let points: Vec<Option<(f64, f64)>> = results
+        .iter()
+        .map(|r| shown(x_row, r).zip(shown(y_row, r)))
+        .collect();
+    let front = non_dominated(&points);
+    // Designs as dots: a break (NaN) after each point keeps them unconnected.
+    let mut dots = Vec::new();
+    let mut on_front: Vec<(f64, f64)> = Vec::new();
+    for (p, front) in points.iter().zip(&front) {
+        if let Some(p) = p {
+            dots.extend([*p, (f64::NAN, f64::NAN)]);
+            if *front {
+                on_front.push(*p);
+            }
+        }
+    }
+    on_front.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (_, n2) = level_counts(sweep);
+    let at = |cell: (usize, usize)| {
+        results
+            .get(cell.0 * n2 + cell.1)
+            .and_then(|r| shown(x_row, r).zip(shown(y_row, r)))
+    };
+    let mut series = vec![
+        Series {
+            name: "designs".into(),
+            points: dots,
+        },
+        Series {
+            name: "Pareto front".into(),
+            points: on_front,
+        },
+    ];
+    series.push(Series {
+        name: "cursor".into(),
+        points: at(view.cursor).into_iter().collect(),
+    });
+    if let Some(p) = current.and_then(at) {
+        series.push(Series {
+            name: "current".into(),
+            points: vec![p],
+        });
+    }
+    let xs = points.iter().flatten().map(|p| p.0);
+    let ys = points.iter().flatten().map(|p| p.1);
+    Plot {
+        title: "Pareto: comfort against road holding".into(),
+        // Short titles leave room for the tick labels.
+        x: Axis::linear("a_w (m/s²)", finite_range(xs), 6),
+        y: Axis::linear(y_row.label, finite_range(ys), 5),
+        series,
+        vertical: Vec::new(),
+        horizontal: Vec::new(),
+    }
+}
+
+/// The curves over one key: the metric's unit, then the limit's (when it differs).
+fn curve_plots(
+    view: &StudyView,
+    sweep: &Sweep,
+    current: Option<(usize, usize)>,
+) -> Vec<(&'static str, Plot)> {
+    let results = view.results();
+    let vary = &sweep.varied()[0];
+    let xs: Vec<f64> = vary.levels.iter().map(level_value).collect();
+    let unit = spec(vary.key).map_or("", |s| s.unit);
+    let x_title = format!("{} ({unit})", vary.key);
+    let mut vertical = Vec::new();
+    if let Some(&x) = xs.get(view.cursor.0) {
+        vertical.push(Mark {
+            at: x,
+            label: "cursor".into(),
+        });
+    }
+    if let Some((i, _)) = current {
+        vertical.push(Mark {
+            at: xs[i],
+            label: "current".into(),
+        });
+    }
+    let curves = |chosen: &RideRow, slug: &'static str, limit: Option<f64>| {
+        // Every shown metric in the chosen one's unit: a_w with the body acceleration,
+        // front travel with rear travel.
+        let series: Vec<Series> = RIDE_ROWS
+            .iter()
+            .filter(|r| r.unit == chosen.unit)
+            .map(|row| Series {
+                name: row.label.into(),
+                points: xs
+                    .iter()
+                    .zip(results)
+                    .map(|(x, r)| (*x, shown(row, r).unwrap_or(f64::NAN)))
+                    .collect(),
+            })
+            .collect();
+        let ys = series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .chain(limit);
+        let unit = if chosen.unit.is_empty() {
+            "ratio"
+        } else {
+            chosen.unit
+        };
+        let plot = Plot {
+            title: format!("{} against {}", chosen.heading(), vary.key),
+            x: Axis::linear(x_title.clone(), finite_range(xs.iter().copied()), 6),
+            y: Axis::linear(unit, finite_range(ys), 4),
+            series,
+            vertical: vertical.clone(),
+            horizontal: limit
+                .map(|l| Mark {
+                    at: l,
+                    label: format!("limit {}", short(l)),
+                })
+                .into_iter()
+                .collect(),
+        };
+        (slug, plot)
+    };
+    let same_unit = view.form.limit_row().unit == view.form.metric_row().unit;
+    let limit = view.form.limit();
+    let mut plots = vec![curves(
+        view.form.metric_row(),
+        "metric",
+        limit.filter(|_| same_unit),
+    )];
+    if !same_unit {
+        plots.push(curves(view.form.limit_row(), "limit", limit));
+    }
+    plots
+}

@@ -1,0 +1,329 @@
+//! Tests of the Study screen as a whole: snapshots of the module drawn alone into
+//! ratatui's TestBackend without colour (one key, two keys, the Pareto chart, at 80×24 and
+//! 120×40), key handling, and the map's extreme against the CSV of `halfcar sweep`.
+
+use std::sync::atomic::AtomicBool;
+
+use clap::Parser as _;
+use halfcar_core::Parameters;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+
+use super::*;
+use crate::cli::{Cli, Command};
+
+fn plain() -> Options {
+    Options {
+        color: false,
+        ascii: false,
+        mouse: false,
+    }
+}
+
+/// The view drawn alone over the whole terminal, as text.
+fn screen(view: &StudyView, params: &Parameters, options: Options, size: (u16, u16)) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(size.0, size.1)).expect("test backend");
+    terminal
+        .draw(|frame| {
+            let area = frame.area();
+            view.render(
+                frame,
+                area,
+                params,
+                Theme {
+                    color: options.color,
+                },
+                options,
+            );
+        })
+        .expect("draw");
+    let buffer = terminal.backend().buffer();
+    let mut out = String::new();
+    for y in 0..size.1 {
+        let mut line = String::new();
+        for x in 0..size.0 {
+            line.push_str(buffer[(x, y)].symbol());
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn key(code: KeyCode) -> KeyEvent {
+    KeyEvent::from(code)
+}
+
+/// A study run to its end. Small grids keep the tests quick; the numbers are the core's.
+fn finished(params: &Parameters, first: &str, second: Option<&str>) -> StudyView {
+    finished_from(StudyView::new(params), params, first, second)
+}
+
+fn finished_from(
+    mut view: StudyView,
+    params: &Parameters,
+    first: &str,
+    second: Option<&str>,
+) -> StudyView {
+    view.form.first.text = first.into();
+    match second {
+        Some(text) => view.form.second.as_mut().expect("two keys").text = text.into(),
+        None => view.form.second = None,
+    }
+    assert!(view.start(params), "{:?}", view.status);
+    view.wait();
+    view
+}
+
+#[test]
+fn snapshots_of_two_keys_one_key_and_the_pareto_chart() {
+    // Beside the other screens' snapshots.
+    insta::with_settings!({ snapshot_path => "../snapshots" }, {
+        snapshots();
+    });
+}
+
+fn snapshots() {
+    let mut params = Parameters::default();
+    // Inside the ranges, so that the current design is marked away from the edges.
+    params.vehicle.front_damping = 1500.0;
+    params.vehicle.rear_damping = 1000.0;
+    let mut two = StudyView::new(&params);
+    // A limit that some designs break, so that their marks show.
+    two.form.limit_text = "17".into();
+    let mut two = finished_from(two, &params, "500:2500:21", Some("500:2500:15"));
+    two.cursor = (4, 10);
+    let mut one = finished(&params, "500:2500:21", None);
+    one.cursor = (6, 0);
+    for (width, height) in [(80, 24), (120, 40)] {
+        let size = format!("{width}x{height}");
+        insta::assert_snapshot!(
+            format!("study_map_{size}"),
+            screen(&two, &params, plain(), (width, height))
+        );
+        insta::assert_snapshot!(
+            format!("study_one_key_{size}"),
+            screen(&one, &params, plain(), (width, height))
+        );
+    }
+    two.on_key(key(KeyCode::Char('p')), &params);
+    assert_eq!(two.view, View::Pareto);
+    for (width, height) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(
+            format!("study_pareto_{width}x{height}"),
+            screen(&two, &params, plain(), (width, height))
+        );
+    }
+    let ascii = Options {
+        ascii: true,
+        ..plain()
+    };
+    two.on_key(key(KeyCode::Char('p')), &params);
+    insta::assert_snapshot!(
+        "study_map_ascii_80x24",
+        screen(&two, &params, ascii, (80, 24))
+    );
+}
+
+#[test]
+fn the_form_shows_a_bad_range_and_refuses_to_run() {
+    let params = Parameters::default();
+    let mut view = StudyView::new(&params);
+    view.on_key(key(KeyCode::Char('f')), &params);
+    assert!(view.is_editing());
+    view.on_key(key(KeyCode::Down), &params);
+    assert_eq!(view.editing, Some(Field::FirstRange));
+    for _ in 0..3 {
+        view.on_key(key(KeyCode::Backspace), &params);
+    }
+    view.on_key(key(KeyCode::Enter), &params);
+    // Still editing: the text `…:` is not a range, and nothing runs.
+    assert!(view.is_editing());
+    assert!(view.sweep().is_none());
+    let text = screen(&view, &params, plain(), (80, 24));
+    assert!(text.contains("a range is FROM:TO:N"), "{text}");
+    // `q` is typed into the field, not handed to the host.
+    assert_eq!(
+        view.on_key(key(KeyCode::Char('q')), &params),
+        StudyAction::None
+    );
+    assert!(view.form.first.text.ends_with('q'));
+}
+
+#[test]
+fn enter_adopts_the_cursor_design_and_u_undoes_it() {
+    let params = Parameters::default();
+    let mut view = finished(&params, "1000:3000:3", Some("800:1200:3"));
+    view.on_key(key(KeyCode::Right), &params);
+    view.on_key(key(KeyCode::Right), &params);
+    view.on_key(key(KeyCode::Up), &params);
+    assert_eq!(view.cursor, (2, 1));
+    let StudyAction::Adopt(adopted) = view.on_key(key(KeyCode::Enter), &params) else {
+        panic!("Enter adopts");
+    };
+    assert_eq!(adopted.vehicle.front_damping, 3000.0);
+    assert_eq!(adopted.vehicle.rear_damping, 1000.0);
+    assert_eq!(view.undo_depth(), 1);
+    // The adopted design is now the current one: the map marks it.
+    assert_eq!(current_cell(view.sweep().unwrap(), &adopted), Some((2, 1)));
+    assert_eq!(
+        view.on_key(key(KeyCode::Char('u')), &adopted),
+        StudyAction::Undo(Box::new(params.clone()))
+    );
+    assert_eq!(
+        view.on_key(key(KeyCode::Char('u')), &params),
+        StudyAction::None
+    );
+    assert!(view.status.as_deref().unwrap().contains("nothing to undo"));
+    // Keys the screen does not use are the host's.
+    assert_eq!(
+        view.on_key(key(KeyCode::Char('q')), &params),
+        StudyAction::Unhandled
+    );
+}
+
+#[test]
+fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
+    let params = Parameters::default();
+    let mut view = StudyView::new(&params);
+    view.form.first.text = "500:2500:400".into();
+    view.form.second.as_mut().unwrap().text = "500:2500:400".into();
+    assert!(view.start(&params));
+    assert!(view.is_running());
+    assert_eq!(view.on_key(key(KeyCode::Esc), &params), StudyAction::None);
+    view.wait();
+    assert!(!view.is_running());
+    let Some(Completion::Cancelled { handed }) = view.completion() else {
+        panic!("{:?}", view.completion());
+    };
+    assert_eq!(view.results().len(), handed);
+    assert!(handed < 160_000);
+    // A new study starts from nothing.
+    view.form.first.text = "500:2500:2".into();
+    view.form.second.as_mut().unwrap().text = "500:2500:2".into();
+    assert!(view.start(&params));
+    view.wait();
+    assert_eq!(view.completion(), Some(Completion::Complete));
+    assert_eq!(view.results().len(), 4);
+}
+
+/// The CSV `halfcar sweep --csv` writes, through the CLI's own parsing and run.
+fn cli_csv(args: &[&str]) -> String {
+    let cli = Cli::try_parse_from(args).expect("valid arguments");
+    let Some(Command::Sweep(sweep)) = &cli.command else {
+        panic!("a sweep command");
+    };
+    let plan = crate::sweep::Plan::new(&cli.parameters, sweep).expect("a valid study");
+    let mut out = Vec::new();
+    plan.run(&mut out, &AtomicBool::new(false))
+        .expect("written");
+    String::from_utf8(out).expect("UTF-8")
+}
+
+/// The smallest and largest value of a CSV column, with the design of each.
+fn column_extremes(csv: &str, column: &str) -> ((usize, f64), (usize, f64)) {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at = header.iter().position(|c| *c == column).expect(column);
+    let mut lo = (usize::MAX, f64::INFINITY);
+    let mut hi = (usize::MAX, f64::NEG_INFINITY);
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        let design: usize = cells[0].parse().unwrap();
+        let Ok(value) = cells[at].parse::<f64>() else {
+            continue;
+        };
+        if value < lo.1 {
+            lo = (design, value);
+        }
+        if value > hi.1 {
+            hi = (design, value);
+        }
+    }
+    (lo, hi)
+}
+
+#[test]
+fn the_maps_extreme_cells_are_the_extremes_of_the_sweep_csv() {
+    let params = Parameters::default();
+    let mut view = finished(&params, "400:3000:9", Some("log:400:3000:7"));
+    let csv = cli_csv(&[
+        "halfcar",
+        "sweep",
+        "--vary",
+        "front.damping=400:3000:9",
+        "--vary",
+        "rear.damping=log:400:3000:7",
+        "--csv",
+    ]);
+    for (metric, column) in [
+        (
+            "weighted_acceleration_rms_m_s2",
+            "frequency_domain.weighted_acceleration_rms_m_s2",
+        ),
+        (
+            "front_suspension_travel_rms_m",
+            "frequency_domain.rms.front.suspensionTravel",
+        ),
+    ] {
+        view.form.metric = form::metric_index(metric);
+        let scale = view.form.metric_row().scale;
+        // The map's cells, as the drawing takes them.
+        let cells: Vec<(usize, f64)> = view
+            .map_values()
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| v.map(|v| (i, v)))
+            .collect();
+        assert_eq!(cells.len(), 63);
+        let lo = cells
+            .iter()
+            .copied()
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        let hi = cells
+            .iter()
+            .copied()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap();
+        let (csv_lo, csv_hi) = column_extremes(&csv, column);
+        assert_eq!(lo.0, csv_lo.0, "{metric}");
+        assert_eq!(hi.0, csv_hi.0, "{metric}");
+        // The same core numbers: the CSV writes them exactly (shortest round trip).
+        assert_eq!(lo.1, scale * csv_lo.1, "{metric}");
+        assert_eq!(hi.1, scale * csv_hi.1, "{metric}");
+    }
+    // The module's own export has the CLI's columns and rows.
+    let exported = crate::sweep::csv(
+        view.sweep().unwrap(),
+        &SweepOptions::default(),
+        view.results(),
+    );
+    assert_eq!(exported, csv);
+}
+
+#[test]
+fn export_writes_the_study_csv_and_each_chart() {
+    let params = Parameters::default();
+    let view = StudyView::new(&params);
+    assert!(view.export(Path::new("out"), &params).is_err());
+    let view = finished(&params, "500:2500:5", None);
+    let files = view.export(Path::new("out"), &params).unwrap();
+    let names: Vec<String> = files
+        .iter()
+        .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "halfcar-study.csv",
+            "halfcar-study-metric.csv",
+            "halfcar-study-metric.svg",
+            "halfcar-study-limit.csv",
+            "halfcar-study-limit.svg"
+        ]
+    );
+    assert_eq!(files[0].1.lines().count(), 6);
+    assert!(files[2].1.starts_with("<svg"));
+}
