@@ -1,11 +1,14 @@
 //! Redraw benchmark: one full frame of each screen at 120×40 into ratatui's TestBackend,
 //! and the recompute that an applied edit triggers (the core's whole analysis plus the
-//! road summary, its PSD estimate and the 20-speed sweep).
+//! road summary, its PSD estimate and the 20-speed sweep); and the Study screen's 25 × 25
+//! map: redrawn after a cursor move, and computed (625 designs) and drawn after a change
+//! of its ranges.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use halfcar::ui::{App, Options, Results, Screen};
+use halfcar::ui::study::StudyView;
+use halfcar::ui::{App, Options, Results, Screen, Theme};
 use halfcar_core::Parameters;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -55,9 +58,50 @@ fn redraw(c: &mut Criterion) {
     });
 }
 
+/// The Study screen's default study (front × rear damping, 25 values each) at 120×40.
+fn study(c: &mut Criterion) {
+    let options = Options {
+        color: true,
+        ascii: false,
+        mouse: false,
+    };
+    let theme = Theme { color: true };
+    let params = Parameters::default();
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("test backend");
+    let mut view = StudyView::new(&params);
+    assert!(view.start(&params), "the default study runs");
+    view.wait();
+    assert_eq!(view.results().len(), 625);
+    c.bench_function("study 25x25 map redraw 120x40", |b| {
+        b.iter(|| {
+            terminal
+                .draw(|frame| {
+                    let area = frame.area();
+                    black_box(&view).render(frame, area, &params, theme, options);
+                })
+                .expect("draw");
+        });
+    });
+    let mut group = c.benchmark_group("study");
+    group.sample_size(10);
+    group.bench_function("25x25 map computed and drawn 120x40", |b| {
+        b.iter(|| {
+            view.start(black_box(&params));
+            view.wait();
+            terminal
+                .draw(|frame| {
+                    let area = frame.area();
+                    view.render(frame, area, &params, theme, options);
+                })
+                .expect("draw");
+        });
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = redraw
+    targets = redraw, study
 }
 criterion_main!(benches);
