@@ -27,7 +27,9 @@ use halfcar_core::params::{RoadSource, Value};
 use halfcar_core::sweep::{Completion, DesignResult, Level, Profiles, Sweep, SweepOptions};
 use halfcar_core::vocabulary::RideRow;
 use ratatui::Frame;
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::crossterm::event::{
+    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
 use ratatui::layout::Rect;
 
 pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, numeric_keys};
@@ -312,6 +314,25 @@ impl StudyView {
             _ => return StudyAction::Unhandled,
         }
         StudyAction::None
+    }
+
+    /// Answers a mouse event (with `--mouse`): a click or a move over the heat map puts
+    /// the cursor on that design, so that its numbers show. `area` is the rectangle the
+    /// screen was last drawn into.
+    pub fn on_mouse(&mut self, event: MouseEvent, area: Rect) -> StudyAction {
+        let over = matches!(
+            event.kind,
+            MouseEventKind::Moved
+                | MouseEventKind::Down(MouseButton::Left)
+                | MouseEventKind::Drag(MouseButton::Left)
+        );
+        match draw::map_cell_at(self, area, (event.column, event.row)) {
+            Some(cell) if over => {
+                self.cursor = cell;
+                StudyAction::None
+            }
+            _ => StudyAction::Unhandled,
+        }
     }
 
     fn edit_key(&mut self, field: Field, key: KeyEvent, params: &Parameters) {

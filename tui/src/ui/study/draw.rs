@@ -14,7 +14,7 @@ use ratatui::widgets::{Block, Paragraph};
 use super::super::plot::{Axis, Mark, Plot, PlotWidget, Series, finite_range};
 use super::super::{Options, Theme};
 use super::form::{Field, metric_index};
-use super::heatmap::{HeatMap, short};
+use super::heatmap::{self, HeatMap, short};
 use super::{StudyView, View, current_cell, level_counts, level_value, metrics, shown};
 
 /// The metrics of the Pareto chart: comfort against road holding.
@@ -30,12 +30,8 @@ pub fn render(
     theme: Theme,
     options: Options,
 ) {
-    let [form_area, body] =
-        Layout::vertical([Constraint::Length(4), Constraint::Min(0)]).areas(area);
+    let [form_area, main, side] = areas(area);
     render_form(view, frame, form_area, theme);
-    let side_width = if area.width >= 110 { 40 } else { 32 };
-    let [main, side] =
-        Layout::horizontal([Constraint::Min(0), Constraint::Length(side_width)]).areas(body);
     render_side(view, frame, side, theme);
     let Some(sweep) = view.sweep() else {
         let text = Paragraph::new(vec![
@@ -54,23 +50,14 @@ pub fn render(
         let metric = view.form.metric_row();
         let values = view.map_values();
         let breaks = view.map_breaks();
-        let labels = |k: usize| {
-            let vary = &sweep.varied()[k];
-            let unit = spec(vary.key).map_or("", |s| s.unit);
-            (
-                short(level_value(&vary.levels[0])),
-                short(level_value(&vary.levels[vary.levels.len() - 1])),
-                format!("{} ({unit})", vary.key),
-            )
-        };
         let map = HeatMap {
             title: map_title(view, main.width),
             values: &values,
             breaks: &breaks,
             columns,
             rows,
-            x_labels: labels(0),
-            y_labels: labels(1),
+            x_labels: key_labels(sweep, 0),
+            y_labels: key_labels(sweep, 1),
             unit: metric.unit.to_string(),
             cursor: view.cursor,
             current: current_cell(sweep, params),
@@ -93,6 +80,40 @@ pub fn render(
             *rect,
         );
     }
+}
+
+/// The screen's parts: the form on top, the chart, the cursor design's panel on the right.
+fn areas(area: Rect) -> [Rect; 3] {
+    let [form, body] = Layout::vertical([Constraint::Length(4), Constraint::Min(0)]).areas(area);
+    let side_width = if area.width >= 110 { 40 } else { 32 };
+    let [main, side] =
+        Layout::horizontal([Constraint::Min(0), Constraint::Length(side_width)]).areas(body);
+    [form, main, side]
+}
+
+/// A key's first and last value and its name with its unit, for the map's labels.
+fn key_labels(sweep: &Sweep, k: usize) -> (String, String, String) {
+    let Some(vary) = sweep.varied().get(k) else {
+        return Default::default();
+    };
+    let unit = spec(vary.key).map_or("", |s| s.unit);
+    let first = vary.levels.first().map_or(f64::NAN, level_value);
+    let last = vary.levels.last().map_or(f64::NAN, level_value);
+    (short(first), short(last), format!("{} ({unit})", vary.key))
+}
+
+/// The design of the map drawn at `(x, y)` when the screen was drawn into `area`.
+pub fn map_cell_at(view: &StudyView, area: Rect, at: (u16, u16)) -> Option<(usize, usize)> {
+    let sweep = view
+        .sweep()
+        .filter(|_| view.is_map() && view.view == View::Map)?;
+    let [_, main, _] = areas(area);
+    heatmap::cell_at(
+        main,
+        heatmap::label_width(&key_labels(sweep, 1)),
+        level_counts(sweep),
+        at,
+    )
 }
 
 /// The map's title: the metric, and the limit (`front travel RMS ≤ 30 mm`) when it fits

@@ -169,6 +169,40 @@ impl HeatMap<'_> {
     }
 }
 
+/// The width of the second key's labels left of the map, with a space.
+pub fn label_width(y_labels: &(String, String, String)) -> u16 {
+    y_labels.0.chars().count().max(y_labels.1.chars().count()) as u16 + 1
+}
+
+/// The cells of the map inside the border: right of the labels, above the x labels and
+/// the legend. None when the area is too small to draw a map.
+fn canvas(inner: Rect, label_width: u16) -> Option<Rect> {
+    let canvas = Rect {
+        x: inner.x + label_width,
+        y: inner.y,
+        width: inner.width.saturating_sub(label_width),
+        height: inner.height.saturating_sub(2),
+    };
+    (canvas.width >= 4 && canvas.height >= 2).then_some(canvas)
+}
+
+/// The design (column, row) drawn at screen position `(x, y)` by a map of `columns` ×
+/// `rows` in `area` (its border included), when the position is on the map.
+pub fn cell_at(
+    area: Rect,
+    label_width: u16,
+    (columns, rows): (usize, usize),
+    (x, y): (u16, u16),
+) -> Option<(usize, usize)> {
+    let canvas = canvas(Block::bordered().inner(area), label_width)?;
+    if columns == 0 || rows == 0 || !canvas.contains(ratatui::layout::Position { x, y }) {
+        return None;
+    }
+    let (w, h) = (usize::from(canvas.width), usize::from(canvas.height));
+    let (cx, cy) = (usize::from(x - canvas.x), usize::from(y - canvas.y));
+    Some((design_at(cx, w, columns), design_at(h - 1 - cy, h, rows)))
+}
+
 /// Screen cells `0..cells` over `n` designs: the design under cell `c`'s centre.
 fn design_at(c: usize, cells: usize, n: usize) -> usize {
     ((2 * c + 1) * n / (2 * cells)).min(n - 1)
@@ -190,23 +224,9 @@ impl Widget for HeatMap<'_> {
         if self.columns == 0 || self.rows == 0 {
             return;
         }
-        let label_width = self
-            .y_labels
-            .0
-            .chars()
-            .count()
-            .max(self.y_labels.1.chars().count()) as u16
-            + 1;
-        // Rows: the map, the x labels, the legend.
-        let canvas = Rect {
-            x: inner.x + label_width,
-            y: inner.y,
-            width: inner.width.saturating_sub(label_width),
-            height: inner.height.saturating_sub(2),
-        };
-        if canvas.width < 4 || canvas.height < 2 {
+        let Some(canvas) = canvas(inner, label_width(&self.y_labels)) else {
             return;
-        }
+        };
         let (w, h) = (usize::from(canvas.width), usize::from(canvas.height));
         let bounds = self.bounds();
         let index = |column: usize, row: usize| column * self.rows + row;

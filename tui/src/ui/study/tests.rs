@@ -8,7 +8,7 @@ use clap::Parser as _;
 use halfcar_core::Parameters;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 use super::*;
 use crate::cli::{Cli, Command};
@@ -326,4 +326,76 @@ fn export_writes_the_study_csv_and_each_chart() {
     );
     assert_eq!(files[0].1.lines().count(), 6);
     assert!(files[2].1.starts_with("<svg"));
+}
+
+/// Where a character is drawn, first from the top left.
+fn find(view: &StudyView, params: &Parameters, symbol: &str) -> Option<(u16, u16)> {
+    let mut terminal = Terminal::new(TestBackend::new(80, 24)).expect("test backend");
+    terminal
+        .draw(|frame| view.render(frame, frame.area(), params, Theme { color: false }, plain()))
+        .expect("draw");
+    let buffer = terminal.backend().buffer();
+    (0..24u16)
+        .flat_map(|y| (0..80u16).map(move |x| (x, y)))
+        .find(|&(x, y)| buffer[(x, y)].symbol() == symbol)
+}
+
+#[test]
+fn a_click_on_the_map_puts_the_cursor_on_the_design_drawn_there() {
+    use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
+    let params = Parameters::default();
+    let mut view = finished(&params, "500:2500:5", Some("500:2500:4"));
+    let area = Rect::new(0, 0, 80, 24);
+    let click = |(column, row): (u16, u16)| MouseEvent {
+        kind: MouseEventKind::Down(MouseButton::Left),
+        column,
+        row,
+        modifiers: KeyModifiers::NONE,
+    };
+    // Where the keys put the cursor mark, the mouse finds the same design.
+    for code in [
+        KeyCode::Right,
+        KeyCode::Right,
+        KeyCode::Right,
+        KeyCode::Up,
+        KeyCode::Up,
+    ] {
+        view.on_key(key(code), &params);
+    }
+    assert_eq!(view.cursor, (3, 2));
+    let at = find(&view, &params, "▣").expect("the cursor is drawn");
+    view.cursor = (0, 0);
+    assert_eq!(view.on_mouse(click(at), area), StudyAction::None);
+    assert_eq!(view.cursor, (3, 2));
+    // Off the map (the form, the side panel) the event is the host's.
+    assert_eq!(view.on_mouse(click((2, 1)), area), StudyAction::Unhandled);
+    assert_eq!(view.on_mouse(click((79, 10)), area), StudyAction::Unhandled);
+    assert_eq!(view.cursor, (3, 2));
+}
+
+#[test]
+fn with_colour_the_map_is_coloured_cells_from_the_lowest_to_the_highest_colour() {
+    use ratatui::style::Color;
+    let params = Parameters::default();
+    let view = finished(&params, "500:2500:9", Some("500:2500:9"));
+    let options = Options {
+        color: true,
+        ..plain()
+    };
+    let mut terminal = Terminal::new(TestBackend::new(80, 24)).expect("test backend");
+    terminal
+        .draw(|frame| view.render(frame, frame.area(), &params, Theme { color: true }, options))
+        .expect("draw");
+    let buffer = terminal.backend().buffer();
+    let cells: Vec<_> = buffer.content().iter().collect();
+    // The extremes of the map take the first and the last colour of the scale (and the
+    // legend shows every colour); no shade character is drawn.
+    for colour in [Color::Blue, Color::Magenta] {
+        assert!(cells.iter().any(|c| c.bg == colour), "{colour:?}");
+    }
+    assert!(
+        !cells
+            .iter()
+            .any(|c| ["░", "▒", "▓", "█"].contains(&c.symbol()))
+    );
 }
