@@ -243,6 +243,16 @@ fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
                         if on { "yes" } else { "no" }.into(),
                     ));
                 }
+                // Every shown metric where the panel has room (120×40): the status lines
+                // below keep about four rows.
+                let room = usize::from(area.height.saturating_sub(2));
+                if room >= lines.len() + 2 + RIDE_ROWS.len() + 4 {
+                    lines.push(Line::from(""));
+                    lines.push(Line::styled("all ride metrics", theme.dim()));
+                    for row in &RIDE_ROWS {
+                        lines.push(pair(row.label.into(), value_text(row, design)));
+                    }
+                }
             }
         }
     } else {
