@@ -62,7 +62,9 @@ pub enum View {
     Pareto,
 }
 
-/// The state of the Study screen.
+/// The state of the Study screen. A clone is a snapshot: the form, the results that have
+/// arrived and the progress so far, without the run (which stays with the original).
+#[derive(Debug)]
 pub struct StudyView {
     /// The keys, ranges, metric and limit.
     pub form: Form,
@@ -80,6 +82,9 @@ pub struct StudyView {
     results: Vec<DesignResult>,
     /// The run, while it goes on and after it ended (for its completion).
     worker: Option<Worker>,
+    /// Progress and completion of the run as last seen: what a clone shows.
+    last_progress: Option<(usize, usize)>,
+    last_completion: Option<Completion>,
     /// Profile roads by file name, for a base that drives one.
     profiles: Profiles,
     /// Designs put in force before each adoption, the latest last.
@@ -101,6 +106,8 @@ impl StudyView {
             options: SweepOptions::default(),
             results: Vec::new(),
             worker: None,
+            last_progress: None,
+            last_completion: None,
             profiles: Profiles::new(),
             undo: Vec::new(),
             status: None,
@@ -147,6 +154,8 @@ impl StudyView {
             self.cursor.1.min(counts.1 - 1),
         );
         self.results.clear();
+        self.last_progress = None;
+        self.last_completion = None;
         self.worker = Some(Worker::start(
             sweep.clone(),
             self.profiles.clone(),
@@ -167,6 +176,8 @@ impl StudyView {
         let new = worker.poll();
         let changed = !new.is_empty() || (was_running && worker.ended().is_some());
         self.results.extend(new);
+        self.last_progress = self.progress();
+        self.last_completion = self.completion();
         changed
     }
 
@@ -176,6 +187,8 @@ impl StudyView {
             let rest = worker.wait();
             self.results.extend(rest);
         }
+        self.last_progress = self.progress();
+        self.last_completion = self.completion();
     }
 
     /// Whether a study is running: the host keeps its tick going while it is.
@@ -191,12 +204,18 @@ impl StudyView {
 
     /// Designs finished and in the study, while or after it runs.
     pub fn progress(&self) -> Option<(usize, usize)> {
-        self.worker.as_ref().map(|w| (w.done(), w.total()))
+        self.worker
+            .as_ref()
+            .map(|w| (w.done(), w.total()))
+            .or(self.last_progress)
     }
 
     /// How the last run ended, once it has.
     pub fn completion(&self) -> Option<Completion> {
-        self.worker.as_ref().and_then(Worker::ended)
+        self.worker
+            .as_ref()
+            .and_then(Worker::ended)
+            .or(self.last_completion)
     }
 
     /// The study of the results held.
@@ -431,6 +450,26 @@ impl StudyView {
             ));
         }
         Ok(files)
+    }
+}
+
+impl Clone for StudyView {
+    fn clone(&self) -> Self {
+        Self {
+            form: self.form.clone(),
+            editing: self.editing,
+            view: self.view,
+            cursor: self.cursor,
+            sweep: self.sweep.clone(),
+            options: self.options.clone(),
+            results: self.results.clone(),
+            worker: None,
+            last_progress: self.progress(),
+            last_completion: self.completion(),
+            profiles: self.profiles.clone(),
+            undo: self.undo.clone(),
+            status: self.status.clone(),
+        }
     }
 }
 

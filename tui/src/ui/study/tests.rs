@@ -199,6 +199,15 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
     };
     assert_eq!(view.results().len(), handed);
     assert!(handed < 160_000);
+    // A clone is a snapshot: what arrived, and how the run ended, without the run.
+    let snapshot = view.clone();
+    assert!(!snapshot.is_running());
+    assert_eq!(snapshot.completion(), view.completion());
+    assert_eq!(snapshot.results().len(), handed);
+    assert_eq!(
+        screen(&snapshot, &params, plain(), (80, 24)),
+        screen(&view, &params, plain(), (80, 24))
+    );
     // A new study starts from nothing.
     view.form.first.text = "500:2500:2".into();
     view.form.second.as_mut().unwrap().text = "500:2500:2".into();

@@ -115,6 +115,16 @@ impl Worker {
     }
 }
 
+impl std::fmt::Debug for Worker {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Worker")
+            .field("done", &self.done())
+            .field("total", &self.total)
+            .field("ended", &self.ended)
+            .finish_non_exhaustive()
+    }
+}
+
 impl Drop for Worker {
     fn drop(&mut self) {
         // A replaced or dropped study must not keep the cores busy.
