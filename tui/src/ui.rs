@@ -23,6 +23,7 @@ mod plot;
 mod ride;
 mod road;
 mod screen;
+pub mod study;
 mod theme;
 mod time;
 mod vehicle;
