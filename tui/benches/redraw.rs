@@ -7,8 +7,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use halfcar::ui::study::StudyView;
-use halfcar::ui::{App, Options, Results, Screen, Theme};
+use halfcar::ui::{App, Options, Results, Screen};
 use halfcar_core::Parameters;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -58,27 +57,25 @@ fn redraw(c: &mut Criterion) {
     });
 }
 
-/// The Study screen's default study (front × rear damping, 25 values each) at 120×40.
+/// The Study screen's default study (front × rear damping, 25 values each), the whole UI
+/// at 120×40 as the event loop draws it.
 fn study(c: &mut Criterion) {
     let options = Options {
         color: true,
         ascii: false,
         mouse: false,
     };
-    let theme = Theme { color: true };
-    let params = Parameters::default();
+    let mut app = App::new(Parameters::default(), None, options);
+    app.screen = Screen::named("study").expect("the Study screen");
+    let params = app.params.clone();
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("test backend");
-    let mut view = StudyView::new(&params);
-    assert!(view.start(&params), "the default study runs");
-    view.wait();
-    assert_eq!(view.results().len(), 625);
+    assert!(app.study.start(&params), "the default study runs");
+    app.study.wait();
+    assert_eq!(app.study.results().len(), 625);
     c.bench_function("study 25x25 map redraw 120x40", |b| {
         b.iter(|| {
             terminal
-                .draw(|frame| {
-                    let area = frame.area();
-                    black_box(&view).render(frame, area, &params, theme, options);
-                })
+                .draw(|frame| black_box(&app).render(frame))
                 .expect("draw");
         });
     });
@@ -86,14 +83,9 @@ fn study(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("25x25 map computed and drawn 120x40", |b| {
         b.iter(|| {
-            view.start(black_box(&params));
-            view.wait();
-            terminal
-                .draw(|frame| {
-                    let area = frame.area();
-                    view.render(frame, area, &params, theme, options);
-                })
-                .expect("draw");
+            app.study.start(black_box(&params));
+            app.study.wait();
+            terminal.draw(|frame| app.render(frame)).expect("draw");
         });
     });
     group.finish();

@@ -38,6 +38,7 @@ use halfcar_core::metrics::spectral_metrics;
 use halfcar_core::params::RoadSource;
 use halfcar_core::road::spectrum::{Spectrum, welch};
 use halfcar_core::road::{ProfileRoad, Road};
+use halfcar_core::sweep::Profiles;
 use halfcar_core::{Analysis, AnalysisOptions, ControlLaw, InputKind, Parameters};
 use ratatui::Frame;
 use ratatui::crossterm::event::{
@@ -54,6 +55,7 @@ pub use frequency::FrequencyView;
 pub use io::{perform, run};
 pub use plot::Plot;
 pub use screen::{Outcome, Screen, View};
+pub use study::StudyView;
 pub use theme::Theme;
 pub use time::TimeView;
 
@@ -94,6 +96,7 @@ impl Screen {
         frequency::SCREEN,
         modes::SCREEN,
         ride::SCREEN,
+        study::SCREEN,
     ];
 }
 
@@ -106,7 +109,8 @@ pub enum Msg {
     Mouse(MouseEvent),
     /// The terminal was resized (the next draw uses the new size).
     Resize,
-    /// The animation timer fired.
+    /// The timer fired (while [`App::ticking`]): the next animation frame, the results a
+    /// running study has sent.
     Tick,
     /// A parameter file was read (or not).
     Opened {
@@ -154,8 +158,6 @@ pub enum Effect {
         /// Path and contents of each file.
         files: Vec<(PathBuf, String)>,
     },
-    /// Start or stop the animation timer.
-    Animate(bool),
     /// Analyse a parameter set and answer [`Msg::Analysed`]. The event loop runs it on a
     /// thread of its own, so that keys (`q` above all) are answered while it runs.
     Analyse(Box<Analyse>),
@@ -172,6 +174,18 @@ pub struct Analyse {
     pub done: Option<String>,
     /// The parameter file it was opened from, which then becomes the default of `s`.
     pub opened: Option<PathBuf>,
+    /// The Study screen's step this is (an adoption or its undo), which it records once
+    /// the set is in force.
+    pub study: Option<StudyStep>,
+}
+
+/// What a parameter set from the Study screen is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StudyStep {
+    /// The design under the cursor, adopted with Enter.
+    Adopt,
+    /// The design before the last adoption, back with `u`.
+    Undo,
 }
 
 /// Whether the status line reports success or a problem.
@@ -379,6 +393,8 @@ pub struct App {
     pub time: TimeView,
     /// Frequency screen state.
     pub frequency: FrequencyView,
+    /// Study screen state (its running study included).
+    pub study: StudyView,
     /// Selected mode on the Modes screen.
     pub mode_cursor: usize,
     /// Phase of the mode animation, in steps of 1/24 period (None: not animating).
@@ -417,6 +433,7 @@ impl App {
                 )
             }
         };
+        let study = study_view(&params, profile.as_ref());
         Self {
             params,
             profile,
@@ -428,6 +445,7 @@ impl App {
             editor: None,
             time: TimeView::default(),
             frequency: FrequencyView::default(),
+            study,
             mode_cursor: 0,
             animation: None,
             help: false,
@@ -460,6 +478,25 @@ impl App {
     /// the current one and says why. A profile road whose samples are not loaded yet asks
     /// the event loop to read them first.
     pub fn apply(&mut self, candidate: Parameters, done: Option<String>) -> Option<Effect> {
+        self.apply_as(candidate, done, None)
+    }
+
+    /// [`App::apply`] for a design of the Study screen: once in force, the study records
+    /// the adoption (or its undo), and not before, so that a refused design leaves no trace.
+    pub fn apply_study(&mut self, candidate: Parameters, step: StudyStep) -> Option<Effect> {
+        let done = match step {
+            StudyStep::Adopt => "adopted the study's design (u undoes)",
+            StudyStep::Undo => "back to the design before the adoption",
+        };
+        self.apply_as(candidate, Some(done.into()), Some(step))
+    }
+
+    fn apply_as(
+        &mut self,
+        candidate: Parameters,
+        done: Option<String>,
+        study: Option<StudyStep>,
+    ) -> Option<Effect> {
         if candidate.road.source == RoadSource::Profile
             && (self.profile.is_none()
                 || candidate.road.profile_file != self.params.road.profile_file)
@@ -475,7 +512,13 @@ impl App {
         } else {
             None
         };
-        self.commit(candidate, profile, done, None)
+        self.commit(Analyse {
+            params: candidate,
+            profile,
+            done,
+            opened: None,
+            study,
+        })
     }
 
     /// The message while an analysis runs and another change is asked for.
@@ -483,25 +526,14 @@ impl App {
 
     /// Asks for the analysis of `candidate`; [`Msg::Analysed`] puts it in force if it
     /// can be analysed. One analysis at a time: every change is made on the set in force.
-    fn commit(
-        &mut self,
-        candidate: Parameters,
-        profile: Option<ProfileRoad>,
-        done: Option<String>,
-        opened: Option<PathBuf>,
-    ) -> Option<Effect> {
+    fn commit(&mut self, request: Analyse) -> Option<Effect> {
         if self.analysing {
             self.info(Self::BUSY, StatusKind::Error);
             return None;
         }
         self.analysing = true;
         self.info("analysing ...", StatusKind::Info);
-        Some(Effect::Analyse(Box::new(Analyse {
-            params: candidate,
-            profile,
-            done,
-            opened,
-        })))
+        Some(Effect::Analyse(Box::new(request)))
     }
 
     /// Puts the results of an analysis in force, or says why not.
@@ -511,9 +543,18 @@ impl App {
             Ok(results) => {
                 let duration_changed = results.analysis.time_response.time.last()
                     != self.results.analysis.time_response.time.last();
-                self.params = request.params;
+                let previous = std::mem::replace(&mut self.params, request.params);
                 self.profile = request.profile;
                 self.results = *results;
+                if let Some(profile) = &self.profile {
+                    self.study
+                        .set_profiles(profiles(&self.params, profile.clone()));
+                }
+                match request.study {
+                    Some(StudyStep::Adopt) => self.study.adopted(previous),
+                    Some(StudyStep::Undo) => self.study.undone(),
+                    None => {}
+                }
                 if duration_changed {
                     self.time.window = None;
                 }
@@ -539,13 +580,20 @@ impl App {
                 if let Some(phase) = &mut self.animation {
                     *phase = (*phase + 1) % modes::ANIMATION_STEPS;
                 }
+                self.study.poll();
                 None
             }
             Msg::Opened { path, result } => match result {
                 Ok(loaded) => {
                     let (params, profile) = *loaded;
                     let text = format!("opened {}", path.display());
-                    self.commit(params, profile, Some(text), Some(path))
+                    self.commit(Analyse {
+                        params,
+                        profile,
+                        done: Some(text),
+                        opened: Some(path),
+                        study: None,
+                    })
                 }
                 Err(e) => {
                     self.info(format!("{e} (values kept)"), StatusKind::Error);
@@ -553,7 +601,13 @@ impl App {
                 }
             },
             Msg::ProfileLoaded { params, result } => match result {
-                Ok(profile) => self.commit(*params, profile, None, None),
+                Ok(profile) => self.commit(Analyse {
+                    params: *params,
+                    profile,
+                    done: None,
+                    opened: None,
+                    study: None,
+                }),
                 Err(e) => {
                     self.info(format!("not applied: {e}"), StatusKind::Error);
                     None
@@ -575,8 +629,15 @@ impl App {
         }
     }
 
+    /// Whether the event loop must send [`Msg::Tick`]: while the modes are animated or a
+    /// study runs, and not otherwise, so that an idle UI sleeps.
+    pub fn ticking(&self) -> bool {
+        self.animation.is_some() || self.study.is_running()
+    }
+
     // Every key goes through the declaration (`bindings`), in the order the contexts take
-    // precedence: Ctrl-C, the open dialog, the global keys, then the screen's own.
+    // precedence: Ctrl-C, the open dialog (the help, a path or value typed, the screen's
+    // own form), the global keys, then the screen's own.
     fn key(&mut self, key: KeyEvent) -> Option<Effect> {
         if let Some(action) = bindings::action(bindings::ANYWHERE, &key) {
             return self.global(action, key).effect();
@@ -593,10 +654,16 @@ impl App {
             let action = bindings::action(bindings::TYPING, &key)?;
             return self.edit_action(action, key).effect();
         }
+        let view = self.screen.view();
+        if let Some((_, dialog)) = view.dialog()
+            && view.dialog_open(self)
+        {
+            let action = bindings::action(dialog, &key)?;
+            return view.dialog_update(self, action, key).effect();
+        }
         if let Some(action) = bindings::action(bindings::GLOBAL, &key) {
             return self.global(action, key).effect();
         }
-        let view = self.screen.view();
         let action = bindings::action(view.bindings(), &key)?;
         view.update(self, action).effect()
     }
@@ -668,7 +735,10 @@ impl App {
                 None
             }
             Action::ClearStatus => {
-                self.status = None;
+                let view = self.screen.view();
+                if !view.escape(self) {
+                    self.status = None;
+                }
                 None
             }
             Action::NextScreen => self.switch(Screen::ALL[(self.screen.index() + 1) % n]),
@@ -738,7 +808,15 @@ impl App {
         if let Some(table) = self.table_csv() {
             files.push((self.export_dir.join(format!("halfcar-{slug}.csv")), table));
         }
-        for (name, plot) in self.plots() {
+        let plots = self.plots();
+        if files.is_empty() && plots.is_empty() {
+            self.info(
+                format!("nothing to export on {} yet", self.screen.title()),
+                StatusKind::Error,
+            );
+            return None;
+        }
+        for (name, plot) in plots {
             let stem = format!("halfcar-{slug}-{name}");
             files.push((
                 self.export_dir.join(format!("{stem}.csv")),
@@ -888,6 +966,20 @@ impl App {
 }
 
 const TITLE: &str = " HalfCar ";
+
+/// The Study screen's state around `params`, with the samples of their profile road.
+fn study_view(params: &Parameters, profile: Option<&ProfileRoad>) -> StudyView {
+    let mut view = StudyView::new(params);
+    if let Some(profile) = profile {
+        view.set_profiles(profiles(params, profile.clone()));
+    }
+    view
+}
+
+/// The profile samples a study of `params` drives, by their `road.profileFile`.
+fn profiles(params: &Parameters, profile: ProfileRoad) -> Profiles {
+    Profiles::from([(params.road.profile_file.clone(), profile)])
+}
 
 /// Names files briefly: the folder once, then each stem with its extensions, e.g.
 /// `./: halfcar-ride.csv, halfcar-ride-comfort.{csv,svg}`.

@@ -189,6 +189,20 @@ pub enum Action {
     NextInput,
     /// Start or stop the mode animation.
     Animate,
+    /// The column to the left (the study's cursor).
+    Left,
+    /// The column to the right.
+    Right,
+    /// Put the design under the cursor in force.
+    Adopt,
+    /// Put back the design before the last adoption.
+    Undo,
+    /// Open the study's form.
+    OpenForm,
+    /// Run the study.
+    Run,
+    /// The heat map or the Pareto chart.
+    SwitchChart,
 }
 
 /// A footer hint: some of a binding's keys, how they are joined, and one word.
@@ -350,7 +364,7 @@ pub const GLOBAL: &[Binding] = &[
     },
     Binding {
         keys: &[(Key::Esc, Action::ClearStatus)],
-        what: "clear the status line",
+        what: "clear the status line, stop a study",
         hint: None,
     },
     Binding {
@@ -421,6 +435,8 @@ pub enum Context {
     Global,
     /// A screen's own bindings.
     Screen(Screen),
+    /// The bindings of a screen's dialog (`View::dialog`).
+    Dialog(Screen),
 }
 
 impl Context {
@@ -432,6 +448,7 @@ impl Context {
             Context::Typing => "typing a value or path",
             Context::Global => "every screen",
             Context::Screen(screen) => screen.title(),
+            Context::Dialog(screen) => screen.view().dialog().map_or("", |d| d.0),
         }
     }
 
@@ -443,11 +460,13 @@ impl Context {
             Context::Typing => TYPING,
             Context::Global => GLOBAL,
             Context::Screen(screen) => screen.view().bindings(),
+            Context::Dialog(screen) => screen.view().dialog().map_or(&[], |d| d.1),
         }
     }
 }
 
-/// Every context, in the README's order: the screens in tab order after the shared keys.
+/// Every context, in the README's order: the screens in tab order (each with its dialog)
+/// after the shared keys.
 pub fn contexts() -> Vec<Context> {
     let mut all = vec![
         Context::Global,
@@ -455,7 +474,12 @@ pub fn contexts() -> Vec<Context> {
         Context::Typing,
         Context::Help,
     ];
-    all.extend(Screen::ALL.iter().map(|s| Context::Screen(*s)));
+    for &screen in Screen::ALL {
+        all.push(Context::Screen(screen));
+        if screen.view().dialog().is_some() {
+            all.push(Context::Dialog(screen));
+        }
+    }
     all
 }
 

@@ -21,7 +21,7 @@ use super::keys::{self, Decoder};
 use super::{Ansi16Backend, App, Effect, Msg, Results};
 use crate::load;
 
-/// Time between animation frames.
+/// Time between animation frames, and between two looks at a running study's results.
 const FRAME: Duration = Duration::from_millis(80);
 
 /// How often an idle UI looks whether the terminal was resized (the keys are read here,
@@ -33,11 +33,11 @@ const RESIZE_CHECK: Duration = Duration::from_millis(100);
 /// terminal restored and the message printed. Nobody sets it in use.
 pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 
-/// Carries out `effect` and returns the message that reports it (None for Quit/Animate,
-/// which the event loop handles itself).
+/// Carries out `effect` and returns the message that reports it (None for Quit, which the
+/// event loop handles itself).
 pub fn perform(effect: Effect) -> Option<Msg> {
     match effect {
-        Effect::Quit | Effect::Animate(_) => None,
+        Effect::Quit => None,
         Effect::Analyse(request) => {
             let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
             Some(Msg::Analysed { request, result })
@@ -201,8 +201,9 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
         .ok()
         .and_then(|k| k.chars().next());
     let mut size = terminal.size()?;
-    let mut animating = false;
     loop {
+        // The timer runs while the app asks for it (an animation, a running study).
+        let animating = app.ticking();
         terminal.draw(|frame| app.render(frame))?;
         let frame_due = Instant::now() + FRAME;
         let msg = loop {
@@ -257,7 +258,6 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
         while let Some(effect) = next.take() {
             match effect {
                 Effect::Quit => return Ok(()),
-                Effect::Animate(on) => animating = on,
                 analyse @ Effect::Analyse(_) => {
                     // Off the UI thread; the answer comes back as a message.
                     if analyst.send(analyse).is_err() {

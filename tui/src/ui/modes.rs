@@ -313,11 +313,11 @@ impl View for Modes {
             Action::Down => app.mode_cursor = (app.mode_cursor + 1) % n,
             Action::Up => app.mode_cursor = (app.mode_cursor + n - 1) % n,
             Action::Animate => {
+                // The event loop ticks while it is on (`App::ticking`).
                 app.animation = match app.animation {
                     Some(_) => None,
                     None => Some(0),
                 };
-                return Outcome::Consumed(Some(Effect::Animate(app.animation.is_some())));
             }
             _ => return Outcome::Ignored,
         }
@@ -340,6 +340,7 @@ impl View for Modes {
 
     fn leave(&self, app: &mut App) -> Option<Effect> {
         // The animation belongs to this screen: its timer stops with it.
-        app.animation.take().map(|_| Effect::Animate(false))
+        app.animation = None;
+        None
     }
 }

@@ -10,11 +10,16 @@
 //! `Action` variant added to `bindings::Action` if none fits; a binding several screens
 //! share is one `const`, as `time::SIGNAL_LIST`); `update` answers each of them with
 //! [`Outcome::Consumed`]. Its state goes in a type of the module and a field of `App`.
+//! A screen with a form of its own that takes every key while open (as the Study screen's)
+//! declares it with [`View::dialog`] and answers it in [`View::dialog_update`]; work that
+//! outlives a key (the Study screen's worker) is polled on `Msg::Tick`, which the event loop
+//! sends while `App::ticking` says so.
 //! Then `UPDATE_README=1 cargo test -p halfcar --lib readme` and the snapshots.
 
 use std::fmt;
 
 use ratatui::Frame;
+use ratatui::crossterm::event::KeyEvent;
 use ratatui::layout::Rect;
 
 use super::bindings::{self, Action, Binding, FOOTER_END, GLOBAL, Hint};
@@ -84,6 +89,30 @@ pub trait View: Sync {
     /// Called when another screen is chosen: stop what only this screen shows.
     fn leave(&self, _app: &mut App) -> Option<Effect> {
         None
+    }
+
+    /// The name and keys of a dialog the screen can open (the Study form), which while
+    /// open takes every key but Ctrl-C, as the field editor does. Declared whether or not it
+    /// is open, for the README's key table.
+    fn dialog(&self) -> Option<(&'static str, &'static [Binding])> {
+        None
+    }
+
+    /// Whether the dialog of [`View::dialog`] is open.
+    fn dialog_open(&self, _app: &App) -> bool {
+        false
+    }
+
+    /// Answers one action of the open dialog; `key` is the key pressed (the character an
+    /// `Action::Type` types).
+    fn dialog_update(&self, _app: &mut App, _action: Action, _key: KeyEvent) -> Outcome {
+        Outcome::Ignored
+    }
+
+    /// Esc's meaning on this screen, tried before its global one (clearing the status
+    /// line): true when the screen took it (the Study screen cancels a running study).
+    fn escape(&self, _app: &mut App) -> bool {
+        false
     }
 }
 

@@ -6,10 +6,13 @@
 //! every design. The study runs in a [`worker::Worker`] thread; the view drains its
 //! results on each [`StudyView::poll`], so keys are answered while it runs.
 //!
-//! The module is self-contained: it takes what it needs as arguments (the parameters in
-//! force, the theme and options, a frame and a rectangle) and answers keys with a
-//! [`StudyAction`] that the host carries out (adopting a design, writing files). It does
-//! no I/O itself and computes no physics: every number comes from the core's sweep.
+//! [`StudyView`] takes what it needs as arguments (the parameters in force, the theme and
+//! options, a frame and a rectangle) and answers the actions of its declared keys
+//! ([`BINDINGS`] on the map, [`FORM_BINDINGS`] while the form is open) with a
+//! [`StudyAction`] that the host carries out (adopting a design). It does no I/O itself and
+//! computes no physics: every number comes from the core's sweep. [`Study`] is the screen
+//! in the tab list: it holds the view in `App::study`, adopts through `App`'s normal apply
+//! path, and keeps the event loop ticking while a study runs (`App::ticking`).
 
 mod draw;
 mod form;
@@ -19,24 +22,22 @@ mod worker;
 #[cfg(test)]
 mod tests;
 
-use std::path::{Path, PathBuf};
-
 use halfcar_core::Parameters;
 use halfcar_core::metrics::RideMetrics;
 use halfcar_core::params::{RoadSource, Value};
 use halfcar_core::sweep::{Completion, DesignResult, Level, Profiles, Sweep, SweepOptions};
 use halfcar_core::vocabulary::RideRow;
 use ratatui::Frame;
-use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
-};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, MouseButton, MouseEvent, MouseEventKind};
 use ratatui::layout::Rect;
 
 pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, numeric_keys};
 pub use heatmap::HeatMap;
 pub use worker::Worker;
 
-use super::{Options, Theme};
+use super::bindings::{self, Action, Binding, Hint, Key, TYPING, hint};
+use super::screen::footer;
+use super::{App, Effect, Options, Outcome, Plot, Screen, StudyStep, Theme, View as ScreenView};
 
 /// What the host must do after a key.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,8 +50,6 @@ pub enum StudyAction {
     Adopt(Box<Parameters>),
     /// Put these parameters back in force (`u`: the design before the last adoption).
     Undo(Box<Parameters>),
-    /// The user asked for an export (`e`): call [`StudyView::export`] with the folder.
-    Export,
 }
 
 /// Which chart the body shows for two keys.
@@ -95,7 +94,7 @@ pub struct StudyView {
 
 impl StudyView {
     /// The default study around `params` (front × rear damping, a_w mapped, front travel
-    /// RMS ≤ 30 mm); nothing runs until [`StudyView::start`] or `r`.
+    /// RMS ≤ 30 mm); nothing runs until [`StudyView::start`] (`g`, or Enter in the form).
     pub fn new(params: &Parameters) -> Self {
         Self {
             form: Form::new(params),
@@ -272,67 +271,69 @@ impl StudyView {
             .collect()
     }
 
-    /// The key hints for the footer, from the same table as [`StudyView::on_key`].
-    pub fn hints(&self) -> Vec<(&'static str, &'static str)> {
+    /// Answers an action of [`BINDINGS`] (or of [`FORM_BINDINGS`] while the form is open;
+    /// `typed` is the character of [`Action::Type`]). `params` are the parameters in force
+    /// (the base of a new study, the design `u` returns to).
+    pub fn act(&mut self, action: Action, typed: Option<char>, params: &Parameters) -> StudyAction {
         if let Some(field) = self.editing {
-            let change = if field.is_text() {
-                ("type", "edit")
+            return if self.form_action(field, action, typed, params) {
+                StudyAction::None
             } else {
-                ("←→", "choose")
+                StudyAction::Unhandled
             };
-            return vec![("↑↓", "field"), change, ("Enter", "run"), ("Esc", "done")];
-        }
-        let mut hints = vec![("←→↑↓", "cell"), ("Enter", "adopt"), ("u", "undo")];
-        hints.extend([("f", "form"), ("r", "run")]);
-        if self.is_map() {
-            hints.push(("p", "map/Pareto"));
-        }
-        if self.is_running() {
-            hints.push(("Esc", "cancel"));
-        }
-        hints
-    }
-
-    /// Answers a key. `params` are the parameters in force (the base of a new study, the
-    /// design `u` returns to).
-    pub fn on_key(&mut self, key: KeyEvent, params: &Parameters) -> StudyAction {
-        if let Some(field) = self.editing {
-            self.edit_key(field, key, params);
-            return StudyAction::None;
         }
         let counts = self.sweep.as_ref().map_or((1, 1), level_counts);
-        match key.code {
-            KeyCode::Left => self.cursor.0 = self.cursor.0.saturating_sub(1),
-            KeyCode::Right => self.cursor.0 = (self.cursor.0 + 1).min(counts.0 - 1),
+        match action {
+            Action::Left => self.cursor.0 = self.cursor.0.saturating_sub(1),
+            Action::Right => self.cursor.0 = (self.cursor.0 + 1).min(counts.0 - 1),
             // Up raises the second key: the map's rows grow upwards, as a y axis does.
-            KeyCode::Up => self.cursor.1 = (self.cursor.1 + 1).min(counts.1 - 1),
-            KeyCode::Down => self.cursor.1 = self.cursor.1.saturating_sub(1),
-            KeyCode::Enter => return self.adopt(params),
-            KeyCode::Char('u') => {
-                if let Some(previous) = self.undo.pop() {
-                    return StudyAction::Undo(Box::new(previous));
+            Action::Up => self.cursor.1 = (self.cursor.1 + 1).min(counts.1 - 1),
+            Action::Down => self.cursor.1 = self.cursor.1.saturating_sub(1),
+            Action::Adopt => return self.adopt(),
+            Action::Undo => {
+                if let Some(previous) = self.undo.last() {
+                    return StudyAction::Undo(Box::new(previous.clone()));
                 }
                 self.status = Some("nothing to undo: no design was adopted".into());
             }
-            KeyCode::Char('f') => self.editing = Some(Field::FirstKey),
-            KeyCode::Char('r') => {
+            Action::OpenForm => self.editing = Some(Field::FirstKey),
+            Action::Run => {
                 self.start(params);
             }
-            KeyCode::Char('p') if self.is_map() => {
+            // One key has curves only: nothing to switch.
+            Action::SwitchChart if !self.is_map() => {}
+            Action::SwitchChart => {
                 self.view = match self.view {
                     View::Map => View::Pareto,
                     View::Pareto => View::Map,
                 };
             }
-            KeyCode::Char('e') => return StudyAction::Export,
-            KeyCode::Esc if self.is_running() => {
-                if let Some(w) = &self.worker {
-                    w.cancel();
-                }
-            }
             _ => return StudyAction::Unhandled,
         }
         StudyAction::None
+    }
+
+    /// Cancels the running study (designs in flight still arrive); false when none runs.
+    pub fn cancel(&mut self) -> bool {
+        match &self.worker {
+            Some(worker) if self.is_running() => {
+                worker.cancel();
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// The design that was adopted (with [`StudyAction::Adopt`]) is in force: `previous`,
+    /// the design it replaced, is what `u` returns to. The host calls this once the
+    /// analysis of the adopted design succeeded, so that a refused design leaves no entry.
+    pub fn adopted(&mut self, previous: Parameters) {
+        self.undo.push(previous);
+    }
+
+    /// The design of [`StudyAction::Undo`] is back in force: the adoption is undone.
+    pub fn undone(&mut self) {
+        self.undo.pop();
     }
 
     /// Answers a mouse event (with `--mouse`): a click or a move over the heat map puts
@@ -354,51 +355,59 @@ impl StudyView {
         }
     }
 
-    fn edit_key(&mut self, field: Field, key: KeyEvent, params: &Parameters) {
+    /// An action of the open form; false when it is not one of [`FORM_BINDINGS`].
+    fn form_action(
+        &mut self,
+        field: Field,
+        action: Action,
+        typed: Option<char>,
+        params: &Parameters,
+    ) -> bool {
         let at = Field::ALL.iter().position(|f| *f == field).unwrap_or(0);
-        match key.code {
-            KeyCode::Esc => self.editing = None,
-            KeyCode::Enter => {
+        match action {
+            Action::Cancel => self.editing = None,
+            Action::Confirm => {
                 // A form that does not run stays open, its reason shown.
-                if !self.start(params) {
-                    return;
+                if self.start(params) {
+                    self.editing = None;
                 }
-                self.editing = None;
             }
-            KeyCode::Up => self.editing = Some(Field::ALL[at.saturating_sub(1)]),
-            KeyCode::Down => self.editing = Some(Field::ALL[(at + 1).min(Field::ALL.len() - 1)]),
-            KeyCode::Left | KeyCode::Right if !field.is_text() => {
-                self.form.cycle(field, key.code == KeyCode::Right, params);
+            Action::Up => self.editing = Some(Field::ALL[at.saturating_sub(1)]),
+            Action::Down => self.editing = Some(Field::ALL[(at + 1).min(Field::ALL.len() - 1)]),
+            // A text field has no words to choose.
+            Action::ChoosePrevious | Action::ChooseNext if field.is_text() => {}
+            Action::ChoosePrevious | Action::ChooseNext => {
+                self.form.cycle(field, action == Action::ChooseNext, params);
             }
-            KeyCode::Backspace => {
+            Action::DeleteChar => {
                 if let Some(text) = self.form.text_mut(field) {
                     text.pop();
                 }
                 self.form.validate();
             }
-            KeyCode::Char('u') if key.modifiers.contains(KeyModifiers::CONTROL) => {
+            Action::Clear => {
                 if let Some(text) = self.form.text_mut(field) {
                     text.clear();
                 }
                 self.form.validate();
             }
-            KeyCode::Char(c) if !key.modifiers.contains(KeyModifiers::CONTROL) => {
-                if let Some(text) = self.form.text_mut(field)
+            Action::Type => {
+                if let (Some(c), Some(text)) = (typed, self.form.text_mut(field))
                     && text.chars().count() < super::MAX_FIELD_CHARS
                 {
                     text.push(c);
                 }
                 self.form.validate();
             }
-            _ => {}
+            _ => return false,
         }
+        true
     }
 
-    fn adopt(&mut self, params: &Parameters) -> StudyAction {
+    fn adopt(&mut self) -> StudyAction {
         match self.cursor_design().map(|d| &d.ride) {
             Some(Ok(ride)) => {
                 let design = ride.parameters.clone();
-                self.undo.push(params.clone());
                 self.status = None;
                 StudyAction::Adopt(Box::new(design))
             }
@@ -426,30 +435,16 @@ impl StudyView {
         draw::render(self, frame, area, params, theme, options);
     }
 
-    /// The files of an export into `dir`: the study as the CSV of `halfcar sweep --csv`,
-    /// and each chart shown as CSV and SVG (`params`, those in force, marked as on screen). An error when there is nothing to export or a
-    /// chart cannot be drawn.
-    pub fn export(
-        &self,
-        dir: &Path,
-        params: &Parameters,
-    ) -> Result<Vec<(PathBuf, String)>, String> {
-        let Some(sweep) = &self.sweep else {
-            return Err("no study to export: press r to run one".into());
-        };
-        let mut files = vec![(
-            dir.join("halfcar-study.csv"),
-            crate::sweep::csv(sweep, &self.options, &self.results),
-        )];
-        for (slug, plot) in draw::plots(self, Some(params)) {
-            let stem = format!("halfcar-study-{slug}");
-            files.push((dir.join(format!("{stem}.csv")), super::plot::to_csv(&plot)));
-            files.push((
-                dir.join(format!("{stem}.svg")),
-                super::plot::to_svg(&plot, 900, 560)?,
-            ));
-        }
-        Ok(files)
+    /// The study as the CSV of `halfcar sweep --csv` (what `e` exports), once one ran.
+    pub fn csv(&self) -> Option<String> {
+        let sweep = self.sweep.as_ref()?;
+        Some(crate::sweep::csv(sweep, &self.options, &self.results))
+    }
+
+    /// The charts shown, each with the name of its exported file (`params`, those in
+    /// force, marked as on screen).
+    pub fn plots(&self, params: &Parameters) -> Vec<(&'static str, Plot)> {
+        draw::plots(self, Some(params))
     }
 }
 
@@ -537,4 +532,173 @@ fn current_cell(sweep: &Sweep, params: &Parameters) -> Option<(usize, usize)> {
         0
     };
     Some((first, second))
+}
+
+/// The Study screen in the tab list.
+pub const SCREEN: Screen = Screen(&Study);
+
+/// The keys over the map, the curves or the Pareto chart. (Esc, a global key, also cancels
+/// a running study here: [`ScreenView::escape`].)
+pub const BINDINGS: &[Binding] = &[
+    Binding {
+        keys: &[
+            (Key::Left, Action::Left),
+            (Key::Right, Action::Right),
+            (Key::Up, Action::Up),
+            (Key::Down, Action::Down),
+        ],
+        what: "move the cursor (its numbers show)",
+        hint: Some(hint(
+            &[Key::Left, Key::Right, Key::Up, Key::Down],
+            "",
+            "cell",
+        )),
+    },
+    Binding {
+        keys: &[(Key::Enter, Action::Adopt)],
+        what: "adopt the design under the cursor",
+        hint: Some(hint(&[Key::Enter], "", "adopt")),
+    },
+    Binding {
+        keys: &[(Key::Char('u'), Action::Undo)],
+        what: "undo the last adoption",
+        hint: Some(hint(&[Key::Char('u')], "", "undo")),
+    },
+    Binding {
+        keys: &[
+            (Key::Char('f'), Action::OpenForm),
+            (Key::Char('g'), Action::Run),
+        ],
+        what: "edit the study (keys, ranges) / run it",
+        hint: Some(hint(&[Key::Char('f'), Key::Char('g')], "/", "form/run")),
+    },
+    Binding {
+        keys: &[(Key::Char('p'), Action::SwitchChart)],
+        what: "heat map or Pareto chart (two keys)",
+        hint: Some(hint(&[Key::Char('p')], "", "chart")),
+    },
+];
+
+/// The keys while the study's form is open: it takes every key but Ctrl-C, as the field
+/// editor does, so that a `q` or a `1` is typed into a range.
+pub const FORM_BINDINGS: &[Binding] = &[
+    Binding {
+        keys: &[(Key::Up, Action::Up), (Key::Down, Action::Down)],
+        what: "the previous / next field of the form",
+        hint: Some(hint(&[Key::Up, Key::Down], "", "field")),
+    },
+    Binding {
+        keys: &[
+            (Key::Left, Action::ChoosePrevious),
+            (Key::Right, Action::ChooseNext),
+        ],
+        what: "choose a key or a metric",
+        hint: Some(hint(&[Key::Left, Key::Right], "", "choose")),
+    },
+    // Typing as in any field: one binding, so that the README lists it once.
+    TYPING[2],
+    Binding {
+        keys: &[(Key::Enter, Action::Confirm)],
+        what: "run the study (a bad range stays shown)",
+        hint: Some(hint(&[Key::Enter], "", "run")),
+    },
+    Binding {
+        keys: &[(Key::Esc, Action::Cancel)],
+        what: "close the form",
+        hint: Some(hint(&[Key::Esc], "", "done")),
+    },
+];
+
+/// The footer's hints while a study runs: Esc cancels it, and there is no `g` to offer.
+const RUNNING_HINTS: [Hint; 2] = [
+    hint(&[Key::Char('f')], "", "form"),
+    hint(&[Key::Esc], "", "cancel"),
+];
+
+/// The Study screen: a sweep of one or two keys around the design in force.
+pub struct Study;
+
+impl ScreenView for Study {
+    fn title(&self) -> &'static str {
+        "Study"
+    }
+
+    fn slug(&self) -> &'static str {
+        "study"
+    }
+
+    fn bindings(&self) -> &'static [Binding] {
+        BINDINGS
+    }
+
+    fn hints(&self, app: &App) -> Vec<Hint> {
+        let study = &app.study;
+        if study.is_editing() {
+            return bindings::hints(FORM_BINDINGS);
+        }
+        let mut own = Vec::new();
+        for binding in BINDINGS {
+            let Some(hint) = binding.hint else {
+                continue;
+            };
+            match binding.keys[0].1 {
+                Action::OpenForm if study.is_running() => own.extend(RUNNING_HINTS),
+                // The chart switch only means something for two keys, and would not fit
+                // beside the cancel hint in 80 columns.
+                Action::SwitchChart if !study.is_map() || study.is_running() => {}
+                _ => own.push(hint),
+            }
+        }
+        footer(own, self.footer_globals())
+    }
+
+    fn update(&self, app: &mut App, action: Action) -> Outcome {
+        study_action(app, action, None)
+    }
+
+    fn render(&self, app: &App, frame: &mut Frame, area: Rect) {
+        app.study
+            .render(frame, area, &app.params, app.theme(), app.options);
+    }
+
+    fn table_csv(&self, app: &App) -> Option<String> {
+        app.study.csv()
+    }
+
+    fn plots(&self, app: &App) -> Vec<(&'static str, Plot)> {
+        app.study.plots(&app.params)
+    }
+
+    fn dialog(&self) -> Option<(&'static str, &'static [Binding])> {
+        Some(("Study form", FORM_BINDINGS))
+    }
+
+    fn dialog_open(&self, app: &App) -> bool {
+        app.study.is_editing()
+    }
+
+    fn dialog_update(&self, app: &mut App, action: Action, key: KeyEvent) -> Outcome {
+        let typed = match key.code {
+            KeyCode::Char(c) => Some(c),
+            _ => None,
+        };
+        study_action(app, action, typed)
+    }
+
+    fn escape(&self, app: &mut App) -> bool {
+        app.study.cancel()
+    }
+}
+
+/// Carries out an action of the map or of the form: an adoption or an undo goes through
+/// the App's apply path (analysed off the UI thread, as any edit).
+fn study_action(app: &mut App, action: Action, typed: Option<char>) -> Outcome {
+    let params = app.params.clone();
+    let effect: Option<Effect> = match app.study.act(action, typed, &params) {
+        StudyAction::Unhandled => return Outcome::Ignored,
+        StudyAction::None => None,
+        StudyAction::Adopt(design) => app.apply_study(*design, StudyStep::Adopt),
+        StudyAction::Undo(design) => app.apply_study(*design, StudyStep::Undo),
+    };
+    Outcome::Consumed(effect)
 }

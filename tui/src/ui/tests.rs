@@ -135,6 +135,8 @@ fn tabs_switch_screens_and_q_quits() {
     keys(&mut app, "6");
     assert_eq!(app.screen, ride::SCREEN);
     keys(&mut app, "<Tab>");
+    assert_eq!(app.screen, study::SCREEN);
+    keys(&mut app, "<Tab>");
     assert_eq!(app.screen, vehicle::SCREEN);
     assert_eq!(keys(&mut app, "q"), [Effect::Quit]);
     let mut app = self::app();
@@ -404,12 +406,15 @@ fn modes_select_and_animate() {
     let mut app = app();
     keys(&mut app, "5j");
     assert_eq!(app.mode_cursor, 1);
-    assert_eq!(keys(&mut app, "a"), [Effect::Animate(true)]);
+    assert!(!app.ticking(), "an idle UI does not tick");
+    assert_eq!(keys(&mut app, "a"), []);
+    assert!(app.ticking(), "the animation keeps the timer going");
     let still = modes::shape_plot(&app);
     app.update(Msg::Tick);
     app.update(Msg::Tick);
     assert_ne!(modes::shape_plot(&app), still, "the shape moves");
-    assert_eq!(keys(&mut app, "1"), [Effect::Animate(false)]);
+    keys(&mut app, "1");
+    assert!(!app.ticking(), "the animation stops with its screen");
 }
 
 #[test]
@@ -970,6 +975,27 @@ fn every_declared_key_is_handled_in_its_context() {
             assert_ne!(app.help_action(action), Outcome::Ignored, "{}", key.label());
         }
     }
+    for &screen in Screen::ALL {
+        let Some((name, dialog)) = screen.view().dialog() else {
+            continue;
+        };
+        // The Study form is the one dialog of a screen; it opens with f.
+        assert_eq!(screen, study::SCREEN, "{name}: how does it open?");
+        for binding in dialog {
+            for &(key, action) in binding.keys {
+                let mut app = app();
+                app.screen = screen;
+                keys(&mut app, "f");
+                assert!(screen.view().dialog_open(&app), "{name}");
+                assert_ne!(
+                    screen.view().dialog_update(&mut app, action, key.example()),
+                    Outcome::Ignored,
+                    "{name} declares {} ({action:?}) but ignores it",
+                    key.label()
+                );
+            }
+        }
+    }
     for binding in TYPING {
         for &(key, action) in binding.keys {
             let mut app = app();
@@ -1108,4 +1134,182 @@ fn the_readme_key_table_is_the_declaration() {
         "README.md's key table differs from the declaration (tui/src/ui/bindings.rs and each \
          screen's bindings); rerun with UPDATE_README=1 to rewrite it. Expected:\n{expected}"
     );
+}
+
+/// The footer's width in columns, as it is drawn.
+fn footer_width(app: &App) -> usize {
+    app.hints()
+        .iter()
+        .map(|h| h.label().chars().count() + h.word.chars().count() + 3)
+        .sum::<usize>()
+        - 2
+}
+
+/// Sends ticks, as the event loop does while [`App::ticking`], until the study has ended.
+fn tick_until_the_study_ends(app: &mut App) {
+    let start = std::time::Instant::now();
+    while app.ticking() {
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(60),
+            "the study ends"
+        );
+        app.update(Msg::Tick);
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+}
+
+/// The Study screen around a design inside the ranges (so that its mark is away from the
+/// edges), with a front travel limit that some designs break.
+fn study_app() -> App {
+    let mut params = Parameters::default();
+    params.vehicle.front_damping = 1500.0;
+    params.vehicle.rear_damping = 1000.0;
+    let mut app = App::new(params, None, plain());
+    keys(&mut app, "7");
+    assert_eq!(app.screen, study::SCREEN);
+    app.study.form.limit_text = "17".into();
+    app
+}
+
+#[test]
+fn the_study_screen_with_two_keys_one_key_and_the_pareto_chart() {
+    let mut app = study_app();
+    // Before any run: the form and how to start.
+    insta::assert_snapshot!("study_idle_80x24", screen(&app, 80, 24));
+    app.study.form.first.text = "500:2500:25".into();
+    app.study.form.second.as_mut().expect("two keys").text = "500:2500:25".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    assert_eq!(app.study.results().len(), 625);
+    keys(
+        &mut app,
+        "<Right><Right><Right><Up><Up><Up><Up><Up><Up><Up><Up>",
+    );
+    assert_eq!(app.study.cursor, (3, 8));
+    for (w, h) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(format!("study_map_{w}x{h}"), screen(&app, w, h));
+    }
+    keys(&mut app, "p");
+    for (w, h) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(format!("study_pareto_{w}x{h}"), screen(&app, w, h));
+    }
+    let mut app = study_app();
+    app.study.form.first.text = "500:2500:21".into();
+    app.study.form.second = None;
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    keys(&mut app, "<Right><Right><Right><Right><Right><Right>");
+    for (w, h) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(format!("study_one_key_{w}x{h}"), screen(&app, w, h));
+    }
+    // One key has no Pareto chart: p changes nothing.
+    let before = screen(&app, 80, 24);
+    keys(&mut app, "p");
+    assert_eq!(screen(&app, 80, 24), before);
+}
+
+#[test]
+fn a_study_is_run_moved_over_adopted_and_undone_with_keys() {
+    let mut app = study_app();
+    let base = app.params.clone();
+    assert!(!app.ticking(), "an idle Study screen does not tick");
+    // The form: both ranges typed anew (a digit is typed, not a switch of screen).
+    keys(
+        &mut app,
+        "f<Down><C-u>1000:3000:3<Down><Down><C-u>800:1200:3",
+    );
+    assert!(app.study.is_editing());
+    assert_eq!(app.study.form.first.text, "1000:3000:3");
+    assert!(footer_width(&app) <= 80);
+    assert!(app.hints().iter().any(|h| h.word == "run"));
+    keys(&mut app, "<Enter>");
+    assert!(!app.study.is_editing(), "{:?}", app.study.status);
+    assert!(app.ticking(), "the timer runs while the study does");
+    assert!(footer_width(&app) <= 80);
+    tick_until_the_study_ends(&mut app);
+    assert_eq!(app.study.results().len(), 9);
+    keys(&mut app, "<Right><Right><Up>");
+    assert_eq!(app.study.cursor, (2, 1));
+    // Enter adopts through the App's apply path: an analysis, then the design is in force.
+    let effects = keys(&mut app, "<Enter>");
+    assert!(matches!(effects[..], [Effect::Analyse(_)]), "{effects:?}");
+    assert_eq!(app.params.vehicle.front_damping, 3000.0);
+    assert_eq!(app.params.vehicle.rear_damping, 1000.0);
+    assert_eq!(app.study.undo_depth(), 1);
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Ok, "{text}");
+    assert!(text.contains("u undoes"), "{text}");
+    // The results follow the adopted design.
+    assert_eq!(app.results.analysis.parameters, app.params);
+    keys(&mut app, "u");
+    assert_eq!(app.params, base);
+    assert_eq!(app.study.undo_depth(), 0);
+    keys(&mut app, "u");
+    assert_eq!(app.params, base);
+    assert!(
+        app.study
+            .status
+            .as_deref()
+            .unwrap()
+            .contains("nothing to undo")
+    );
+    // An adoption that is not put in force (another analysis still runs) leaves no entry
+    // for u to undo.
+    app.analysing = true;
+    assert_eq!(keys(&mut app, "<Enter>"), []);
+    assert_eq!(app.status.clone().unwrap().0, App::BUSY);
+    assert_eq!(app.study.undo_depth(), 0);
+    assert_eq!(app.params, base);
+}
+
+#[test]
+fn esc_cancels_a_running_study_and_q_quits_while_it_runs() {
+    let mut app = study_app();
+    app.study.form.first.text = "500:2500:400".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:400".into();
+    app.status = Some(("a message".into(), StatusKind::Info));
+    keys(&mut app, "g");
+    assert!(app.study.is_running());
+    keys(&mut app, "<Esc>");
+    // Esc went to the study: the status line stays.
+    assert!(app.status.is_some());
+    tick_until_the_study_ends(&mut app);
+    let Some(halfcar_core::sweep::Completion::Cancelled { handed }) = app.study.completion() else {
+        panic!("{:?}", app.study.completion());
+    };
+    assert!(handed < 160_000);
+    assert!(screen(&app, 80, 24).contains("cancelled"));
+    // With nothing running, Esc has its global meaning.
+    keys(&mut app, "<Esc>");
+    assert_eq!(app.status, None);
+    keys(&mut app, "g");
+    assert!(app.study.is_running());
+    assert_eq!(keys(&mut app, "q"), [Effect::Quit]);
+}
+
+#[test]
+fn e_on_the_study_screen_writes_the_study_csv_and_its_charts() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = study_app();
+    app.export_dir = dir.path().to_path_buf();
+    assert_eq!(keys(&mut app, "e"), []);
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Error);
+    assert!(text.contains("nothing to export"), "{text}");
+    app.study.form.first.text = "500:2500:5".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    keys(&mut app, "e");
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Ok, "{text}");
+    assert!(
+        text.contains("halfcar-study.csv, halfcar-study-pareto.{csv,svg}"),
+        "{text}"
+    );
+    let csv = std::fs::read_to_string(dir.path().join("halfcar-study.csv")).unwrap();
+    assert_eq!(csv, app.study.csv().unwrap());
+    assert_eq!(csv.lines().count(), 1 + 20);
+    let svg = std::fs::read_to_string(dir.path().join("halfcar-study-pareto.svg")).unwrap();
+    assert!(svg.starts_with("<svg"));
 }

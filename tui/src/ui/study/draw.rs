@@ -37,7 +37,7 @@ pub fn render(
         let text = Paragraph::new(vec![
             Line::from(""),
             Line::styled(
-                " Press r to run this study, f to edit it first.",
+                " Press g to run this study, f to edit it first.",
                 theme.text(),
             ),
         ])

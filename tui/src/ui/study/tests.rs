@@ -55,6 +55,24 @@ fn key(code: KeyCode) -> KeyEvent {
     KeyEvent::from(code)
 }
 
+/// A key as the screen hands it to the view: resolved through the declared bindings of the
+/// map, or of the form while it is open.
+fn press(view: &mut StudyView, key: KeyEvent, params: &Parameters) -> StudyAction {
+    let table = if view.is_editing() {
+        FORM_BINDINGS
+    } else {
+        BINDINGS
+    };
+    let Some(action) = bindings::action(table, &key) else {
+        return StudyAction::Unhandled;
+    };
+    let typed = match key.code {
+        KeyCode::Char(c) => Some(c),
+        _ => None,
+    };
+    view.act(action, typed, params)
+}
+
 /// A study run to its end. Small grids keep the tests quick; the numbers are the core's.
 fn finished(params: &Parameters, first: &str, second: Option<&str>) -> StudyView {
     finished_from(StudyView::new(params), params, first, second)
@@ -107,7 +125,7 @@ fn snapshots() {
             screen(&one, &params, plain(), (width, height))
         );
     }
-    two.on_key(key(KeyCode::Char('p')), &params);
+    press(&mut two, key(KeyCode::Char('p')), &params);
     assert_eq!(two.view, View::Pareto);
     for (width, height) in [(80, 24), (120, 40)] {
         insta::assert_snapshot!(
@@ -119,7 +137,7 @@ fn snapshots() {
         ascii: true,
         ..plain()
     };
-    two.on_key(key(KeyCode::Char('p')), &params);
+    press(&mut two, key(KeyCode::Char('p')), &params);
     insta::assert_snapshot!(
         "study_map_ascii_80x24",
         screen(&two, &params, ascii, (80, 24))
@@ -130,14 +148,14 @@ fn snapshots() {
 fn the_form_shows_a_bad_range_and_refuses_to_run() {
     let params = Parameters::default();
     let mut view = StudyView::new(&params);
-    view.on_key(key(KeyCode::Char('f')), &params);
+    press(&mut view, key(KeyCode::Char('f')), &params);
     assert!(view.is_editing());
-    view.on_key(key(KeyCode::Down), &params);
+    press(&mut view, key(KeyCode::Down), &params);
     assert_eq!(view.editing, Some(Field::FirstRange));
     for _ in 0..3 {
-        view.on_key(key(KeyCode::Backspace), &params);
+        press(&mut view, key(KeyCode::Backspace), &params);
     }
-    view.on_key(key(KeyCode::Enter), &params);
+    press(&mut view, key(KeyCode::Enter), &params);
     // Still editing: the text `…:` is not a range, and nothing runs.
     assert!(view.is_editing());
     assert!(view.sweep().is_none());
@@ -145,7 +163,7 @@ fn the_form_shows_a_bad_range_and_refuses_to_run() {
     assert!(text.contains("a range is FROM:TO:N"), "{text}");
     // `q` is typed into the field, not handed to the host.
     assert_eq!(
-        view.on_key(key(KeyCode::Char('q')), &params),
+        press(&mut view, key(KeyCode::Char('q')), &params),
         StudyAction::None
     );
     assert!(view.form.first.text.ends_with('q'));
@@ -155,30 +173,34 @@ fn the_form_shows_a_bad_range_and_refuses_to_run() {
 fn enter_adopts_the_cursor_design_and_u_undoes_it() {
     let params = Parameters::default();
     let mut view = finished(&params, "1000:3000:3", Some("800:1200:3"));
-    view.on_key(key(KeyCode::Right), &params);
-    view.on_key(key(KeyCode::Right), &params);
-    view.on_key(key(KeyCode::Up), &params);
+    press(&mut view, key(KeyCode::Right), &params);
+    press(&mut view, key(KeyCode::Right), &params);
+    press(&mut view, key(KeyCode::Up), &params);
     assert_eq!(view.cursor, (2, 1));
-    let StudyAction::Adopt(adopted) = view.on_key(key(KeyCode::Enter), &params) else {
+    let StudyAction::Adopt(adopted) = press(&mut view, key(KeyCode::Enter), &params) else {
         panic!("Enter adopts");
     };
     assert_eq!(adopted.vehicle.front_damping, 3000.0);
     assert_eq!(adopted.vehicle.rear_damping, 1000.0);
+    // Nothing is recorded until the host has the design in force.
+    assert_eq!(view.undo_depth(), 0);
+    view.adopted(params.clone());
     assert_eq!(view.undo_depth(), 1);
     // The adopted design is now the current one: the map marks it.
     assert_eq!(current_cell(view.sweep().unwrap(), &adopted), Some((2, 1)));
     assert_eq!(
-        view.on_key(key(KeyCode::Char('u')), &adopted),
+        press(&mut view, key(KeyCode::Char('u')), &adopted),
         StudyAction::Undo(Box::new(params.clone()))
     );
+    view.undone();
     assert_eq!(
-        view.on_key(key(KeyCode::Char('u')), &params),
+        press(&mut view, key(KeyCode::Char('u')), &params),
         StudyAction::None
     );
     assert!(view.status.as_deref().unwrap().contains("nothing to undo"));
     // Keys the screen does not use are the host's.
     assert_eq!(
-        view.on_key(key(KeyCode::Char('q')), &params),
+        press(&mut view, key(KeyCode::Char('q')), &params),
         StudyAction::Unhandled
     );
 }
@@ -191,7 +213,7 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
     view.form.second.as_mut().unwrap().text = "500:2500:400".into();
     assert!(view.start(&params));
     assert!(view.is_running());
-    assert_eq!(view.on_key(key(KeyCode::Esc), &params), StudyAction::None);
+    assert!(view.cancel());
     view.wait();
     assert!(!view.is_running());
     let Some(Completion::Cancelled { handed }) = view.completion() else {
@@ -313,28 +335,15 @@ fn the_maps_extreme_cells_are_the_extremes_of_the_sweep_csv() {
 }
 
 #[test]
-fn export_writes_the_study_csv_and_each_chart() {
+fn the_export_is_the_study_csv_and_each_chart() {
     let params = Parameters::default();
     let view = StudyView::new(&params);
-    assert!(view.export(Path::new("out"), &params).is_err());
+    assert_eq!(view.csv(), None);
+    assert!(view.plots(&params).is_empty());
     let view = finished(&params, "500:2500:5", None);
-    let files = view.export(Path::new("out"), &params).unwrap();
-    let names: Vec<String> = files
-        .iter()
-        .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
-        .collect();
-    assert_eq!(
-        names,
-        [
-            "halfcar-study.csv",
-            "halfcar-study-metric.csv",
-            "halfcar-study-metric.svg",
-            "halfcar-study-limit.csv",
-            "halfcar-study-limit.svg"
-        ]
-    );
-    assert_eq!(files[0].1.lines().count(), 6);
-    assert!(files[2].1.starts_with("<svg"));
+    assert_eq!(view.csv().unwrap().lines().count(), 6);
+    let names: Vec<&str> = view.plots(&params).iter().map(|(name, _)| *name).collect();
+    assert_eq!(names, ["metric", "limit"]);
 }
 
 /// Where a character is drawn, first from the top left.
@@ -369,7 +378,7 @@ fn a_click_on_the_map_puts_the_cursor_on_the_design_drawn_there() {
         KeyCode::Up,
         KeyCode::Up,
     ] {
-        view.on_key(key(code), &params);
+        press(&mut view, key(code), &params);
     }
     assert_eq!(view.cursor, (3, 2));
     let at = find(&view, &params, "▣").expect("the cursor is drawn");
