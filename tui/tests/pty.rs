@@ -1,7 +1,8 @@
 //! End to end: the real `halfcar` binary in a pseudo-terminal (portable-pty), its screen
 //! read back through a vt100 parser: switch screens, edit a value, read the results, quit;
 //! `halfcar sweep`'s progress bar on a terminal's stderr; Esc answered at once after a long
-//! paste; the terminal given back after a panic.
+//! paste; the terminal given back after a panic; a Study screen sweep cancelled with Esc,
+//! and `q` answered while one runs.
 
 use std::io::{Read, Write};
 use std::sync::mpsc;
@@ -465,4 +466,42 @@ fn keys_come_from_the_terminal_when_standard_input_is_redirected() {
     keys.write_all(b"q").unwrap();
     keys.flush().unwrap();
     assert!(exit_status(&mut child, wait).success());
+}
+
+/// The Study screen's sweep runs on a thread of its own: the screen shows its progress
+/// while it runs (the event loop ticks), Esc cancels it at once, and `q` is answered while
+/// another runs. A 400 × 400 study takes a minute or more, far longer than the test waits.
+#[test]
+fn esc_cancels_a_running_study_and_q_is_answered_while_one_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut child, mut screen, mut keys) = start(true, dir.path());
+    let wait = Duration::from_secs(30);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("sprung mass", wait);
+    press(b"7");
+    screen.wait_for("Press g to run", wait);
+    // The form: both ranges typed anew (Ctrl-U clears a field), then Enter runs.
+    press(b"f\x1b[B\x15500:2500:400\x1b[B\x1b[B\x15500:2500:400\r");
+    screen.wait_for("running:", wait);
+    let first = screen.settle(Duration::from_millis(300));
+    let later = screen.settle(Duration::from_millis(600));
+    assert_ne!(
+        first, later,
+        "the progress moves on while nothing is pressed"
+    );
+    let pressed = Instant::now();
+    press(b"\x1b");
+    screen.wait_for("cancelled:", wait);
+    let cancelled = pressed.elapsed();
+    assert!(cancelled < Duration::from_secs(2), "Esc took {cancelled:?}");
+    press(b"g");
+    screen.wait_for("running:", wait);
+    let pressed = Instant::now();
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
+    let answered = pressed.elapsed();
+    assert!(answered < Duration::from_secs(2), "q took {answered:?}");
 }
