@@ -105,8 +105,8 @@ impl Screen {
 pub enum Msg {
     /// A key press.
     Key(KeyEvent),
-    /// A mouse event (only with `--mouse`).
-    Mouse(MouseEvent),
+    /// A mouse event (only with `--mouse`) and the terminal's area it happened in.
+    Mouse(MouseEvent, Rect),
     /// The terminal was resized (the next draw uses the new size).
     Resize,
     /// The timer fired (while [`App::ticking`]): the next animation frame, the results a
@@ -575,7 +575,7 @@ impl App {
         match msg {
             Msg::Key(key) if key.kind != KeyEventKind::Release => self.key(key),
             Msg::Key(_) | Msg::Resize => None,
-            Msg::Mouse(mouse) => self.mouse(mouse),
+            Msg::Mouse(mouse, area) => self.mouse(mouse, area),
             Msg::Tick => {
                 if let Some(phase) = &mut self.animation {
                     *phase = (*phase + 1) % modes::ANIMATION_STEPS;
@@ -782,7 +782,7 @@ impl App {
         left
     }
 
-    fn mouse(&mut self, mouse: MouseEvent) -> Option<Effect> {
+    fn mouse(&mut self, mouse: MouseEvent, area: Rect) -> Option<Effect> {
         match mouse.kind {
             MouseEventKind::Down(MouseButton::Left) if mouse.row == 0 => {
                 let column = mouse.column as usize;
@@ -798,6 +798,11 @@ impl App {
             }
             MouseEventKind::ScrollDown => self.key(KeyEvent::from(KeyCode::Down)),
             MouseEventKind::ScrollUp => self.key(KeyEvent::from(KeyCode::Up)),
+            // Over the body, the screen's (the Study map's cells); not under an open help.
+            _ if !self.help => {
+                let [_, body, _, _] = layout(area);
+                self.screen.view().mouse(self, mouse, body).effect()
+            }
             _ => None,
         }
     }
@@ -866,13 +871,7 @@ impl App {
             );
             return;
         }
-        let [tabs, body, status, footer] = Layout::vertical([
-            Constraint::Length(1),
-            Constraint::Min(0),
-            Constraint::Length(1),
-            Constraint::Length(1),
-        ])
-        .areas(area);
+        let [tabs, body, status, footer] = layout(area);
         self.render_tabs(frame, tabs);
         self.screen.view().render(self, frame, body);
         self.render_status(frame, status);
@@ -966,6 +965,17 @@ impl App {
 }
 
 const TITLE: &str = " HalfCar ";
+
+/// The rows of the UI: tabs, the screen's body, the status line, the footer.
+fn layout(area: Rect) -> [Rect; 4] {
+    Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(0),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ])
+    .areas(area)
+}
 
 /// The Study screen's state around `params`, with the samples of their profile road.
 fn study_view(params: &Parameters, profile: Option<&ProfileRoad>) -> StudyView {

@@ -16,6 +16,7 @@ use ratatui::crossterm::cursor::Show;
 use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture, Event, KeyCode};
 use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
+use ratatui::layout::Rect;
 
 use super::keys::{self, Decoder};
 use super::{Ansi16Backend, App, Effect, Msg, Results};
@@ -219,7 +220,10 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
                         );
                         break Msg::Key(key);
                     }
-                    Event::Mouse(mouse) => break Msg::Mouse(mouse),
+                    Event::Mouse(mouse) => {
+                        let (width, height) = (size.width, size.height);
+                        break Msg::Mouse(mouse, Rect::new(0, 0, width, height));
+                    }
                     _ => continue,
                 }
             }

@@ -19,7 +19,7 @@
 use std::fmt;
 
 use ratatui::Frame;
-use ratatui::crossterm::event::KeyEvent;
+use ratatui::crossterm::event::{KeyEvent, MouseEvent};
 use ratatui::layout::Rect;
 
 use super::bindings::{self, Action, Binding, FOOTER_END, GLOBAL, Hint};
@@ -106,6 +106,12 @@ pub trait View: Sync {
     /// Answers one action of the open dialog; `key` is the key pressed (the character an
     /// `Action::Type` types).
     fn dialog_update(&self, _app: &mut App, _action: Action, _key: KeyEvent) -> Outcome {
+        Outcome::Ignored
+    }
+
+    /// A mouse event over the screen's body (`area`, as last drawn), with `--mouse`: the
+    /// tabs and the wheel are the App's.
+    fn mouse(&self, _app: &mut App, _event: MouseEvent, _area: Rect) -> Outcome {
         Outcome::Ignored
     }
 

@@ -688,6 +688,13 @@ impl ScreenView for Study {
     fn escape(&self, app: &mut App) -> bool {
         app.study.cancel()
     }
+
+    fn mouse(&self, app: &mut App, event: MouseEvent, area: Rect) -> Outcome {
+        match app.study.on_mouse(event, area) {
+            StudyAction::Unhandled => Outcome::Ignored,
+            _ => Outcome::DONE,
+        }
+    }
 }
 
 /// Carries out an action of the map or of the form: an adoption or an undo goes through

@@ -492,9 +492,9 @@ fn an_applied_edit_says_so_and_the_mouse_switches_tabs() {
         modifiers: KeyModifiers::NONE,
     };
     // " HalfCar " is 9 columns, then " 1 Vehicle " (11), then " 2 Road ".
-    app.update(Msg::Mouse(at(22)));
+    app.update(Msg::Mouse(at(22), Rect::new(0, 0, 80, 24)));
     assert_eq!(app.screen, road::SCREEN);
-    app.update(Msg::Mouse(at(3)));
+    app.update(Msg::Mouse(at(3), Rect::new(0, 0, 80, 24)));
     assert_eq!(app.screen, road::SCREEN, "the title is not a tab");
 }
 
@@ -1312,4 +1312,41 @@ fn e_on_the_study_screen_writes_the_study_csv_and_its_charts() {
     assert_eq!(csv.lines().count(), 1 + 20);
     let svg = std::fs::read_to_string(dir.path().join("halfcar-study-pareto.svg")).unwrap();
     assert!(svg.starts_with("<svg"));
+}
+
+#[test]
+fn the_mouse_over_the_study_map_moves_the_cursor_there() {
+    use ratatui::crossterm::event::{MouseEvent, MouseEventKind};
+    let mut app = study_app();
+    app.options.mouse = true;
+    app.study.form.first.text = "500:2500:5".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    keys(&mut app, "<Right><Right><Up><Up>");
+    assert_eq!(app.study.cursor, (2, 2));
+    // Where the whole UI draws the cursor's mark, the mouse finds the same design.
+    let text = screen(&app, 80, 24);
+    let (row, line) = text
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.contains('▣'))
+        .expect("the cursor is drawn");
+    let column = line.chars().position(|c| c == '▣').unwrap();
+    keys(&mut app, "<Left><Left><Down><Down>");
+    assert_eq!(app.study.cursor, (0, 0));
+    let moved = MouseEvent {
+        kind: MouseEventKind::Moved,
+        column: column as u16,
+        row: row as u16,
+        modifiers: KeyModifiers::NONE,
+    };
+    app.update(Msg::Mouse(moved, Rect::new(0, 0, 80, 24)));
+    assert_eq!(app.study.cursor, (2, 2));
+    // Over the tabs, a move is nobody's.
+    app.update(Msg::Mouse(
+        MouseEvent { row: 0, ..moved },
+        Rect::new(0, 0, 80, 24),
+    ));
+    assert_eq!(app.study.cursor, (2, 2));
 }
