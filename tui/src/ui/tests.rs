@@ -1176,6 +1176,13 @@ fn the_study_screen_with_two_keys_one_key_and_the_pareto_chart() {
     let mut app = study_app();
     // Before any run: the form and how to start.
     insta::assert_snapshot!("study_idle_80x24", screen(&app, 80, 24));
+    keys(&mut app, "?");
+    insta::assert_snapshot!("study_help_80x24", screen(&app, 80, 24));
+    // The form open: its own keys in the footer, the field being edited marked.
+    keys(&mut app, "<Esc>f<Down>");
+    insta::assert_snapshot!("study_form_80x24", screen(&app, 80, 24));
+    keys(&mut app, "<Esc>");
+    assert!(!app.study.is_editing() && !app.help);
     app.study.form.first.text = "500:2500:25".into();
     app.study.form.second.as_mut().expect("two keys").text = "500:2500:25".into();
     keys(&mut app, "g");

@@ -145,16 +145,31 @@ fn render_form(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
         }
     };
     let dim = |text: &str| Span::styled(text.to_string(), theme.dim());
+    // The text field being typed into ends in a block, as a path typed for `s` does (the
+    // reversed style alone does not show without colour).
+    let typed = |field: Field, text: String| {
+        if view.editing == Some(field) {
+            format!("{text}█")
+        } else {
+            text
+        }
+    };
     let (second_key, second_range, second_bad) = match &form.second {
         Some(s) => (s.key.to_string(), s.text.clone(), s.error.is_some()),
         None => ("none".to_string(), "(curves over x)".to_string(), false),
+    };
+    // One key has no second range to type.
+    let second_range = if form.second.is_some() {
+        typed(Field::SecondRange, second_range)
+    } else {
+        second_range
     };
     let first = Line::from(vec![
         dim(" x "),
         Span::styled(form.first.key, style(Field::FirstKey, false)),
         dim(" = "),
         Span::styled(
-            form.first.text.clone(),
+            typed(Field::FirstRange, form.first.text.clone()),
             style(Field::FirstRange, form.first.error.is_some()),
         ),
         dim("   y "),
@@ -169,7 +184,7 @@ fn render_form(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
         Span::styled(form.limit_row().heading(), style(Field::LimitMetric, false)),
         dim(" ≤ "),
         Span::styled(
-            form.limit_text.clone(),
+            typed(Field::Limit, form.limit_text.clone()),
             style(Field::Limit, form.limit_error.is_some()),
         ),
     ]);
