@@ -165,8 +165,8 @@ impl StudyView {
         true
     }
 
-    /// Takes the results that arrived; call on every tick and before drawing. Returns
-    /// whether anything changed (the host redraws then).
+    /// Takes the results that arrived; call on every tick (`App` does on each `Msg::Tick`,
+    /// which the event loop sends while a study runs). Returns whether anything changed.
     pub fn poll(&mut self) -> bool {
         let Some(worker) = &mut self.worker else {
             return false;
