@@ -1232,7 +1232,6 @@ fn a_study_is_run_moved_over_adopted_and_undone_with_keys() {
     keys(&mut app, "<Enter>");
     assert!(!app.study.is_editing(), "{:?}", app.study.status);
     assert!(app.ticking(), "the timer runs while the study does");
-    assert!(footer_width(&app) <= 80);
     tick_until_the_study_ends(&mut app);
     assert_eq!(app.study.results().len(), 9);
     keys(&mut app, "<Right><Right><Up>");
@@ -1277,6 +1276,9 @@ fn esc_cancels_a_running_study_and_q_quits_while_it_runs() {
     app.status = Some(("a message".into(), StatusKind::Info));
     keys(&mut app, "g");
     assert!(app.study.is_running());
+    // The footer offers the cancel, in 80 columns.
+    assert!(app.hints().iter().any(|h| h.word == "cancel"));
+    assert!(footer_width(&app) <= 80);
     keys(&mut app, "<Esc>");
     // Esc went to the study: the status line stays.
     assert!(app.status.is_some());
