@@ -1359,3 +1359,38 @@ fn the_mouse_over_the_study_map_moves_the_cursor_there() {
     ));
     assert_eq!(app.study.cursor, (2, 2));
 }
+
+#[test]
+fn a_study_on_a_profile_road_drives_its_samples() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = app();
+    // A 20 mm ramp over 40 m, made the road in force.
+    let ramp = dir.path().join("ramp.csv");
+    let rows: Vec<String> = (0..=400)
+        .map(|i| format!("{},{}", f64::from(i) * 0.1, f64::from(i) * 0.00005))
+        .collect();
+    std::fs::write(&ramp, format!("x_m,elevation_m\n{}", rows.join("\n"))).unwrap();
+    keys(
+        &mut app,
+        &format!("2j<Enter><C-u>{}<Enter>kll", ramp.display()),
+    );
+    assert_eq!(
+        app.params.road.source,
+        RoadSource::Profile,
+        "{:?}",
+        app.status
+    );
+    keys(&mut app, "7");
+    app.study.form.first.text = "1000:2000:3".into();
+    app.study.form.second = None;
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    // Every design ran over the samples (no "profile not loaded"), through the time
+    // response, the only one a profile road has.
+    assert_eq!(app.study.results().len(), 3);
+    for design in app.study.results() {
+        let ride = design.ride.as_ref().expect("analysed");
+        assert!(ride.time.is_some(), "a time response");
+    }
+    assert!(app.study.map_values().iter().all(Option::is_some));
+}
