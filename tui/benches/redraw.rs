@@ -1,6 +1,8 @@
 //! Redraw benchmark: one full frame of each screen at 120×40 into ratatui's TestBackend,
 //! and the recompute that an applied edit triggers (the core's whole analysis plus the
-//! road summary, its PSD estimate and the 20-speed sweep).
+//! road summary, its PSD estimate and the 20-speed sweep); and the Study screen's 25 × 25
+//! map: redrawn after a cursor move, and computed (625 designs) and drawn after a change
+//! of its ranges.
 
 use std::hint::black_box;
 
@@ -55,9 +57,43 @@ fn redraw(c: &mut Criterion) {
     });
 }
 
+/// The Study screen's default study (front × rear damping, 25 values each), the whole UI
+/// at 120×40 as the event loop draws it.
+fn study(c: &mut Criterion) {
+    let options = Options {
+        color: true,
+        ascii: false,
+        mouse: false,
+    };
+    let mut app = App::new(Parameters::default(), None, options);
+    app.screen = Screen::named("study").expect("the Study screen");
+    let params = app.params.clone();
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("test backend");
+    assert!(app.study.start(&params), "the default study runs");
+    app.study.wait();
+    assert_eq!(app.study.results().len(), 625);
+    c.bench_function("study 25x25 map redraw 120x40", |b| {
+        b.iter(|| {
+            terminal
+                .draw(|frame| black_box(&app).render(frame))
+                .expect("draw");
+        });
+    });
+    let mut group = c.benchmark_group("study");
+    group.sample_size(10);
+    group.bench_function("25x25 map computed and drawn 120x40", |b| {
+        b.iter(|| {
+            app.study.start(black_box(&params));
+            app.study.wait();
+            terminal.draw(|frame| app.render(frame)).expect("draw");
+        });
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = redraw
+    targets = redraw, study
 }
 criterion_main!(benches);

@@ -135,6 +135,8 @@ fn tabs_switch_screens_and_q_quits() {
     keys(&mut app, "6");
     assert_eq!(app.screen, ride::SCREEN);
     keys(&mut app, "<Tab>");
+    assert_eq!(app.screen, study::SCREEN);
+    keys(&mut app, "<Tab>");
     assert_eq!(app.screen, vehicle::SCREEN);
     assert_eq!(keys(&mut app, "q"), [Effect::Quit]);
     let mut app = self::app();
@@ -404,12 +406,15 @@ fn modes_select_and_animate() {
     let mut app = app();
     keys(&mut app, "5j");
     assert_eq!(app.mode_cursor, 1);
-    assert_eq!(keys(&mut app, "a"), [Effect::Animate(true)]);
+    assert!(!app.ticking(), "an idle UI does not tick");
+    assert_eq!(keys(&mut app, "a"), []);
+    assert!(app.ticking(), "the animation keeps the timer going");
     let still = modes::shape_plot(&app);
     app.update(Msg::Tick);
     app.update(Msg::Tick);
     assert_ne!(modes::shape_plot(&app), still, "the shape moves");
-    assert_eq!(keys(&mut app, "1"), [Effect::Animate(false)]);
+    keys(&mut app, "1");
+    assert!(!app.ticking(), "the animation stops with its screen");
 }
 
 #[test]
@@ -487,9 +492,9 @@ fn an_applied_edit_says_so_and_the_mouse_switches_tabs() {
         modifiers: KeyModifiers::NONE,
     };
     // " HalfCar " is 9 columns, then " 1 Vehicle " (11), then " 2 Road ".
-    app.update(Msg::Mouse(at(22)));
+    app.update(Msg::Mouse(at(22), Rect::new(0, 0, 80, 24)));
     assert_eq!(app.screen, road::SCREEN);
-    app.update(Msg::Mouse(at(3)));
+    app.update(Msg::Mouse(at(3), Rect::new(0, 0, 80, 24)));
     assert_eq!(app.screen, road::SCREEN, "the title is not a tab");
 }
 
@@ -971,6 +976,27 @@ fn every_declared_key_is_handled_in_its_context() {
             assert_ne!(app.help_action(action), Outcome::Ignored, "{}", key.label());
         }
     }
+    for &screen in Screen::ALL {
+        let Some((name, dialog)) = screen.view().dialog() else {
+            continue;
+        };
+        // The Study form is the one dialog of a screen; it opens with f.
+        assert_eq!(screen, study::SCREEN, "{name}: how does it open?");
+        for binding in dialog {
+            for &(key, action) in binding.keys {
+                let mut app = app();
+                app.screen = screen;
+                keys(&mut app, "f");
+                assert!(screen.view().dialog_open(&app), "{name}");
+                assert_ne!(
+                    screen.view().dialog_update(&mut app, action, key.example()),
+                    Outcome::Ignored,
+                    "{name} declares {} ({action:?}) but ignores it",
+                    key.label()
+                );
+            }
+        }
+    }
     for binding in TYPING {
         for &(key, action) in binding.keys {
             let mut app = app();
@@ -1139,6 +1165,41 @@ fn doubled_damping_over_a_baseline() -> App {
     double_vehicle_field(&mut app, "front.damping");
     double_vehicle_field(&mut app, "rear.damping");
     keys(&mut app, "<Esc>");
+    app
+}
+
+/// The footer's width in columns, as it is drawn.
+fn footer_width(app: &App) -> usize {
+    app.hints()
+        .iter()
+        .map(|h| h.label().chars().count() + h.word.chars().count() + 3)
+        .sum::<usize>()
+        - 2
+}
+
+/// Sends ticks, as the event loop does while [`App::ticking`], until the study has ended.
+fn tick_until_the_study_ends(app: &mut App) {
+    let start = std::time::Instant::now();
+    while app.ticking() {
+        assert!(
+            start.elapsed() < std::time::Duration::from_secs(60),
+            "the study ends"
+        );
+        app.update(Msg::Tick);
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+}
+
+/// The Study screen around a design inside the ranges (so that its mark is away from the
+/// edges), with a front travel limit that some designs break.
+fn study_app() -> App {
+    let mut params = Parameters::default();
+    params.vehicle.front_damping = 1500.0;
+    params.vehicle.rear_damping = 1000.0;
+    let mut app = App::new(params, None, plain());
+    keys(&mut app, "7");
+    assert_eq!(app.screen, study::SCREEN);
+    app.study.form.limit_text = "17".into();
     app
 }
 
@@ -1449,4 +1510,228 @@ fn a_baseline_never_breaks_a_screen_whatever_the_two_designs_are() {
             }
         }
     }
+}
+
+#[test]
+fn the_study_screen_with_two_keys_one_key_and_the_pareto_chart() {
+    let mut app = study_app();
+    // Before any run: the form and how to start.
+    insta::assert_snapshot!("study_idle_80x24", screen(&app, 80, 24));
+    keys(&mut app, "?");
+    insta::assert_snapshot!("study_help_80x24", screen(&app, 80, 24));
+    // The form open: its own keys in the footer, the field being edited marked.
+    keys(&mut app, "<Esc>f<Down>");
+    insta::assert_snapshot!("study_form_80x24", screen(&app, 80, 24));
+    keys(&mut app, "<Esc>");
+    assert!(!app.study.is_editing() && !app.help);
+    app.study.form.first.text = "500:2500:25".into();
+    app.study.form.second.as_mut().expect("two keys").text = "500:2500:25".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    assert_eq!(app.study.results().len(), 625);
+    keys(
+        &mut app,
+        "<Right><Right><Right><Up><Up><Up><Up><Up><Up><Up><Up>",
+    );
+    assert_eq!(app.study.cursor, (3, 8));
+    for (w, h) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(format!("study_map_{w}x{h}"), screen(&app, w, h));
+    }
+    keys(&mut app, "p");
+    for (w, h) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(format!("study_pareto_{w}x{h}"), screen(&app, w, h));
+    }
+    let mut app = study_app();
+    app.study.form.first.text = "500:2500:21".into();
+    app.study.form.second = None;
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    keys(&mut app, "<Right><Right><Right><Right><Right><Right>");
+    for (w, h) in [(80, 24), (120, 40)] {
+        insta::assert_snapshot!(format!("study_one_key_{w}x{h}"), screen(&app, w, h));
+    }
+    // One key has no Pareto chart: p changes nothing.
+    let before = screen(&app, 80, 24);
+    keys(&mut app, "p");
+    assert_eq!(screen(&app, 80, 24), before);
+}
+
+#[test]
+fn a_study_is_run_moved_over_adopted_and_undone_with_keys() {
+    let mut app = study_app();
+    let base = app.params.clone();
+    assert!(!app.ticking(), "an idle Study screen does not tick");
+    // The form: both ranges typed anew (a digit is typed, not a switch of screen).
+    keys(
+        &mut app,
+        "f<Down><C-u>1000:3000:3<Down><Down><C-u>800:1200:3",
+    );
+    assert!(app.study.is_editing());
+    assert_eq!(app.study.form.first.text, "1000:3000:3");
+    assert!(footer_width(&app) <= 80);
+    assert!(app.hints().iter().any(|h| h.word == "run"));
+    keys(&mut app, "<Enter>");
+    assert!(!app.study.is_editing(), "{:?}", app.study.status);
+    assert!(app.ticking(), "the timer runs while the study does");
+    tick_until_the_study_ends(&mut app);
+    assert_eq!(app.study.results().len(), 9);
+    keys(&mut app, "<Right><Right><Up>");
+    assert_eq!(app.study.cursor, (2, 1));
+    // Enter adopts through the App's apply path: an analysis, then the design is in force.
+    let effects = keys(&mut app, "<Enter>");
+    assert!(matches!(effects[..], [Effect::Analyse(_)]), "{effects:?}");
+    assert_eq!(app.params.vehicle.front_damping, 3000.0);
+    assert_eq!(app.params.vehicle.rear_damping, 1000.0);
+    assert_eq!(app.study.undo_depth(), 1);
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Ok, "{text}");
+    assert!(text.contains("u undoes"), "{text}");
+    // The results follow the adopted design.
+    assert_eq!(app.results.analysis.parameters, app.params);
+    keys(&mut app, "u");
+    assert_eq!(app.params, base);
+    assert_eq!(app.study.undo_depth(), 0);
+    keys(&mut app, "u");
+    assert_eq!(app.params, base);
+    assert!(
+        app.study
+            .status
+            .as_deref()
+            .unwrap()
+            .contains("nothing to undo")
+    );
+    // An adoption that is not put in force (another analysis still runs) leaves no entry
+    // for u to undo.
+    app.analysing = true;
+    assert_eq!(keys(&mut app, "<Enter>"), []);
+    assert_eq!(app.status.clone().unwrap().0, App::BUSY);
+    assert_eq!(app.study.undo_depth(), 0);
+    assert_eq!(app.params, base);
+}
+
+#[test]
+fn esc_cancels_a_running_study_and_q_quits_while_it_runs() {
+    let mut app = study_app();
+    app.study.form.first.text = "500:2500:400".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:400".into();
+    app.status = Some(("a message".into(), StatusKind::Info));
+    keys(&mut app, "g");
+    assert!(app.study.is_running());
+    // The footer offers the cancel, in 80 columns.
+    assert!(app.hints().iter().any(|h| h.word == "cancel"));
+    assert!(footer_width(&app) <= 80);
+    keys(&mut app, "<Esc>");
+    // Esc went to the study: the status line stays.
+    assert!(app.status.is_some());
+    tick_until_the_study_ends(&mut app);
+    let Some(halfcar_core::sweep::Completion::Cancelled { handed }) = app.study.completion() else {
+        panic!("{:?}", app.study.completion());
+    };
+    assert!(handed < 160_000);
+    assert!(screen(&app, 80, 24).contains("cancelled"));
+    // With nothing running, Esc has its global meaning.
+    keys(&mut app, "<Esc>");
+    assert_eq!(app.status, None);
+    keys(&mut app, "g");
+    assert!(app.study.is_running());
+    assert_eq!(keys(&mut app, "q"), [Effect::Quit]);
+}
+
+#[test]
+fn e_on_the_study_screen_writes_the_study_csv_and_its_charts() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = study_app();
+    app.export_dir = dir.path().to_path_buf();
+    assert_eq!(keys(&mut app, "e"), []);
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Error);
+    assert!(text.contains("nothing to export"), "{text}");
+    app.study.form.first.text = "500:2500:5".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    keys(&mut app, "e");
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Ok, "{text}");
+    assert!(
+        text.contains("halfcar-study.csv, halfcar-study-pareto.{csv,svg}"),
+        "{text}"
+    );
+    let csv = std::fs::read_to_string(dir.path().join("halfcar-study.csv")).unwrap();
+    assert_eq!(csv, app.study.csv().unwrap());
+    assert_eq!(csv.lines().count(), 1 + 20);
+    let svg = std::fs::read_to_string(dir.path().join("halfcar-study-pareto.svg")).unwrap();
+    assert!(svg.starts_with("<svg"));
+}
+
+#[test]
+fn the_mouse_over_the_study_map_moves_the_cursor_there() {
+    use ratatui::crossterm::event::{MouseEvent, MouseEventKind};
+    let mut app = study_app();
+    app.options.mouse = true;
+    app.study.form.first.text = "500:2500:5".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    keys(&mut app, "<Right><Right><Up><Up>");
+    assert_eq!(app.study.cursor, (2, 2));
+    // Where the whole UI draws the cursor's mark, the mouse finds the same design.
+    let text = screen(&app, 80, 24);
+    let (row, line) = text
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.contains('▣'))
+        .expect("the cursor is drawn");
+    let column = line.chars().position(|c| c == '▣').unwrap();
+    keys(&mut app, "<Left><Left><Down><Down>");
+    assert_eq!(app.study.cursor, (0, 0));
+    let moved = MouseEvent {
+        kind: MouseEventKind::Moved,
+        column: column as u16,
+        row: row as u16,
+        modifiers: KeyModifiers::NONE,
+    };
+    app.update(Msg::Mouse(moved, Rect::new(0, 0, 80, 24)));
+    assert_eq!(app.study.cursor, (2, 2));
+    // Over the tabs, a move is nobody's.
+    app.update(Msg::Mouse(
+        MouseEvent { row: 0, ..moved },
+        Rect::new(0, 0, 80, 24),
+    ));
+    assert_eq!(app.study.cursor, (2, 2));
+}
+
+#[test]
+fn a_study_on_a_profile_road_drives_its_samples() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = app();
+    // A 20 mm ramp over 40 m, made the road in force.
+    let ramp = dir.path().join("ramp.csv");
+    let rows: Vec<String> = (0..=400)
+        .map(|i| format!("{},{}", f64::from(i) * 0.1, f64::from(i) * 0.00005))
+        .collect();
+    std::fs::write(&ramp, format!("x_m,elevation_m\n{}", rows.join("\n"))).unwrap();
+    keys(
+        &mut app,
+        &format!("2j<Enter><C-u>{}<Enter>kll", ramp.display()),
+    );
+    assert_eq!(
+        app.params.road.source,
+        RoadSource::Profile,
+        "{:?}",
+        app.status
+    );
+    keys(&mut app, "7");
+    app.study.form.first.text = "1000:2000:3".into();
+    app.study.form.second = None;
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    // Every design ran over the samples (no "profile not loaded"), through the time
+    // response, the only one a profile road has.
+    assert_eq!(app.study.results().len(), 3);
+    for design in app.study.results() {
+        let ride = design.ride.as_ref().expect("analysed");
+        assert!(ride.time.is_some(), "a time response");
+    }
+    assert!(app.study.map_values().iter().all(Option::is_some));
 }
