@@ -394,15 +394,19 @@ pub const GLOBAL: &[Binding] = &[
 /// The global actions the footer always ends with, after the screen's own hints.
 pub const FOOTER_END: [Action; 3] = [Action::Export, Action::OpenHelp, Action::Quit];
 
+/// Up and down in a list or a form: the arrows and vi's `j` `k`, the same on every screen
+/// that has a list (a form, the signals, the modes).
+pub const UP_DOWN: &[(Key, Action)] = &[
+    (Key::Up, Action::Up),
+    (Key::Down, Action::Down),
+    (Key::Char('j'), Action::Down),
+    (Key::Char('k'), Action::Up),
+];
+
 /// The bindings of a parameter form (the Vehicle and Road screens).
 pub const FORM: &[Binding] = &[
     Binding {
-        keys: &[
-            (Key::Up, Action::Up),
-            (Key::Down, Action::Down),
-            (Key::Char('j'), Action::Down),
-            (Key::Char('k'), Action::Up),
-        ],
+        keys: UP_DOWN,
         what: "move in the form",
         hint: Some(hint(&[Key::Char('j'), Key::Char('k')], "", "move")),
     },

@@ -376,12 +376,7 @@ pub const SCREEN: Screen = Screen(&Modes);
 
 const BINDINGS: &[Binding] = &[
     Binding {
-        keys: &[
-            (Key::Up, Action::Up),
-            (Key::Down, Action::Down),
-            (Key::Char('j'), Action::Down),
-            (Key::Char('k'), Action::Up),
-        ],
+        keys: bindings::UP_DOWN,
         what: "select a mode",
         hint: Some(hint(&[Key::Char('j'), Key::Char('k')], "", "mode")),
     },

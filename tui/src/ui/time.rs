@@ -11,7 +11,7 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
 
-use super::bindings::{Action, Binding, Key, hint};
+use super::bindings::{self, Action, Binding, Key, hint};
 use super::plot::{Axis, Plot, Series, draw_plots, range_or};
 use super::{App, Outcome, Screen, View};
 
@@ -222,12 +222,7 @@ pub const SCREEN: Screen = Screen(&Time);
 /// The keys of a list of signals (Time and Frequency).
 pub const SIGNAL_LIST: [Binding; 2] = [
     Binding {
-        keys: &[
-            (Key::Up, Action::Up),
-            (Key::Down, Action::Down),
-            (Key::Char('j'), Action::Down),
-            (Key::Char('k'), Action::Up),
-        ],
+        keys: bindings::UP_DOWN,
         what: "highlight a signal",
         hint: Some(hint(&[Key::Char('j'), Key::Char('k')], "", "signal")),
     },
