@@ -78,10 +78,10 @@ impl HeatMap<'_> {
     }
 
     fn levels(&self) -> usize {
-        if self.theme.color {
-            COLOURS.len()
-        } else if self.ascii {
+        if self.ascii {
             ASCII_SHADES.len()
+        } else if self.theme.color {
+            COLOURS.len()
         } else {
             SHADES.len()
         }
@@ -97,10 +97,12 @@ impl HeatMap<'_> {
     }
 
     fn shade(&self, level: usize) -> (char, Style) {
-        if self.theme.color {
-            (' ', Style::new().bg(COLOURS[level]).fg(Color::Black))
-        } else if self.ascii {
+        // `--ascii` asks for characters that read anywhere (a log, a mail), so it wins over
+        // colour, as NO_COLOR does.
+        if self.ascii {
             (ASCII_SHADES[level], Style::new())
+        } else if self.theme.color {
+            (' ', Style::new().bg(COLOURS[level]).fg(Color::Black))
         } else {
             (SHADES[level], Style::new())
         }

@@ -417,3 +417,29 @@ fn with_colour_the_map_is_coloured_cells_from_the_lowest_to_the_highest_colour()
             .any(|c| ["░", "▒", "▓", "█"].contains(&c.symbol()))
     );
 }
+
+#[test]
+fn with_ascii_the_map_is_ascii_shades_even_with_colour_on() {
+    let params = Parameters::default();
+    let view = finished(&params, "500:2500:9", Some("500:2500:9"));
+    let options = Options {
+        color: true,
+        ascii: true,
+        ..plain()
+    };
+    let mut terminal = Terminal::new(TestBackend::new(80, 24)).expect("test backend");
+    terminal
+        .draw(|frame| view.render(frame, frame.area(), &params, Theme { color: true }, options))
+        .expect("draw");
+    let buffer = terminal.backend().buffer();
+    let text: String = buffer
+        .content()
+        .iter()
+        .map(ratatui::buffer::Cell::symbol)
+        .collect();
+    // The lowest and the highest shade are both drawn; no cell is a colour.
+    assert!(text.contains('.') && text.contains('%'), "{text}");
+    for cell in buffer.content() {
+        assert!(![ratatui::style::Color::Blue, ratatui::style::Color::Magenta].contains(&cell.bg));
+    }
+}
