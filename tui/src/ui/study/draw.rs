@@ -5,7 +5,7 @@
 use halfcar_core::Parameters;
 use halfcar_core::params::{Value, spec};
 use halfcar_core::sweep::{DesignResult, Sweep, non_dominated};
-use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
+use halfcar_core::vocabulary::{RIDE_ROWS, RideRow, si_symbol};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
@@ -96,7 +96,8 @@ fn key_labels(sweep: &Sweep, k: usize) -> (String, String, String) {
     let Some(vary) = sweep.varied().get(k) else {
         return Default::default();
     };
-    let unit = spec(vary.key).map_or("", |s| s.unit);
+    // The ranges are typed in SI units, as `--vary` takes them; spelled as the forms spell them.
+    let unit = spec(vary.key).map_or("", |s| si_symbol(s.unit));
     let first = vary.levels.first().map_or(f64::NAN, level_value);
     let last = vary.levels.last().map_or(f64::NAN, level_value);
     (short(first), short(last), format!("{} ({unit})", vary.key))
@@ -211,7 +212,7 @@ fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
     };
     if let (Some(sweep), Some(design)) = (view.sweep(), view.cursor_design()) {
         for (vary, value) in sweep.varied().iter().zip(&design.values) {
-            let unit = spec(vary.key).map_or("", |s| s.unit);
+            let unit = spec(vary.key).map_or("", |s| si_symbol(s.unit));
             let value = match value {
                 Value::Real(x) => short(*x),
                 other => other.to_string(),
@@ -417,7 +418,7 @@ fn curve_plots(
     let results = view.results();
     let vary = &sweep.varied()[0];
     let xs: Vec<f64> = vary.levels.iter().map(level_value).collect();
-    let unit = spec(vary.key).map_or("", |s| s.unit);
+    let unit = spec(vary.key).map_or("", |s| si_symbol(s.unit));
     let x_title = format!("{} ({unit})", vary.key);
     let mut vertical = Vec::new();
     if let Some(&x) = xs.get(view.cursor.0) {
