@@ -175,8 +175,14 @@ impl InputSeries {
         })
     }
 
-    /// Column `column` at time `t`: linear between rows, held outside them.
+    /// Column `column` at time `t`: linear between rows, held outside them (so also at
+    /// t = ∓∞). NaN for a NaN time: no moment of the series, and the NaN reaches the
+    /// caller's finiteness checks instead of a made-up value.
     pub fn value_at(&self, column: usize, t: f64) -> f64 {
+        if t.is_nan() {
+            // The search below would find no row at or before it.
+            return f64::NAN;
+        }
         let values = &self.columns[column].1;
         let last = self.time.len() - 1;
         if t <= self.time[0] {
@@ -223,6 +229,17 @@ pub(crate) fn interpolate_without_overflow(x0: f64, x1: f64, y0: f64, y1: f64, x
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A NaN time gave an index underflow (a panic) in the search for its rows.
+    #[test]
+    fn the_value_is_defined_for_every_time() {
+        let s =
+            InputSeries::from_csv_str("time,front.actuatorForce\n0,0\n1,100\n3,-100\n").unwrap();
+        assert!(s.value_at(0, f64::NAN).is_nan());
+        assert_eq!(s.value_at(0, f64::NEG_INFINITY), 0.0);
+        assert_eq!(s.value_at(0, f64::INFINITY), -100.0);
+        assert_eq!(s.value_at(0, 2.0), 0.0);
+    }
 
     #[test]
     fn reads_columns_and_interpolates_linearly() {

@@ -67,31 +67,46 @@ fn sum_of_columns<const N: usize, const J: usize>(
     y
 }
 
-/// [`sum_of_columns`] compiled for AVX: four lanes per instruction instead of SSE2's two.
-/// Without FMA each lane is still one rounded multiplication and one rounded addition in
-/// the same order, so the result is the same bit for bit.
+/// [`sum_of_columns`] compiled for AVX, written to `out`: four lanes per instruction instead
+/// of SSE2's two. Without FMA each lane is still one rounded multiplication and one rounded
+/// addition in the same order, so the result is the same bit for bit.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 fn sum_of_columns_avx<const N: usize, const J: usize>(
     columns: &[Lanes<N>; J],
     z: &[f64; J],
-) -> [f64; N] {
-    sum_of_columns(columns, z)
+    out: &mut [f64; N],
+) {
+    *out = sum_of_columns(columns, z);
 }
 
-/// [`sum_of_columns`] on the widest vectors available: AVX where the processor has it
-/// (found once, then a load of a cached flag), the baseline otherwise.
+/// [`sum_of_columns`] on the widest vectors available, written to `out` (the caller's
+/// layout: no copy after): AVX where the processor has it (found once, then a load of a
+/// cached flag), the baseline otherwise.
+#[inline]
+fn columns_times_into<const N: usize, const J: usize>(
+    columns: &[Lanes<N>; J],
+    z: &[f64; J],
+    out: &mut [f64; N],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX, checked just above.
+        unsafe { sum_of_columns_avx(columns, z, out) };
+        return;
+    }
+    *out = sum_of_columns(columns, z);
+}
+
+/// [`columns_times_into`] returning the product.
 #[inline]
 fn columns_times<const N: usize, const J: usize>(
     columns: &[Lanes<N>; J],
     z: &[f64; J],
 ) -> [f64; N] {
-    #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx") {
-        // SAFETY: the processor has AVX, checked just above.
-        return unsafe { sum_of_columns_avx(columns, z) };
-    }
-    sum_of_columns(columns, z)
+    let mut y = [0.0; N];
+    columns_times_into(columns, z, &mut y);
+    y
 }
 
 /// The exact discrete step of one length, split by input kind so that the passive car
@@ -227,7 +242,9 @@ pub struct Stepper {
     output_force: nalgebra::SMatrix<f64, SIGNALS, 4>,
     /// The outputs at the current time and state, once computed (a master reads them one
     /// value reference at a time); valid while `outputs_valid`, cleared by every change.
-    outputs: [f64; SIGNALS],
+    /// The states first, then the computed signals, which the product writes in place as
+    /// whole aligned vectors (the lanes past [`SIGNALS`] are the zero padding rows).
+    outputs: Lanes<{ STATES + OUTPUT_LANES }>,
     outputs_valid: bool,
     /// The knot k the current time is on (t = t_k), when it is known without a division,
     /// and the road there (internal sources): the step from it and the outputs at it need
@@ -269,6 +286,22 @@ fn knot_tolerance(position: f64) -> f64 {
 /// and a partial step looped for ever, found by halfcar-fuzz, issue 10). 0 for t_0 = 0.
 fn start_tolerance(start_time: f64, interval: f64) -> f64 {
     8.0 * f64::EPSILON * start_time.abs() / interval
+}
+
+/// Whether every value is finite: v·0 is ±0 for a finite v and NaN otherwise, and NaN
+/// survives a sum, so one sum of independent lanes (which the compiler vectorises) answers
+/// without a branch per value.
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    let (pairs, rest) = values.as_chunks::<2>();
+    let mut lanes = [0.0; 2];
+    for pair in pairs {
+        for (lane, v) in lanes.iter_mut().zip(pair) {
+            *lane += v * 0.0;
+        }
+    }
+    let tail: f64 = rest.iter().map(|v| v * 0.0).sum();
+    !(lanes[0] + lanes[1] + tail).is_nan()
 }
 
 impl Stepper {
@@ -345,7 +378,7 @@ impl Stepper {
         Ok(Self {
             output_columns,
             output_force,
-            outputs: [0.0; SIGNALS],
+            outputs: Lanes([0.0; STATES + OUTPUT_LANES]),
             outputs_valid: false,
             knot: None,
             recent: [(i64::MIN, RoadInput::zeros()); 2],
@@ -496,18 +529,31 @@ impl Stepper {
     /// Road under the tyres at knot k (internal sources).
     #[inline]
     fn sample(&mut self, k: i64) -> RoadInput {
+        // The next knot of a road table, as every step asks: the entry after the last one
+        // looked up, wrapping, without the division of k mod M.
+        if let RoadSamples::Table(table) = &self.samples {
+            let (last, entry) = self.cursor;
+            if k == last + 1 {
+                let next = if entry + 1 == table.len() {
+                    0
+                } else {
+                    entry + 1
+                };
+                self.cursor = (k, next);
+                return table[next];
+            }
+        }
+        self.sample_elsewhere(k)
+    }
+
+    /// [`Stepper::sample`] of any other knot.
+    #[inline(never)]
+    fn sample_elsewhere(&mut self, k: i64) -> RoadInput {
         if let RoadSamples::Table(table) = &self.samples {
             // A table entry costs less than the search of `recent`.
             let (last, entry) = self.cursor;
             let entry = if k == last {
                 entry
-            } else if k == last + 1 {
-                // The next knot, as every step asks: the next entry, wrapping.
-                if entry + 1 == table.len() {
-                    0
-                } else {
-                    entry + 1
-                }
             } else {
                 let m = i64::try_from(table.len()).expect("a table length fits i64");
                 usize::try_from(k.rem_euclid(m)).expect("non-negative")
@@ -560,14 +606,23 @@ impl Stepper {
     }
 
     /// Road under the tyres at time `t`.
+    #[inline]
     fn road_at(&mut self, t: f64) -> RoadInput {
-        if self.external_road() {
-            return RoadInput::from([self.lines[0].at(t), self.lines[1].at(t)]);
-        }
+        // At the knot the time is on, the sample the step to it looked up.
         if let Some((_, road)) = self.knot
             && t == self.time
+            && !self.external_road()
         {
             return road;
+        }
+        self.road_elsewhere(t)
+    }
+
+    /// [`Stepper::road_at`] off the current knot, or from the road inputs.
+    #[inline(never)]
+    fn road_elsewhere(&mut self, t: f64) -> RoadInput {
+        if self.external_road() {
+            return RoadInput::from([self.lines[0].at(t), self.lines[1].at(t)]);
         }
         let (k, fraction, on_knot) = self.grid_position(t);
         let u0 = self.sample(k);
@@ -615,10 +670,19 @@ impl Stepper {
     }
 
     /// Every signal now, in [`crate::Signal::ALL`] order (computed once per time and state).
+    #[inline]
     pub fn outputs(&mut self) -> &[f64; SIGNALS] {
-        if self.outputs_valid {
-            return &self.outputs;
+        if !self.outputs_valid {
+            self.compute_outputs();
         }
+        self.outputs
+            .0
+            .first_chunk()
+            .expect("the block holds every signal")
+    }
+
+    /// Fills [`Stepper::outputs`] for the current time and state.
+    fn compute_outputs(&mut self) {
         let (road, forces) = if self.forces_act() {
             let u = self.input_now();
             (
@@ -632,16 +696,24 @@ impl Stepper {
         let z = [
             x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1],
         ];
-        let y = columns_times(&self.output_columns, &z);
-        self.outputs[..STATES].copy_from_slice(x.as_slice());
-        self.outputs[STATES..].copy_from_slice(&y[..COMPUTED_SIGNALS]);
+        let (states, computed) = self.outputs.0.split_at_mut(STATES);
+        states.copy_from_slice(x.as_slice());
+        columns_times_into(
+            &self.output_columns,
+            &z,
+            computed.try_into().expect("OUTPUT_LANES after the states"),
+        );
         if let Some(f) = forces {
-            for (y, extra) in self.outputs.iter_mut().zip((self.output_force * f).iter()) {
+            for (y, extra) in self
+                .outputs
+                .0
+                .iter_mut()
+                .zip((self.output_force * f).iter())
+            {
                 *y += extra;
             }
         }
         self.outputs_valid = true;
-        &self.outputs
     }
 
     /// ẋ now. Reading it changes nothing: a semi-active force is the one held over the
@@ -709,7 +781,7 @@ impl Stepper {
         } else {
             self.advance_over_grid(end)
         };
-        if result.is_ok() && self.x.iter().any(|v| !v.is_finite()) {
+        if result.is_ok() && !all_finite(self.x.as_slice()) {
             result = Err(Self::not_finite(end));
         }
         match result {
@@ -735,7 +807,36 @@ impl Stepper {
     /// (1.7e-5 of an interval after 10^6 steps of 1 ms), which [`Stepper::advance_to`]
     /// would take for a partial step; here it takes the fixed-step path and gives the
     /// state of a master that computes t = t_0 + k·h, bit for bit.
+    #[inline]
     pub fn advance_step(&mut self, current: f64, step: f64) -> Result<(), StepError> {
+        let end = current + step;
+        // The step of every fixed-step master: one interval from a knot on the road's own
+        // samples. It is the loop below for n = 1, computed into a local state that is kept
+        // only if finite, so that nothing is saved and put back.
+        if step == self.interval
+            && end.is_finite()
+            && let Some((k, road)) = self.knot
+            && !self.external_road()
+        {
+            let held = self.held;
+            let (next, road_next) = self.next_interval(k, road);
+            if !all_finite(next.as_slice()) {
+                self.held = held;
+                return Err(Self::not_finite(end));
+            }
+            self.x = next;
+            self.knot = Some((k + 1, road_next));
+            self.time = end;
+            self.outputs_valid = false;
+            return Ok(());
+        }
+        self.advance_steps(current, step)
+    }
+
+    /// [`Stepper::advance_step`] for every other step: several intervals, off the grid, or
+    /// with the road inputs set from outside.
+    #[inline(never)]
+    fn advance_steps(&mut self, current: f64, step: f64) -> Result<(), StepError> {
         let end = current + step;
         // The usual step is one sample interval exactly: no division, no rounding (a call
         // of libm without SSE4.1).
@@ -769,7 +870,7 @@ impl Stepper {
             }
             self.advance_one_interval(k + j);
         }
-        if self.x.iter().any(|v| !v.is_finite()) {
+        if !all_finite(self.x.as_slice()) {
             (self.x, self.held, self.knot, self.time) = saved;
             return Err(Self::not_finite(end));
         }
@@ -844,18 +945,28 @@ impl Stepper {
     /// From knot k exactly to knot k+1: the step every fixed-step run takes, without the
     /// search of [`Stepper::advance_over_grid`].
     fn advance_one_interval(&mut self, k: i64) {
+        let road = match self.knot {
+            _ if self.external_road() => RoadInput::zeros(), // read from the road inputs
+            Some((j, road)) if j == k => road,
+            _ => self.sample(k),
+        };
+        let (x, road_next) = self.next_interval(k, road);
+        self.x = x;
+        self.knot = Some((k + 1, road_next));
+    }
+
+    /// The state at knot k+1 from the current one at knot k, whose road sample is `road`
+    /// (internal sources; unused with the road inputs), and the road at k+1. Changes only the caches of road samples and
+    /// the semi-active force held from knot k.
+    #[inline]
+    fn next_interval(&mut self, k: i64, road: RoadInput) -> (State, RoadInput) {
         let (road, road_next) = if self.external_road() {
             let t_next = self.start_time + (k + 1) as f64 * self.interval;
             (self.road_at(self.time), self.road_at(t_next))
         } else {
-            let road = match self.knot {
-                Some((j, road)) if j == k => road,
-                _ => self.sample(k),
-            };
             (road, self.sample(k + 1))
         };
-        let x = self.x;
-        self.x = if self.forces_act() {
+        let next = if self.forces_act() {
             let t_next = self.start_time + (k + 1) as f64 * self.interval;
             let mut forces = self.external_forces(self.time);
             let mut forces_next = self.external_forces(t_next);
@@ -867,11 +978,11 @@ impl Stepper {
                 }
             }
             self.full
-                .advance(&x, &road, &road_next, Some((&forces, &forces_next)))
+                .advance(&self.x, &road, &road_next, Some((&forces, &forces_next)))
         } else {
-            self.full.advance(&x, &road, &road_next, None)
+            self.full.advance(&self.x, &road, &road_next, None)
         };
-        self.knot = Some((k + 1, road_next));
+        (next, road_next)
     }
 
     fn advance_over_grid(&mut self, end: f64) -> Result<(), StepError> {
@@ -1069,6 +1180,62 @@ mod tests {
             let plain = sum_of_columns(&columns, &z);
             let fast = columns_times(&columns, &z);
             assert_eq!(plain.map(f64::to_bits), fast.map(f64::to_bits));
+        }
+    }
+
+    /// The one-interval path of `advance_step` (what every fixed-step master takes) gives
+    /// the state and outputs of `advance_to` along the grid, bit for bit, in every mode:
+    /// passive, semi-active, with a force input and with the road inputs.
+    #[test]
+    fn a_step_of_one_interval_is_the_step_along_the_grid() {
+        let mut external = Parameters::default();
+        external.road.source = RoadSource::External;
+        for (case, params) in [
+            ("passive", Parameters::default()),
+            ("semi-active", semi_active()),
+            ("force input", Parameters::default()),
+            ("external road", external),
+        ] {
+            let mut by_step = stepper(&params);
+            let mut by_time = stepper(&params);
+            for s in [&mut by_step, &mut by_time] {
+                if case == "force input" {
+                    s.set_input(InputKind::FrontActuatorForce, 250.0, -40.0);
+                }
+                if case == "external road" {
+                    s.set_input(InputKind::FrontRoad, 0.01, 0.2);
+                }
+            }
+            for k in 1..=400 {
+                // The same end time for both (k·h itself may differ from it by an ulp, and
+                // a force input is a line in time).
+                let current = f64::from(k - 1) * 1e-3;
+                by_step.advance_step(current, 1e-3).unwrap();
+                by_time.advance_to(current + 1e-3).unwrap();
+                let bits = |s: &mut Stepper| s.outputs().map(f64::to_bits);
+                assert_eq!(bits(&mut by_step), bits(&mut by_time), "{case}, step {k}");
+            }
+        }
+    }
+
+    /// A one-interval step that overflows is refused like any other: state, time, held
+    /// force and outputs as before.
+    #[test]
+    fn a_step_of_one_interval_that_blows_up_changes_nothing() {
+        for params in [Parameters::default(), semi_active()] {
+            let mut s = stepper(&params);
+            s.advance_step(0.0, 1e-3).unwrap();
+            s.set_state(State::from_element(1e308));
+            let outputs = *s.outputs();
+            let (time, held) = (s.time(), s.held_forces_now());
+            let error = s.advance_step(1e-3, 1e-3).unwrap_err();
+            assert!(error.0.contains("no longer finite"), "{error}");
+            assert_eq!(*s.state(), State::from_element(1e308));
+            assert_eq!(s.time(), time);
+            // Bits: a held force computed from that state is not finite either.
+            let bits = |h: Option<(i64, [f64; 2])>| h.map(|(k, f)| (k, f.map(f64::to_bits)));
+            assert_eq!(bits(s.held_forces_now()), bits(held));
+            assert_eq!(s.outputs().map(f64::to_bits), outputs.map(f64::to_bits));
         }
     }
 

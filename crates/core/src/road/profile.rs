@@ -108,8 +108,14 @@ impl ProfileRoad {
     }
 
     /// Elevation at `x` by linear interpolation; held at the first and last sample
-    /// outside the profile.
+    /// outside the profile (so also at x = ∓∞). NaN for a NaN distance: no place on the
+    /// road, and the NaN reaches the caller's finiteness checks (the stepper refuses a
+    /// state that is not finite) instead of a made-up elevation.
     pub fn elevation(&self, x: f64) -> f64 {
+        if x.is_nan() {
+            // The search below would find no sample at or before it.
+            return f64::NAN;
+        }
         if x <= self.x[0] {
             return self.z[0];
         }
@@ -141,6 +147,16 @@ mod tests {
         assert!(err.contains("line 3"), "{err}");
         assert!(err.contains("3 columns"), "{err}");
         assert!(err.contains("0.500,0.000000,7"), "{err}");
+    }
+
+    /// A NaN distance gave an index underflow (a panic) in the search for its interval.
+    #[test]
+    fn the_elevation_is_defined_for_every_distance() {
+        let p = ProfileRoad::from_csv_str("0,0\n1,0.01\n3,-0.01\n").unwrap();
+        assert!(p.elevation(f64::NAN).is_nan());
+        assert_eq!(p.elevation(f64::NEG_INFINITY), 0.0);
+        assert_eq!(p.elevation(f64::INFINITY), -0.01);
+        assert_eq!(p.elevation(2.0), 0.0);
     }
 
     #[test]
