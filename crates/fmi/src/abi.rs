@@ -42,13 +42,12 @@ unsafe fn text(text: fmi2String) -> Option<String> {
 ///
 /// # Safety
 /// A non-NULL `pointer` points to `n` valid items.
+#[inline]
 unsafe fn slice<'a, T>(pointer: *const T, n: size_t, what: &str) -> Result<&'a [T], Failure> {
     if n == 0 {
         Ok(&[])
     } else if pointer.is_null() {
-        Err(Failure::error(format!(
-            "{what} is NULL but its length is {n}"
-        )))
+        Err(null_array(what, n))
     } else {
         // SAFETY: the caller promises `n` items.
         Ok(unsafe { std::slice::from_raw_parts(pointer, n) })
@@ -59,17 +58,23 @@ unsafe fn slice<'a, T>(pointer: *const T, n: size_t, what: &str) -> Result<&'a [
 ///
 /// # Safety
 /// A non-NULL `pointer` points to `n` writable items.
+#[inline]
 unsafe fn slice_mut<'a, T>(pointer: *mut T, n: size_t, what: &str) -> Result<&'a mut [T], Failure> {
     if n == 0 {
         Ok(&mut [])
     } else if pointer.is_null() {
-        Err(Failure::error(format!(
-            "{what} is NULL but its length is {n}"
-        )))
+        Err(null_array(what, n))
     } else {
         // SAFETY: the caller promises `n` writable items.
         Ok(unsafe { std::slice::from_raw_parts_mut(pointer, n) })
     }
+}
+
+/// Why an array argument of `n` items cannot be read.
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, n: size_t) -> Failure {
+    Failure::error(format!("{what} is NULL but its length is {n}"))
 }
 
 fn out<T>(pointer: *mut T, what: &str) -> Result<*mut T, Failure> {
@@ -93,8 +98,13 @@ fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
 /// Runs `call` on the instance behind `c`: NULL or foreign pointers give fmi2Error,
 /// failures are logged, a panic makes the instance fatal.
 ///
+/// Inlined into each exported function so that a successful call is a few checks around
+/// the call itself; every path that formats or logs a message is a cold function of its
+/// own, kept out of the way of the common one.
+///
 /// # Safety
 /// `c` is NULL or a pointer fmi2Instantiate of model `M` returned and that was not freed.
+#[inline]
 unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &str,
@@ -109,50 +119,76 @@ unsafe fn with_instance<M: Model>(
         return fmi2Status::fmi2Error;
     }
     if instance.mode == Mode::Fatal {
-        instance.logger.log(
-            fmi2Status::fmi2Error,
-            Category::Error,
-            &format!(
-                "{function}: the instance failed fatally before; only fmi2FreeInstance is allowed"
-            ),
-        );
-        return fmi2Status::fmi2Error;
+        return after_fatal(&instance.logger, function);
     }
     match catch_unwind(AssertUnwindSafe(|| call(&mut *instance))) {
         Ok(Ok(())) => {
             // Formatted only when someone listens: a successful call allocates nothing.
             if instance.logger.is_enabled(Category::All) {
-                instance.logger.log(
-                    fmi2Status::fmi2OK,
-                    Category::All,
-                    &format!("{function}: ok"),
-                );
+                log_ok(&instance.logger, function);
             }
             fmi2Status::fmi2OK
         }
-        Ok(Err(failure)) => {
-            let category = if failure.status == fmi2Status::fmi2Fatal {
-                Category::Fatal
-            } else {
-                Category::Error
-            };
-            instance.logger.log(
-                failure.status,
-                category,
-                &format!("{function}: {}", failure.message),
-            );
-            failure.status
-        }
+        Ok(Err(failure)) => log_failure(&instance.logger, function, &failure),
         Err(panic) => {
             instance.mode = Mode::Fatal;
-            instance.logger.log(
-                fmi2Status::fmi2Fatal,
-                Category::Fatal,
-                &format!("{function}: internal error: {}", panic_text(&*panic)),
-            );
-            fmi2Status::fmi2Fatal
+            log_panic(&instance.logger, function, &*panic)
         }
     }
+}
+
+/// A call after an instance failed fatally: refused and logged.
+#[cold]
+#[inline(never)]
+fn after_fatal(logger: &Logger, function: &str) -> fmi2Status {
+    logger.log(
+        fmi2Status::fmi2Error,
+        Category::Error,
+        &format!(
+            "{function}: the instance failed fatally before; only fmi2FreeInstance is allowed"
+        ),
+    );
+    fmi2Status::fmi2Error
+}
+
+/// A successful call, logged in category logAll.
+#[cold]
+#[inline(never)]
+fn log_ok(logger: &Logger, function: &str) {
+    logger.log(
+        fmi2Status::fmi2OK,
+        Category::All,
+        &format!("{function}: ok"),
+    );
+}
+
+/// A failed call: logged with its reason; its status returned.
+#[cold]
+#[inline(never)]
+fn log_failure(logger: &Logger, function: &str, failure: &Failure) -> fmi2Status {
+    let category = if failure.status == fmi2Status::fmi2Fatal {
+        Category::Fatal
+    } else {
+        Category::Error
+    };
+    logger.log(
+        failure.status,
+        category,
+        &format!("{function}: {}", failure.message),
+    );
+    failure.status
+}
+
+/// A panic inside the call (a bug): logged; the instance is fatal from now on.
+#[cold]
+#[inline(never)]
+fn log_panic(logger: &Logger, function: &str, panic: &(dyn std::any::Any + Send)) -> fmi2Status {
+    logger.log(
+        fmi2Status::fmi2Fatal,
+        Category::Fatal,
+        &format!("{function}: internal error: {}", panic_text(panic)),
+    );
+    fmi2Status::fmi2Fatal
 }
 
 /// fmi2GetTypesPlatform.

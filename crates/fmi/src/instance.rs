@@ -206,6 +206,30 @@ impl ReadPlan {
     }
 }
 
+/// Whether an fmi2GetReal passes the value references of the last one that was checked:
+/// equal lengths and no bit different (an OR of XORs, which the compiler vectorises, and no
+/// call of memcmp for a few dozen bytes).
+#[inline]
+fn same_references(checked: &[u32], vrs: &[u32]) -> bool {
+    checked.len() == vrs.len() && checked.iter().zip(vrs).fold(0, |acc, (a, b)| acc | (a ^ b)) == 0
+}
+
+/// Whether every value is finite: v·0 is ±0 for a finite v and NaN otherwise, and NaN
+/// survives a sum, so four independent lane sums (which the compiler vectorises) answer
+/// without a branch per value; which value failed is searched only when one did.
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    let (quads, rest) = values.as_chunks::<4>();
+    let mut lanes = [0.0; 4];
+    for quad in quads {
+        for (lane, v) in lanes.iter_mut().zip(quad) {
+            *lane += v * 0.0;
+        }
+    }
+    let tail: f64 = rest.iter().map(|v| v * 0.0).sum();
+    !(lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail).is_nan()
+}
+
 const BASE_TYPES: [BaseType; 4] = [
     BaseType::Real,
     BaseType::Integer,
@@ -348,14 +372,23 @@ impl<M: Model> Instance<M> {
     }
 
     /// Fails unless the instance is in one of the `allowed` modes.
+    #[inline]
     pub fn require(&self, function: &str, allowed: u32) -> Result<(), Failure> {
         if self.mode as u32 & allowed != 0 {
             return Ok(());
         }
-        Err(Failure::error(format!(
+        Err(self.illegal_call(function))
+    }
+
+    /// Why `function` is refused in the current state (out of line: every call checks
+    /// the state, few fail).
+    #[cold]
+    #[inline(never)]
+    fn illegal_call(&self, function: &str) -> Failure {
+        Failure::error(format!(
             "illegal call sequence: {function} is not allowed in the {} state",
             self.mode.name()
-        )))
+        ))
     }
 
     /// Fails unless the instance was created for `interface`.
@@ -515,17 +548,8 @@ impl<M: Model> Instance<M> {
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.require("fmi2GetReal", allowed::GET)?;
         let mut plan = self.checked_reals.borrow_mut();
-        if plan.vrs != vrs {
-            // One table load per value reference; the message is looked up only for one
-            // that fails.
-            if !vrs
-                .iter()
-                .all(|vr| self.index.get(BaseType::Real, *vr).is_some())
-            {
-                for vr in vrs {
-                    self.lookup(BaseType::Real, *vr)?;
-                }
-            }
+        if !same_references(&plan.vrs, vrs) {
+            self.check_references(BaseType::Real, vrs)?;
             plan.resolve::<M>(vrs);
         }
         // Values of the model's block (the outputs of the current state) are copied from it
@@ -542,30 +566,41 @@ impl<M: Model> Instance<M> {
         if copied.is_none() {
             self.model.reals(vrs, values).map_err(Failure::error)?;
         }
-        // A result that overflowed is not a value: never hand it out as fmi2OK. v·0 is ±0
-        // for a finite v and NaN otherwise, so one sum over four independent lanes (which
-        // the compiler vectorises) tells whether all are finite; which value failed is
-        // searched only when one did.
-        let (quads, rest) = values.as_chunks::<4>();
-        let mut lanes = [0.0; 4];
-        for quad in quads {
-            for (lane, v) in lanes.iter_mut().zip(quad) {
-                *lane += v * 0.0;
+        if all_finite(values) {
+            Ok(())
+        } else {
+            Err(self.not_finite(vrs, values))
+        }
+    }
+
+    /// Fails naming the first of `vrs` that is not a variable of type `base`. One table
+    /// load per value reference; the message is looked up only for one that fails.
+    #[inline(never)]
+    fn check_references(&self, base: BaseType, vrs: &[u32]) -> Result<(), Failure> {
+        if !vrs.iter().all(|vr| self.index.get(base, *vr).is_some()) {
+            for vr in vrs {
+                self.lookup(base, *vr)?;
             }
         }
-        let tail: f64 = rest.iter().map(|v| v * 0.0).sum();
-        let finite = !(lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail).is_nan();
-        if !finite
-            && let Some((vr, v)) = vrs.iter().zip(values.iter()).find(|(_, v)| !v.is_finite())
-        {
-            let variable = self.lookup(BaseType::Real, *vr)?;
-            return Err(Failure::error(format!(
+        Ok(())
+    }
+
+    /// Why a read with a value that is not finite fails: a result that overflowed is not a
+    /// value, and no fmi2OK ever carries one.
+    #[cold]
+    #[inline(never)]
+    fn not_finite(&self, vrs: &[u32], values: &[f64]) -> Failure {
+        let Some((vr, v)) = vrs.iter().zip(values).find(|(_, v)| !v.is_finite()) else {
+            return Failure::error("a value read is not finite");
+        };
+        match self.lookup(BaseType::Real, *vr) {
+            Ok(variable) => Failure::error(format!(
                 "`{}` evaluates to {v}: the model's result is not finite (the parameters \
                  or the state have left the range where the model is meaningful)",
                 variable.name
-            )));
+            )),
+            Err(failure) => failure,
         }
-        Ok(())
     }
 
     /// fmi2GetInteger (Integer and Enumeration variables).

@@ -252,6 +252,7 @@ impl Model for HalfCar {
     /// The stepper's signals of the current state (computed once per state: the stepper
     /// keeps them until the state, the time or an input changes). Before the stepper is
     /// built there is no block, and [`HalfCar::reals`] reads the states' start values.
+    #[inline]
     fn with_real_block<R>(&self, read: impl FnOnce(&[f64]) -> R) -> Option<R> {
         let mut slot = self.stepper.borrow_mut();
         let outputs = slot.as_mut()?.outputs();

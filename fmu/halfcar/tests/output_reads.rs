@@ -116,6 +116,20 @@ fn outputs_read_at_once_keep_the_checks_of_the_layer() {
     let mut wrong = outputs.clone();
     wrong.push(99_999);
     assert_eq!(f.get_reals(&wrong).0, fmi2Error);
+    // The same length with one reference changed is checked again, not taken for the set
+    // checked before; the same references in another order are read in that order.
+    let mut wrong = outputs.clone();
+    *wrong.last_mut().unwrap() = 99_999;
+    assert_eq!(f.get_reals(&wrong).0, fmi2Error);
+    assert!(f.last().contains("99999"), "{:?}", f.log.last());
+    let reversed: Vec<u32> = outputs.iter().rev().copied().collect();
+    let (status, backwards) = f.get_reals(&reversed);
+    assert_eq!(status, fmi2OK);
+    let (_, forwards) = f.get_reals(&outputs);
+    assert_eq!(
+        bits(&backwards),
+        bits(&forwards.iter().rev().copied().collect::<Vec<_>>())
+    );
     // And a read outside the allowed states is refused with the same array.
     assert_eq!(unsafe { fmu::fmi2Terminate(f.c) }, fmi2OK);
     assert_eq!(
