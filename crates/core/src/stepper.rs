@@ -67,46 +67,123 @@ fn sum_of_columns<const N: usize, const J: usize>(
     y
 }
 
-/// [`sum_of_columns`] compiled for AVX, written to `out`: four lanes per instruction instead
-/// of SSE2's two. Without FMA each lane is still one rounded multiplication and one rounded
-/// addition in the same order, so the result is the same bit for bit.
+/// [`sum_of_columns`] compiled for AVX: four lanes per instruction instead of SSE2's two.
+/// Without FMA each lane is still one rounded multiplication and one rounded addition in
+/// the same order, so the result is the same bit for bit.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 fn sum_of_columns_avx<const N: usize, const J: usize>(
     columns: &[Lanes<N>; J],
     z: &[f64; J],
-    out: &mut [f64; N],
-) {
-    *out = sum_of_columns(columns, z);
+) -> [f64; N] {
+    sum_of_columns(columns, z)
 }
 
-/// [`sum_of_columns`] on the widest vectors available, written to `out` (the caller's
-/// layout: no copy after): AVX where the processor has it (found once, then a load of a
-/// cached flag), the baseline otherwise.
-#[inline]
-fn columns_times_into<const N: usize, const J: usize>(
-    columns: &[Lanes<N>; J],
-    z: &[f64; J],
-    out: &mut [f64; N],
-) {
-    #[cfg(target_arch = "x86_64")]
-    if std::is_x86_feature_detected!("avx") {
-        // SAFETY: the processor has AVX, checked just above.
-        unsafe { sum_of_columns_avx(columns, z, out) };
-        return;
-    }
-    *out = sum_of_columns(columns, z);
-}
-
-/// [`columns_times_into`] returning the product.
+/// [`sum_of_columns`] on the widest vectors available: AVX where the processor has it
+/// (found once, then a load of a cached flag), the baseline otherwise.
 #[inline]
 fn columns_times<const N: usize, const J: usize>(
     columns: &[Lanes<N>; J],
     z: &[f64; J],
 ) -> [f64; N] {
-    let mut y = [0.0; N];
-    columns_times_into(columns, z, &mut y);
-    y
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX, checked just above.
+        return unsafe { sum_of_columns_avx(columns, z) };
+    }
+    sum_of_columns(columns, z)
+}
+
+/// The computed signals, lanes of y, written to their places among every signal
+/// ([`COMPUTED_SIGNALS`]).
+// Always inlined: stored from the registers the product leaves them in.
+#[allow(clippy::inline_always)]
+#[inline(always)]
+fn place_computed(y: &[f64; OUTPUT_LANES], out: &mut [f64; SIGNALS]) {
+    for (v, i) in y.iter().zip(COMPUTED_SIGNALS) {
+        out[i] = *v;
+    }
+}
+
+/// [`output_product`] on AVX: the three vectors of four lanes written explicitly (left to
+/// itself the compiler splits the product by the runs it is stored to, into four vectors),
+/// each lane the same multiplications and additions in the same order as
+/// [`sum_of_columns`], so the same bits. The finiteness is summed from the registers.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn output_product_avx(
+    columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
+    z: &[f64; STATES + ROAD_INPUTS],
+    out: &mut [f64; SIGNALS],
+) -> bool {
+    use std::arch::x86_64::{
+        __m256d, _mm_add_pd, _mm_cvtsd_f64, _mm_loadu_pd, _mm_mul_pd, _mm_setzero_pd,
+        _mm_storeu_pd, _mm_unpackhi_pd, _mm256_add_pd, _mm256_castpd256_pd128,
+        _mm256_extractf128_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd,
+        _mm256_storeu_pd,
+    };
+    let mut y: [__m256d; OUTPUT_LANES / 4] = [_mm256_setzero_pd(); OUTPUT_LANES / 4];
+    for (column, zj) in columns.iter().zip(z) {
+        let b = _mm256_set1_pd(*zj);
+        for (yk, c) in y.iter_mut().zip(column.0.as_chunks::<4>().0) {
+            // SAFETY: four values of the column.
+            let c = unsafe { _mm256_loadu_pd(c.as_ptr()) };
+            *yk = _mm256_add_pd(*yk, _mm256_mul_pd(c, b));
+        }
+    }
+    // Lanes 0–3 and 4–7 go to runs of four signals, lanes 8–11 two by two.
+    let [i0, i1, i2, i3] = [0, 4, 8, 10].map(|lane| COMPUTED_SIGNALS[lane]);
+    // SAFETY: every store writes four or two values inside `out` (ranges checked by the
+    // slicing), at the places the lanes stand for (`COMPUTED_SIGNALS` runs as used here,
+    // which `the_computed_signals_are_placed_in_runs` checks).
+    unsafe {
+        _mm256_storeu_pd(out[i0..i0 + 4].as_mut_ptr(), y[0]);
+        _mm256_storeu_pd(out[i1..i1 + 4].as_mut_ptr(), y[1]);
+        _mm_storeu_pd(out[i2..i2 + 2].as_mut_ptr(), _mm256_castpd256_pd128(y[2]));
+        _mm_storeu_pd(
+            out[i3..i3 + 2].as_mut_ptr(),
+            _mm256_extractf128_pd::<1>(y[2]),
+        );
+    }
+    // v·0 is ±0 for a finite v and NaN otherwise: one sum over z (the states and the road,
+    // the other signals) and the lanes.
+    let zero = _mm256_setzero_pd();
+    let (quads, rest) = z.as_chunks::<4>();
+    let mut sum = y
+        .iter()
+        .fold(zero, |sum, yk| _mm256_add_pd(sum, _mm256_mul_pd(*yk, zero)));
+    for quad in quads {
+        // SAFETY: four values of z.
+        let v = unsafe { _mm256_loadu_pd(quad.as_ptr()) };
+        sum = _mm256_add_pd(sum, _mm256_mul_pd(v, zero));
+    }
+    let mut pair = _mm_add_pd(_mm256_castpd256_pd128(sum), _mm256_extractf128_pd::<1>(sum));
+    for two in rest.as_chunks::<2>().0 {
+        // SAFETY: two values of z.
+        let v = unsafe { _mm_loadu_pd(two.as_ptr()) };
+        pair = _mm_add_pd(pair, _mm_mul_pd(v, _mm_setzero_pd()));
+    }
+    let high = _mm_unpackhi_pd(pair, pair);
+    !(_mm_cvtsd_f64(pair) + _mm_cvtsd_f64(high)).is_nan()
+}
+
+/// The computed signals of z = [x, road] written to `out` in [`crate::Signal::ALL`] order,
+/// on the widest vectors available (as [`columns_times`]), and whether z and they are all
+/// finite.
+#[inline]
+fn output_product(
+    columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
+    z: &[f64; STATES + ROAD_INPUTS],
+    out: &mut [f64; SIGNALS],
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX, checked just above.
+        return unsafe { output_product_avx(columns, z, out) };
+    }
+    let y = sum_of_columns(columns, z);
+    place_computed(&y, out);
+    all_finite(z) && all_finite(&y)
 }
 
 /// The exact discrete step of one length, split by input kind so that the passive car
@@ -235,17 +312,18 @@ pub struct Stepper {
     /// z = [x, road] is a sum of independent lanes, which the compiler vectorises (a dot
     /// product per row is a chain of dependent additions, and nalgebra's generic 22×8
     /// product is not inlined). The first STATES signals are the states themselves (rows
-    /// of the identity, no feedthrough), so only the rows after them are computed, padded
-    /// with zero rows to [`OUTPUT_LANES`] so that each column is whole vectors. The force
-    /// columns apart, used only when a force acts.
+    /// of the identity, no feedthrough) and the two road elevations are the road inputs,
+    /// so only the other [`OUTPUT_LANES`] rows are computed: whole vectors of four, with no
+    /// padding. The force columns apart, used only when a force acts.
     output_columns: [Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
     output_force: nalgebra::SMatrix<f64, SIGNALS, 4>,
     /// The outputs at the current time and state, once computed (a master reads them one
     /// value reference at a time); valid while `outputs_valid`, cleared by every change.
-    /// The states first, then the computed signals, which the product writes in place as
-    /// whole aligned vectors (the lanes past [`SIGNALS`] are the zero padding rows).
-    outputs: Lanes<{ STATES + OUTPUT_LANES }>,
+    outputs: [f64; SIGNALS],
     outputs_valid: bool,
+    /// Whether every one of `outputs` is finite, found when they are computed (once per
+    /// state, not at every read of them).
+    outputs_finite: bool,
     /// The knot k the current time is on (t = t_k), when it is known without a division,
     /// and the road there (internal sources): the step from it and the outputs at it need
     /// that sample, which the step to it computed.
@@ -261,10 +339,42 @@ pub struct Stepper {
     forces_active: bool,
 }
 
-/// The signals after the states, which [`Stepper::outputs`] computes.
-const COMPUTED_SIGNALS: usize = SIGNALS - STATES;
-/// [`COMPUTED_SIGNALS`] rounded up to whole vectors of four.
-const OUTPUT_LANES: usize = COMPUTED_SIGNALS.div_ceil(4) * 4;
+/// The first of the two road elevations among the signals (front, then rear): the road
+/// inputs themselves, copied rather than computed.
+const ROAD_SIGNAL: usize = crate::Signal::FrontRoadElevation as usize;
+/// The signals the output product computes: those after the states but the road
+/// elevations (12: three vectors of four).
+const OUTPUT_LANES: usize = SIGNALS - STATES - ROAD_INPUTS;
+/// The signal each lane of the output product computes: two runs of four (the first
+/// signals after the states, the first after the road elevations), then the two left
+/// before the road elevations and the two left at the end, so that every vector of four
+/// lanes is stored in at most two pieces.
+const COMPUTED_SIGNALS: [usize; OUTPUT_LANES] = {
+    let mut lanes = [0; OUTPUT_LANES];
+    let after_road = ROAD_SIGNAL + ROAD_INPUTS;
+    let mut i = 0;
+    while i < 4 {
+        lanes[i] = STATES + i;
+        lanes[4 + i] = after_road + i;
+        i += 1;
+    }
+    let mut i = 0;
+    while i < 2 {
+        lanes[8 + i] = STATES + 4 + i;
+        lanes[10 + i] = after_road + 4 + i;
+        i += 1;
+    }
+    lanes
+};
+
+/// Whether the two road elevations are the road inputs: rows of C_y zero, of D_y the
+/// rows of the identity on the road columns.
+fn road_signals_are_the_road_inputs(model: &HalfCarModel) -> bool {
+    (0..ROAD_INPUTS).all(|i| {
+        (0..STATES).all(|j| model.c[(ROAD_SIGNAL + i, j)] == 0.0)
+            && (0..INPUTS).all(|j| model.d[(ROAD_SIGNAL + i, j)] == if i == j { 1.0 } else { 0.0 })
+    })
+}
 
 /// Whether signal i < STATES is state i itself: row i of C_y is e_i, of D_y zero.
 fn states_are_the_first_signals(model: &HalfCarModel) -> bool {
@@ -363,14 +473,14 @@ impl Stepper {
             })
         };
         debug_assert!(states_are_the_first_signals(&model));
+        debug_assert!(road_signals_are_the_road_inputs(&model));
         let output_columns = std::array::from_fn(|j| {
-            Lanes(std::array::from_fn(|i| {
-                if i >= COMPUTED_SIGNALS {
-                    0.0
-                } else if j < STATES {
-                    model.c[(STATES + i, j)]
+            Lanes(std::array::from_fn(|lane| {
+                let i = COMPUTED_SIGNALS[lane];
+                if j < STATES {
+                    model.c[(i, j)]
                 } else {
-                    model.d[(STATES + i, j - STATES)]
+                    model.d[(i, j - STATES)]
                 }
             }))
         });
@@ -378,8 +488,9 @@ impl Stepper {
         Ok(Self {
             output_columns,
             output_force,
-            outputs: Lanes([0.0; STATES + OUTPUT_LANES]),
+            outputs: [0.0; SIGNALS],
             outputs_valid: false,
+            outputs_finite: true,
             knot: None,
             recent: [(i64::MIN, RoadInput::zeros()); 2],
             cursor: (0, 0),
@@ -675,10 +786,19 @@ impl Stepper {
         if !self.outputs_valid {
             self.compute_outputs();
         }
-        self.outputs
-            .0
-            .first_chunk()
-            .expect("the block holds every signal")
+        &self.outputs
+    }
+
+    /// [`Stepper::outputs`] when every one is finite, `None` when one is not (a state or
+    /// input so large that a product overflowed). Whether they are is found once per state,
+    /// with them, so a caller that may hand out only finite values (the FMI layer) need not
+    /// check each one at every read.
+    #[inline]
+    pub fn finite_outputs(&mut self) -> Option<&[f64; SIGNALS]> {
+        if !self.outputs_valid {
+            self.compute_outputs();
+        }
+        self.outputs_finite.then_some(&self.outputs)
     }
 
     /// Fills [`Stepper::outputs`] for the current time and state.
@@ -696,22 +816,18 @@ impl Stepper {
         let z = [
             x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1],
         ];
-        let (states, computed) = self.outputs.0.split_at_mut(STATES);
-        states.copy_from_slice(x.as_slice());
-        columns_times_into(
-            &self.output_columns,
-            &z,
-            computed.try_into().expect("OUTPUT_LANES after the states"),
-        );
+        self.outputs[..STATES].copy_from_slice(x.as_slice());
+        // + 0.0: a road at −0 reads +0, as it did when these rows of the identity were
+        // part of the product (a sum from +0).
+        self.outputs[ROAD_SIGNAL] = road[0] + 0.0;
+        self.outputs[ROAD_SIGNAL + 1] = road[1] + 0.0;
+        // The states and the road elevations are z itself: finite when z is.
+        self.outputs_finite = output_product(&self.output_columns, &z, &mut self.outputs);
         if let Some(f) = forces {
-            for (y, extra) in self
-                .outputs
-                .0
-                .iter_mut()
-                .zip((self.output_force * f).iter())
-            {
+            for (y, extra) in self.outputs.iter_mut().zip((self.output_force * f).iter()) {
                 *y += extra;
             }
+            self.outputs_finite = all_finite(&self.outputs);
         }
         self.outputs_valid = true;
     }
@@ -1145,16 +1261,55 @@ mod tests {
         assert_eq!(s.outputs()[Signal::BodyBounce.index()], x[0]);
     }
 
-    /// The outputs skip the product for the first STATES signals, which are the states.
+    /// The outputs are lent as finite only when every one is: after a state that makes a
+    /// product overflow they are not, and after a finite one again they are.
+    #[test]
+    fn finite_outputs_are_the_outputs_when_every_one_is_finite() {
+        let mut s = stepper(&Parameters::default());
+        s.advance_step(0.0, 1e-3).unwrap();
+        let outputs = *s.outputs();
+        assert_eq!(s.finite_outputs(), Some(&outputs));
+        // Finite states whose accelerations overflow.
+        s.set_state(State::from_element(1e308));
+        assert!(s.outputs().iter().any(|v| !v.is_finite()));
+        assert_eq!(s.finite_outputs(), None);
+        s.set_state(State::from_element(1e-3));
+        let outputs = *s.outputs();
+        assert!(outputs.iter().all(|v| v.is_finite()));
+        assert_eq!(s.finite_outputs(), Some(&outputs));
+    }
+
+    /// The output product computes every signal after the states but the road elevations,
+    /// each once, in runs of four and two as its vector stores assume.
+    #[test]
+    fn the_computed_signals_are_placed_in_runs() {
+        let mut expected: Vec<usize> = (STATES..SIGNALS)
+            .filter(|i| !(ROAD_SIGNAL..ROAD_SIGNAL + ROAD_INPUTS).contains(i))
+            .collect();
+        let mut lanes = COMPUTED_SIGNALS.to_vec();
+        lanes.sort_unstable();
+        expected.sort_unstable();
+        assert_eq!(lanes, expected);
+        for (first, len) in [(0, 4), (4, 4), (8, 2), (10, 2)] {
+            for k in 1..len {
+                assert_eq!(COMPUTED_SIGNALS[first + k], COMPUTED_SIGNALS[first] + k);
+            }
+        }
+        assert_eq!(ROAD_SIGNAL, crate::Signal::FrontRoadElevation.index());
+        assert_eq!(ROAD_SIGNAL + 1, crate::Signal::RearRoadElevation.index());
+    }
+
+    /// The outputs skip the product for the first STATES signals, which are the states, and
+    /// for the road elevations, which are the road inputs.
     #[test]
     fn the_first_signals_are_the_states_in_every_mode() {
-        for params in [Parameters::default(), semi_active()] {
-            let s = stepper(&params);
-            assert!(states_are_the_first_signals(s.model()));
-        }
         let mut active = Parameters::default();
         active.control.law = ControlLaw::Skyhook;
-        assert!(states_are_the_first_signals(stepper(&active).model()));
+        for params in [Parameters::default(), semi_active(), active] {
+            let s = stepper(&params);
+            assert!(states_are_the_first_signals(s.model()));
+            assert!(road_signals_are_the_road_inputs(s.model()));
+        }
     }
 
     /// The products run on AVX where the processor has it: the same multiplications and
@@ -1180,6 +1335,26 @@ mod tests {
             let plain = sum_of_columns(&columns, &z);
             let fast = columns_times(&columns, &z);
             assert_eq!(plain.map(f64::to_bits), fast.map(f64::to_bits));
+            // The outputs' product, placed among the signals.
+            let mut plain_placed = [0.0; SIGNALS];
+            place_computed(&plain, &mut plain_placed);
+            let mut placed = [0.0; SIGNALS];
+            let finite = output_product(&columns, &z, &mut placed);
+            assert_eq!(placed.map(f64::to_bits), plain_placed.map(f64::to_bits));
+            assert!(finite);
+            // One value that is not finite, in z or in a product lane, is found.
+            for bad in [f64::INFINITY, f64::NAN] {
+                for i in 0..z.len() {
+                    let mut z = z;
+                    z[i] = bad;
+                    assert!(!output_product(&columns, &z, &mut placed), "z[{i}] = {bad}");
+                }
+            }
+            let mut huge = columns;
+            huge[0].0[5] = f64::MAX;
+            let mut z = z;
+            z[0] = f64::MAX;
+            assert!(!output_product(&huge, &z, &mut placed), "a lane overflows");
         }
     }
 

@@ -206,14 +206,6 @@ impl ReadPlan {
     }
 }
 
-/// Whether an fmi2GetReal passes the value references of the last one that was checked:
-/// equal lengths and no bit different (an OR of XORs, which the compiler vectorises, and no
-/// call of memcmp for a few dozen bytes).
-#[inline]
-fn same_references(checked: &[u32], vrs: &[u32]) -> bool {
-    checked.len() == vrs.len() && checked.iter().zip(vrs).fold(0, |acc, (a, b)| acc | (a ^ b)) == 0
-}
-
 /// Whether every value is finite: v·0 is ±0 for a finite v and NaN otherwise, and NaN
 /// survives a sum, so four independent lane sums (which the compiler vectorises) answer
 /// without a branch per value; which value failed is searched only when one did.
@@ -548,12 +540,15 @@ impl<M: Model> Instance<M> {
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.require("fmi2GetReal", allowed::GET)?;
         let mut plan = self.checked_reals.borrow_mut();
-        if !same_references(&plan.vrs, vrs) {
+        if plan.vrs != vrs {
             self.check_references(BaseType::Real, vrs)?;
             plan.resolve::<M>(vrs);
         }
         // Values of the model's block (the outputs of the current state) are copied from it
-        // run by run; the rest, or a block not at hand, go through the model's own reads.
+        // run by run: the model lends a block only when all of it is finite, which it
+        // found once for the state. The rest, or a block not at hand, go through the
+        // model's own reads, and those values are checked here: a result that overflowed
+        // is not a value, and no fmi2OK ever carries one.
         let copied = plan.runs.as_deref().and_then(|runs| {
             self.model.with_real_block(|block| {
                 for run in runs {
@@ -563,9 +558,14 @@ impl<M: Model> Instance<M> {
             })
         });
         drop(plan);
-        if copied.is_none() {
-            self.model.reals(vrs, values).map_err(Failure::error)?;
+        if copied.is_some() {
+            debug_assert!(
+                all_finite(values),
+                "the model lent a block that is not finite"
+            );
+            return Ok(());
         }
+        self.model.reals(vrs, values).map_err(Failure::error)?;
         if all_finite(values) {
             Ok(())
         } else {

@@ -15,6 +15,7 @@
 //!
 //! # What a model promises the layer
 //! - A setter that refuses a value leaves the model as it was.
+//! - A block lent by [`Model::with_real_block`] holds finite values only.
 //! - A call with several values (fmi2SetReal, fmi2SetInteger, fmi2SetBoolean with nvr > 1)
 //!   is all or nothing. The layer checks every element's value reference, type and
 //!   settability first, so those refusals never reach the model; the model's own value
@@ -105,9 +106,13 @@ pub trait Model: Clone + Send + 'static {
     }
 
     /// Lends the block of [`Model::real_block_index`] as it is now to `read`: element
-    /// `real_block_index(vr)` must equal what [`Model::real`] returns for `vr`. `None`
-    /// when the block is not at hand (before the model can compute it, say); the layer then
-    /// reads through [`Model::reals`]. The default never has one.
+    /// `real_block_index(vr)` must equal what [`Model::real`] returns for `vr`, and every
+    /// element must be finite (the layer copies a read from it without checking each value
+    /// again: a model knows once per state what the layer would find at every read). `None`
+    /// when the block is not at hand (before the model can compute it, say) or holds a
+    /// value that is not finite; the layer then reads through [`Model::reals`], checks
+    /// those values and refuses a read with inf or NaN, naming the variable. The default
+    /// never has one.
     fn with_real_block<R>(&self, read: impl FnOnce(&[f64]) -> R) -> Option<R> {
         let _ = read;
         None

@@ -249,13 +249,15 @@ impl Model for HalfCar {
         Variable::output_index(vr)
     }
 
-    /// The stepper's signals of the current state (computed once per state: the stepper
-    /// keeps them until the state, the time or an input changes). Before the stepper is
-    /// built there is no block, and [`HalfCar::reals`] reads the states' start values.
+    /// The stepper's signals of the current state (computed once per state, with whether
+    /// all are finite: the stepper keeps them until the state, the time or an input
+    /// changes). Before the stepper is built there is no block, and [`HalfCar::reals`]
+    /// reads the states' start values; a block with a value that is not finite is not
+    /// lent either, and the layer's read through [`HalfCar::reals`] refuses that value.
     #[inline]
     fn with_real_block<R>(&self, read: impl FnOnce(&[f64]) -> R) -> Option<R> {
         let mut slot = self.stepper.borrow_mut();
-        let outputs = slot.as_mut()?.outputs();
+        let outputs = slot.as_mut()?.finite_outputs()?;
         Some(read(outputs))
     }
 
