@@ -327,9 +327,11 @@ fn count(spec: &str) {
         "step" | "outputs" => {
             let mut stepper = halfcar_core::stepper::Stepper::new(&p, road, dt, 0.0).unwrap();
             let mut sum = 0.0;
+            // Compared once, not counted in every step.
+            let read = scenario == "outputs";
             for k in 0..n {
                 stepper.advance_step(k as f64 * dt, dt).unwrap();
-                if scenario == "outputs" {
+                if read {
                     sum += black_box(stepper.outputs())[SIGNALS - 1];
                 }
             }

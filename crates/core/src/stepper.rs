@@ -113,7 +113,8 @@ fn place_computed(y: &[f64; OUTPUT_LANES], out: &mut [f64; SIGNALS]) {
 #[target_feature(enable = "avx")]
 fn output_product_avx(
     columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
-    z: &[f64; STATES + ROAD_INPUTS],
+    x: &[f64; STATES],
+    road: &[f64; ROAD_INPUTS],
     out: &mut [f64; SIGNALS],
 ) -> bool {
     use std::arch::x86_64::{
@@ -123,7 +124,8 @@ fn output_product_avx(
         _mm256_storeu_pd,
     };
     let mut y: [__m256d; OUTPUT_LANES / 4] = [_mm256_setzero_pd(); OUTPUT_LANES / 4];
-    for (column, zj) in columns.iter().zip(z) {
+    // z = [x, road], read where they are.
+    for (column, zj) in columns.iter().zip(x.iter().chain(road)) {
         let b = _mm256_set1_pd(*zj);
         for (yk, c) in y.iter_mut().zip(column.0.as_chunks::<4>().0) {
             // SAFETY: four values of the column.
@@ -148,42 +150,41 @@ fn output_product_avx(
     // v·0 is ±0 for a finite v and NaN otherwise: one sum over z (the states and the road,
     // the other signals) and the lanes.
     let zero = _mm256_setzero_pd();
-    let (quads, rest) = z.as_chunks::<4>();
     let mut sum = y
         .iter()
         .fold(zero, |sum, yk| _mm256_add_pd(sum, _mm256_mul_pd(*yk, zero)));
-    for quad in quads {
-        // SAFETY: four values of z.
+    for quad in x.as_chunks::<4>().0 {
+        // SAFETY: four values of x.
         let v = unsafe { _mm256_loadu_pd(quad.as_ptr()) };
         sum = _mm256_add_pd(sum, _mm256_mul_pd(v, zero));
     }
     let mut pair = _mm_add_pd(_mm256_castpd256_pd128(sum), _mm256_extractf128_pd::<1>(sum));
-    for two in rest.as_chunks::<2>().0 {
-        // SAFETY: two values of z.
-        let v = unsafe { _mm_loadu_pd(two.as_ptr()) };
-        pair = _mm_add_pd(pair, _mm_mul_pd(v, _mm_setzero_pd()));
-    }
+    // SAFETY: the two values of the road.
+    let v = unsafe { _mm_loadu_pd(road.as_ptr()) };
+    pair = _mm_add_pd(pair, _mm_mul_pd(v, _mm_setzero_pd()));
     let high = _mm_unpackhi_pd(pair, pair);
     !(_mm_cvtsd_f64(pair) + _mm_cvtsd_f64(high)).is_nan()
 }
 
 /// The computed signals of z = [x, road] written to `out` in [`crate::Signal::ALL`] order,
-/// on the widest vectors available (as [`columns_times`]), and whether z and they are all
-/// finite.
+/// on the widest vectors available (as [`columns_times`]), and whether x, the road and
+/// they are all finite.
 #[inline]
 fn output_product(
     columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
-    z: &[f64; STATES + ROAD_INPUTS],
+    x: &[f64; STATES],
+    road: &[f64; ROAD_INPUTS],
     out: &mut [f64; SIGNALS],
 ) -> bool {
     #[cfg(target_arch = "x86_64")]
     if std::is_x86_feature_detected!("avx") {
         // SAFETY: the processor has AVX, checked just above.
-        return unsafe { output_product_avx(columns, z, out) };
+        return unsafe { output_product_avx(columns, x, road, out) };
     }
-    let y = sum_of_columns(columns, z);
+    let z = std::array::from_fn(|j| if j < STATES { x[j] } else { road[j - STATES] });
+    let y = sum_of_columns(columns, &z);
     place_computed(&y, out);
-    all_finite(z) && all_finite(&y)
+    all_finite(&z) && all_finite(&y)
 }
 
 /// The exact discrete step of one length, split by input kind so that the passive car
@@ -234,7 +235,10 @@ impl Discretization {
 
     /// One step from `x` with the road going linearly from `road` to `road_next`, and the
     /// forces from `force` to `force_next` (`None`: zero throughout).
-    #[inline]
+    // Always inlined: a call passes the state and both samples through memory and copies
+    // the new state back, a third of the cost of the product around it.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub fn advance(
         &self,
         x: &State,
@@ -812,17 +816,15 @@ impl Stepper {
         } else {
             (self.road_at(self.time), None)
         };
-        let x = &self.x;
-        let z = [
-            x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1],
-        ];
-        self.outputs[..STATES].copy_from_slice(x.as_slice());
+        let x: &[f64; STATES] = self.x.as_slice().try_into().expect("STATES values");
+        self.outputs[..STATES].copy_from_slice(x);
         // + 0.0: a road at −0 reads +0, as it did when these rows of the identity were
         // part of the product (a sum from +0).
         self.outputs[ROAD_SIGNAL] = road[0] + 0.0;
         self.outputs[ROAD_SIGNAL + 1] = road[1] + 0.0;
         // The states and the road elevations are z itself: finite when z is.
-        self.outputs_finite = output_product(&self.output_columns, &z, &mut self.outputs);
+        let road = [road[0], road[1]];
+        self.outputs_finite = output_product(&self.output_columns, x, &road, &mut self.outputs);
         if let Some(f) = forces {
             for (y, extra) in self.outputs.iter_mut().zip((self.output_force * f).iter()) {
                 *y += extra;
@@ -1339,22 +1341,38 @@ mod tests {
             let mut plain_placed = [0.0; SIGNALS];
             place_computed(&plain, &mut plain_placed);
             let mut placed = [0.0; SIGNALS];
-            let finite = output_product(&columns, &z, &mut placed);
+            let (x, road) = z.split_first_chunk::<STATES>().unwrap();
+            let road: &[f64; ROAD_INPUTS] = road.try_into().unwrap();
+            let finite = output_product(&columns, x, road, &mut placed);
             assert_eq!(placed.map(f64::to_bits), plain_placed.map(f64::to_bits));
             assert!(finite);
             // One value that is not finite, in z or in a product lane, is found.
             for bad in [f64::INFINITY, f64::NAN] {
-                for i in 0..z.len() {
-                    let mut z = z;
-                    z[i] = bad;
-                    assert!(!output_product(&columns, &z, &mut placed), "z[{i}] = {bad}");
+                for i in 0..STATES {
+                    let mut x = *x;
+                    x[i] = bad;
+                    assert!(
+                        !output_product(&columns, &x, road, &mut placed),
+                        "x[{i}] = {bad}"
+                    );
+                }
+                for i in 0..ROAD_INPUTS {
+                    let mut road = *road;
+                    road[i] = bad;
+                    assert!(
+                        !output_product(&columns, x, &road, &mut placed),
+                        "road[{i}] = {bad}"
+                    );
                 }
             }
             let mut huge = columns;
             huge[0].0[5] = f64::MAX;
-            let mut z = z;
-            z[0] = f64::MAX;
-            assert!(!output_product(&huge, &z, &mut placed), "a lane overflows");
+            let mut x = *x;
+            x[0] = f64::MAX;
+            assert!(
+                !output_product(&huge, &x, road, &mut placed),
+                "a lane overflows"
+            );
         }
     }
 
