@@ -536,7 +536,9 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2GetReal.
+    /// fmi2GetReal. Inlined into the C function: with the failures out of line what is
+    /// left is a few checks, and a call would pass the result through memory.
+    #[inline]
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), Failure> {
         self.require("fmi2GetReal", allowed::GET)?;
         let mut plan = self.checked_reals.borrow_mut();
