@@ -805,17 +805,38 @@ impl Stepper {
         self.outputs_finite.then_some(&self.outputs)
     }
 
-    /// Fills [`Stepper::outputs`] for the current time and state.
+    /// Fills [`Stepper::outputs`] for the current time and state. Inlined into the read:
+    /// without a force it is the road at the knot and the product; with one, a call.
+    #[inline]
     fn compute_outputs(&mut self) {
-        let (road, forces) = if self.forces_act() {
-            let u = self.input_now();
-            (
-                u.fixed_rows::<ROAD_INPUTS>(0).into_owned(),
-                Some(u.fixed_rows::<4>(ROAD_INPUTS).into_owned()),
-            )
+        if self.forces_act() {
+            self.compute_outputs_with_forces();
         } else {
-            (self.road_at(self.time), None)
-        };
+            let road = self.road_at(self.time);
+            self.compute_outputs_of(road);
+        }
+        self.outputs_valid = true;
+    }
+
+    /// [`Stepper::compute_outputs`] when a force acts: its feedthrough added.
+    #[inline(never)]
+    fn compute_outputs_with_forces(&mut self) {
+        let u = self.input_now();
+        self.compute_outputs_of(u.fixed_rows::<ROAD_INPUTS>(0).into_owned());
+        let forces = u.fixed_rows::<4>(ROAD_INPUTS).into_owned();
+        for (y, extra) in self
+            .outputs
+            .iter_mut()
+            .zip((self.output_force * forces).iter())
+        {
+            *y += extra;
+        }
+        self.outputs_finite = all_finite(&self.outputs);
+    }
+
+    /// The outputs of the state and `road`, without a force.
+    #[inline]
+    fn compute_outputs_of(&mut self, road: RoadInput) {
         let x: &[f64; STATES] = self.x.as_slice().try_into().expect("STATES values");
         self.outputs[..STATES].copy_from_slice(x);
         // + 0.0: a road at −0 reads +0, as it did when these rows of the identity were
@@ -825,13 +846,6 @@ impl Stepper {
         // The states and the road elevations are z itself: finite when z is.
         let road = [road[0], road[1]];
         self.outputs_finite = output_product(&self.output_columns, x, &road, &mut self.outputs);
-        if let Some(f) = forces {
-            for (y, extra) in self.outputs.iter_mut().zip((self.output_force * f).iter()) {
-                *y += extra;
-            }
-            self.outputs_finite = all_finite(&self.outputs);
-        }
-        self.outputs_valid = true;
     }
 
     /// ẋ now. Reading it changes nothing: a semi-active force is the one held over the
