@@ -94,21 +94,35 @@ fn columns_times<const N: usize, const J: usize>(
     sum_of_columns(columns, z)
 }
 
-/// The computed signals, lanes of y, written to their places among every signal
-/// ([`COMPUTED_SIGNALS`]).
+/// Every signal of x, the road and y, the lanes of the output product, at its place: the
+/// states, the computed signals ([`COMPUTED_SIGNALS`]) and the road elevations, + 0.0 so
+/// that a road at −0 reads +0, as it did when these rows of the identity were part of the
+/// product (a sum from +0).
 // Always inlined: stored from the registers the product leaves them in.
 #[allow(clippy::inline_always)]
 #[inline(always)]
-fn place_computed(y: &[f64; OUTPUT_LANES], out: &mut [f64; SIGNALS]) {
+fn place_signals(
+    x: &[f64; STATES],
+    road: &[f64; ROAD_INPUTS],
+    y: &[f64; OUTPUT_LANES],
+    out: &mut [f64; SIGNALS],
+) {
+    out[..STATES].copy_from_slice(x);
     for (v, i) in y.iter().zip(COMPUTED_SIGNALS) {
         out[i] = *v;
     }
+    out[ROAD_SIGNAL] = road[0] + 0.0;
+    out[ROAD_SIGNAL + 1] = road[1] + 0.0;
 }
 
 /// [`output_product`] on AVX: the three vectors of four lanes written explicitly (left to
 /// itself the compiler splits the product by the runs it is stored to, into four vectors),
 /// each lane the same multiplications and additions in the same order as
-/// [`sum_of_columns`], so the same bits. The finiteness is summed from the registers.
+/// [`sum_of_columns`], so the same bits. Every signal is stored in whole vectors of four
+/// but the last two, so that a copy of the block right after (the FMI layer's) loads each
+/// vector from one store: a load that spans several smaller stores cannot take its value
+/// from them and waits until they reach the cache. The finiteness is summed from the
+/// registers.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 fn output_product_avx(
@@ -120,8 +134,8 @@ fn output_product_avx(
     use std::arch::x86_64::{
         __m256d, _mm_add_pd, _mm_cvtsd_f64, _mm_loadu_pd, _mm_mul_pd, _mm_setzero_pd,
         _mm_storeu_pd, _mm_unpackhi_pd, _mm256_add_pd, _mm256_castpd256_pd128,
-        _mm256_extractf128_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd,
-        _mm256_storeu_pd,
+        _mm256_extractf128_pd, _mm256_insertf128_pd, _mm256_loadu_pd, _mm256_mul_pd,
+        _mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd,
     };
     let mut y: [__m256d; OUTPUT_LANES / 4] = [_mm256_setzero_pd(); OUTPUT_LANES / 4];
     // z = [x, road], read where they are.
@@ -133,15 +147,27 @@ fn output_product_avx(
             *yk = _mm256_add_pd(*yk, _mm256_mul_pd(c, b));
         }
     }
-    // Lanes 0–3 and 4–7 go to runs of four signals, lanes 8–11 two by two.
+    // SAFETY: four values of x each, the two of the road.
+    let (x_low, x_high, road) = unsafe {
+        (
+            _mm256_loadu_pd(x[..4].as_ptr()),
+            _mm256_loadu_pd(x[4..].as_ptr()),
+            _mm_add_pd(_mm_loadu_pd(road.as_ptr()), _mm_setzero_pd()),
+        )
+    };
+    // Lanes 0–3 and 4–7 are runs of four signals; lanes 8–9 are the two signals before
+    // the road elevations, stored with them; lanes 10–11 the last two.
     let [i0, i1, i2, i3] = [0, 4, 8, 10].map(|lane| COMPUTED_SIGNALS[lane]);
+    let before_road = _mm256_insertf128_pd::<1>(y[2], road);
     // SAFETY: every store writes four or two values inside `out` (ranges checked by the
-    // slicing), at the places the lanes stand for (`COMPUTED_SIGNALS` runs as used here,
+    // slicing), at the places the values stand for (`COMPUTED_SIGNALS` runs as used here,
     // which `the_computed_signals_are_placed_in_runs` checks).
     unsafe {
+        _mm256_storeu_pd(out[..4].as_mut_ptr(), x_low);
+        _mm256_storeu_pd(out[4..STATES].as_mut_ptr(), x_high);
         _mm256_storeu_pd(out[i0..i0 + 4].as_mut_ptr(), y[0]);
         _mm256_storeu_pd(out[i1..i1 + 4].as_mut_ptr(), y[1]);
-        _mm_storeu_pd(out[i2..i2 + 2].as_mut_ptr(), _mm256_castpd256_pd128(y[2]));
+        _mm256_storeu_pd(out[i2..i2 + 4].as_mut_ptr(), before_road);
         _mm_storeu_pd(
             out[i3..i3 + 2].as_mut_ptr(),
             _mm256_extractf128_pd::<1>(y[2]),
@@ -150,25 +176,18 @@ fn output_product_avx(
     // v·0 is ±0 for a finite v and NaN otherwise: one sum over z (the states and the road,
     // the other signals) and the lanes.
     let zero = _mm256_setzero_pd();
-    let mut sum = y
+    let sum = [y[0], y[1], y[2], x_low, x_high]
         .iter()
-        .fold(zero, |sum, yk| _mm256_add_pd(sum, _mm256_mul_pd(*yk, zero)));
-    for quad in x.as_chunks::<4>().0 {
-        // SAFETY: four values of x.
-        let v = unsafe { _mm256_loadu_pd(quad.as_ptr()) };
-        sum = _mm256_add_pd(sum, _mm256_mul_pd(v, zero));
-    }
-    let mut pair = _mm_add_pd(_mm256_castpd256_pd128(sum), _mm256_extractf128_pd::<1>(sum));
-    // SAFETY: the two values of the road.
-    let v = unsafe { _mm_loadu_pd(road.as_ptr()) };
-    pair = _mm_add_pd(pair, _mm_mul_pd(v, _mm_setzero_pd()));
+        .fold(zero, |sum, v| _mm256_add_pd(sum, _mm256_mul_pd(*v, zero)));
+    let pair = _mm_add_pd(_mm256_castpd256_pd128(sum), _mm256_extractf128_pd::<1>(sum));
+    let pair = _mm_add_pd(pair, _mm_mul_pd(road, _mm_setzero_pd()));
     let high = _mm_unpackhi_pd(pair, pair);
     !(_mm_cvtsd_f64(pair) + _mm_cvtsd_f64(high)).is_nan()
 }
 
-/// The computed signals of z = [x, road] written to `out` in [`crate::Signal::ALL`] order,
-/// on the widest vectors available (as [`columns_times`]), and whether x, the road and
-/// they are all finite.
+/// Every signal of z = [x, road] written to `out` in [`crate::Signal::ALL`] order, the
+/// product on the widest vectors available (as [`columns_times`]), and whether all are
+/// finite.
 #[inline]
 fn output_product(
     columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
@@ -183,7 +202,7 @@ fn output_product(
     }
     let z = std::array::from_fn(|j| if j < STATES { x[j] } else { road[j - STATES] });
     let y = sum_of_columns(columns, &z);
-    place_computed(&y, out);
+    place_signals(x, road, &y, out);
     all_finite(&z) && all_finite(&y)
 }
 
@@ -838,12 +857,6 @@ impl Stepper {
     #[inline]
     fn compute_outputs_of(&mut self, road: RoadInput) {
         let x: &[f64; STATES] = self.x.as_slice().try_into().expect("STATES values");
-        self.outputs[..STATES].copy_from_slice(x);
-        // + 0.0: a road at −0 reads +0, as it did when these rows of the identity were
-        // part of the product (a sum from +0).
-        self.outputs[ROAD_SIGNAL] = road[0] + 0.0;
-        self.outputs[ROAD_SIGNAL + 1] = road[1] + 0.0;
-        // The states and the road elevations are z itself: finite when z is.
         let road = [road[0], road[1]];
         self.outputs_finite = output_product(&self.output_columns, x, &road, &mut self.outputs);
     }
@@ -1311,6 +1324,8 @@ mod tests {
                 assert_eq!(COMPUTED_SIGNALS[first + k], COMPUTED_SIGNALS[first] + k);
             }
         }
+        // The AVX product stores lanes 8–9 and the road elevations as one vector.
+        assert_eq!(COMPUTED_SIGNALS[9] + 1, ROAD_SIGNAL);
         assert_eq!(ROAD_SIGNAL, crate::Signal::FrontRoadElevation.index());
         assert_eq!(ROAD_SIGNAL + 1, crate::Signal::RearRoadElevation.index());
     }
@@ -1351,12 +1366,12 @@ mod tests {
             let plain = sum_of_columns(&columns, &z);
             let fast = columns_times(&columns, &z);
             assert_eq!(plain.map(f64::to_bits), fast.map(f64::to_bits));
-            // The outputs' product, placed among the signals.
-            let mut plain_placed = [0.0; SIGNALS];
-            place_computed(&plain, &mut plain_placed);
-            let mut placed = [0.0; SIGNALS];
+            // The outputs' product, placed among the signals with x and the road.
             let (x, road) = z.split_first_chunk::<STATES>().unwrap();
             let road: &[f64; ROAD_INPUTS] = road.try_into().unwrap();
+            let mut plain_placed = [0.0; SIGNALS];
+            place_signals(x, road, &plain, &mut plain_placed);
+            let mut placed = [0.0; SIGNALS];
             let finite = output_product(&columns, x, road, &mut placed);
             assert_eq!(placed.map(f64::to_bits), plain_placed.map(f64::to_bits));
             assert!(finite);
