@@ -94,6 +94,118 @@ fn columns_times<const N: usize, const J: usize>(
     sum_of_columns(columns, z)
 }
 
+/// Every signal of x, the road and y, the lanes of the output product, at its place: the
+/// states, the computed signals ([`COMPUTED_SIGNALS`]) and the road elevations, + 0.0 so
+/// that a road at −0 reads +0, as it did when these rows of the identity were part of the
+/// product (a sum from +0).
+// Always inlined: stored from the registers the product leaves them in.
+#[allow(clippy::inline_always)]
+#[inline(always)]
+fn place_signals(
+    x: &[f64; STATES],
+    road: &[f64; ROAD_INPUTS],
+    y: &[f64; OUTPUT_LANES],
+    out: &mut [f64; SIGNALS],
+) {
+    out[..STATES].copy_from_slice(x);
+    for (v, i) in y.iter().zip(COMPUTED_SIGNALS) {
+        out[i] = *v;
+    }
+    out[ROAD_SIGNAL] = road[0] + 0.0;
+    out[ROAD_SIGNAL + 1] = road[1] + 0.0;
+}
+
+/// [`output_product`] on AVX: the three vectors of four lanes written explicitly (left to
+/// itself the compiler splits the product by the runs it is stored to, into four vectors),
+/// each lane the same multiplications and additions in the same order as
+/// [`sum_of_columns`], so the same bits. Every signal is stored in whole vectors of four
+/// but the last two, so that a copy of the block right after (the FMI layer's) loads each
+/// vector from one store: a load that spans several smaller stores cannot take its value
+/// from them and waits until they reach the cache. The finiteness is summed from the
+/// registers.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn output_product_avx(
+    columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
+    x: &[f64; STATES],
+    road: &[f64; ROAD_INPUTS],
+    out: &mut [f64; SIGNALS],
+) -> bool {
+    use std::arch::x86_64::{
+        __m256d, _mm_add_pd, _mm_cvtsd_f64, _mm_loadu_pd, _mm_mul_pd, _mm_setzero_pd,
+        _mm_storeu_pd, _mm_unpackhi_pd, _mm256_add_pd, _mm256_castpd256_pd128,
+        _mm256_extractf128_pd, _mm256_insertf128_pd, _mm256_loadu_pd, _mm256_mul_pd,
+        _mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd,
+    };
+    let mut y: [__m256d; OUTPUT_LANES / 4] = [_mm256_setzero_pd(); OUTPUT_LANES / 4];
+    // z = [x, road], read where they are.
+    for (column, zj) in columns.iter().zip(x.iter().chain(road)) {
+        let b = _mm256_set1_pd(*zj);
+        for (yk, c) in y.iter_mut().zip(column.0.as_chunks::<4>().0) {
+            // SAFETY: four values of the column.
+            let c = unsafe { _mm256_loadu_pd(c.as_ptr()) };
+            *yk = _mm256_add_pd(*yk, _mm256_mul_pd(c, b));
+        }
+    }
+    // SAFETY: four values of x each, the two of the road.
+    let (x_low, x_high, road) = unsafe {
+        (
+            _mm256_loadu_pd(x[..4].as_ptr()),
+            _mm256_loadu_pd(x[4..].as_ptr()),
+            _mm_add_pd(_mm_loadu_pd(road.as_ptr()), _mm_setzero_pd()),
+        )
+    };
+    // Lanes 0–3 and 4–7 are runs of four signals; lanes 8–9 are the two signals before
+    // the road elevations, stored with them; lanes 10–11 the last two.
+    let [i0, i1, i2, i3] = [0, 4, 8, 10].map(|lane| COMPUTED_SIGNALS[lane]);
+    let before_road = _mm256_insertf128_pd::<1>(y[2], road);
+    // SAFETY: every store writes four or two values inside `out` (ranges checked by the
+    // slicing), at the places the values stand for (`COMPUTED_SIGNALS` runs as used here,
+    // which `the_computed_signals_are_placed_in_runs` checks).
+    unsafe {
+        _mm256_storeu_pd(out[..4].as_mut_ptr(), x_low);
+        _mm256_storeu_pd(out[4..STATES].as_mut_ptr(), x_high);
+        _mm256_storeu_pd(out[i0..i0 + 4].as_mut_ptr(), y[0]);
+        _mm256_storeu_pd(out[i1..i1 + 4].as_mut_ptr(), y[1]);
+        _mm256_storeu_pd(out[i2..i2 + 4].as_mut_ptr(), before_road);
+        _mm_storeu_pd(
+            out[i3..i3 + 2].as_mut_ptr(),
+            _mm256_extractf128_pd::<1>(y[2]),
+        );
+    }
+    // v·0 is ±0 for a finite v and NaN otherwise: one sum over z (the states and the road,
+    // the other signals) and the lanes.
+    let zero = _mm256_setzero_pd();
+    let sum = [y[0], y[1], y[2], x_low, x_high]
+        .iter()
+        .fold(zero, |sum, v| _mm256_add_pd(sum, _mm256_mul_pd(*v, zero)));
+    let pair = _mm_add_pd(_mm256_castpd256_pd128(sum), _mm256_extractf128_pd::<1>(sum));
+    let pair = _mm_add_pd(pair, _mm_mul_pd(road, _mm_setzero_pd()));
+    let high = _mm_unpackhi_pd(pair, pair);
+    !(_mm_cvtsd_f64(pair) + _mm_cvtsd_f64(high)).is_nan()
+}
+
+/// Every signal of z = [x, road] written to `out` in [`crate::Signal::ALL`] order, the
+/// product on the widest vectors available (as [`columns_times`]), and whether all are
+/// finite.
+#[inline]
+fn output_product(
+    columns: &[Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
+    x: &[f64; STATES],
+    road: &[f64; ROAD_INPUTS],
+    out: &mut [f64; SIGNALS],
+) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx") {
+        // SAFETY: the processor has AVX, checked just above.
+        return unsafe { output_product_avx(columns, x, road, out) };
+    }
+    let z = std::array::from_fn(|j| if j < STATES { x[j] } else { road[j - STATES] });
+    let y = sum_of_columns(columns, &z);
+    place_signals(x, road, &y, out);
+    all_finite(&z) && all_finite(&y)
+}
+
 /// The exact discrete step of one length, split by input kind so that the passive car
 /// with no force input pays nothing for the force columns.
 #[derive(Debug, Clone, PartialEq)]
@@ -142,7 +254,10 @@ impl Discretization {
 
     /// One step from `x` with the road going linearly from `road` to `road_next`, and the
     /// forces from `force` to `force_next` (`None`: zero throughout).
-    #[inline]
+    // Always inlined: a call passes the state and both samples through memory and copies
+    // the new state back, a third of the cost of the product around it.
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
     pub fn advance(
         &self,
         x: &State,
@@ -220,15 +335,18 @@ pub struct Stepper {
     /// z = [x, road] is a sum of independent lanes, which the compiler vectorises (a dot
     /// product per row is a chain of dependent additions, and nalgebra's generic 22×8
     /// product is not inlined). The first STATES signals are the states themselves (rows
-    /// of the identity, no feedthrough), so only the rows after them are computed, padded
-    /// with zero rows to [`OUTPUT_LANES`] so that each column is whole vectors. The force
-    /// columns apart, used only when a force acts.
+    /// of the identity, no feedthrough) and the two road elevations are the road inputs,
+    /// so only the other [`OUTPUT_LANES`] rows are computed: whole vectors of four, with no
+    /// padding. The force columns apart, used only when a force acts.
     output_columns: [Lanes<OUTPUT_LANES>; STATES + ROAD_INPUTS],
     output_force: nalgebra::SMatrix<f64, SIGNALS, 4>,
     /// The outputs at the current time and state, once computed (a master reads them one
     /// value reference at a time); valid while `outputs_valid`, cleared by every change.
     outputs: [f64; SIGNALS],
     outputs_valid: bool,
+    /// Whether every one of `outputs` is finite, found when they are computed (once per
+    /// state, not at every read of them).
+    outputs_finite: bool,
     /// The knot k the current time is on (t = t_k), when it is known without a division,
     /// and the road there (internal sources): the step from it and the outputs at it need
     /// that sample, which the step to it computed.
@@ -244,10 +362,42 @@ pub struct Stepper {
     forces_active: bool,
 }
 
-/// The signals after the states, which [`Stepper::outputs`] computes.
-const COMPUTED_SIGNALS: usize = SIGNALS - STATES;
-/// [`COMPUTED_SIGNALS`] rounded up to whole vectors of four.
-const OUTPUT_LANES: usize = COMPUTED_SIGNALS.div_ceil(4) * 4;
+/// The first of the two road elevations among the signals (front, then rear): the road
+/// inputs themselves, copied rather than computed.
+const ROAD_SIGNAL: usize = crate::Signal::FrontRoadElevation as usize;
+/// The signals the output product computes: those after the states but the road
+/// elevations (12: three vectors of four).
+const OUTPUT_LANES: usize = SIGNALS - STATES - ROAD_INPUTS;
+/// The signal each lane of the output product computes: two runs of four (the first
+/// signals after the states, the first after the road elevations), then the two left
+/// before the road elevations and the two left at the end, so that every vector of four
+/// lanes is stored in at most two pieces.
+const COMPUTED_SIGNALS: [usize; OUTPUT_LANES] = {
+    let mut lanes = [0; OUTPUT_LANES];
+    let after_road = ROAD_SIGNAL + ROAD_INPUTS;
+    let mut i = 0;
+    while i < 4 {
+        lanes[i] = STATES + i;
+        lanes[4 + i] = after_road + i;
+        i += 1;
+    }
+    let mut i = 0;
+    while i < 2 {
+        lanes[8 + i] = STATES + 4 + i;
+        lanes[10 + i] = after_road + 4 + i;
+        i += 1;
+    }
+    lanes
+};
+
+/// Whether the two road elevations are the road inputs: rows of C_y zero, of D_y the
+/// rows of the identity on the road columns.
+fn road_signals_are_the_road_inputs(model: &HalfCarModel) -> bool {
+    (0..ROAD_INPUTS).all(|i| {
+        (0..STATES).all(|j| model.c[(ROAD_SIGNAL + i, j)] == 0.0)
+            && (0..INPUTS).all(|j| model.d[(ROAD_SIGNAL + i, j)] == if i == j { 1.0 } else { 0.0 })
+    })
+}
 
 /// Whether signal i < STATES is state i itself: row i of C_y is e_i, of D_y zero.
 fn states_are_the_first_signals(model: &HalfCarModel) -> bool {
@@ -269,6 +419,22 @@ fn knot_tolerance(position: f64) -> f64 {
 /// and a partial step looped for ever, found by halfcar-fuzz, issue 10). 0 for t_0 = 0.
 fn start_tolerance(start_time: f64, interval: f64) -> f64 {
     8.0 * f64::EPSILON * start_time.abs() / interval
+}
+
+/// Whether every value is finite: v·0 is ±0 for a finite v and NaN otherwise, and NaN
+/// survives a sum, so one sum of independent lanes (which the compiler vectorises) answers
+/// without a branch per value.
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    let (pairs, rest) = values.as_chunks::<2>();
+    let mut lanes = [0.0; 2];
+    for pair in pairs {
+        for (lane, v) in lanes.iter_mut().zip(pair) {
+            *lane += v * 0.0;
+        }
+    }
+    let tail: f64 = rest.iter().map(|v| v * 0.0).sum();
+    !(lanes[0] + lanes[1] + tail).is_nan()
 }
 
 impl Stepper {
@@ -330,14 +496,14 @@ impl Stepper {
             })
         };
         debug_assert!(states_are_the_first_signals(&model));
+        debug_assert!(road_signals_are_the_road_inputs(&model));
         let output_columns = std::array::from_fn(|j| {
-            Lanes(std::array::from_fn(|i| {
-                if i >= COMPUTED_SIGNALS {
-                    0.0
-                } else if j < STATES {
-                    model.c[(STATES + i, j)]
+            Lanes(std::array::from_fn(|lane| {
+                let i = COMPUTED_SIGNALS[lane];
+                if j < STATES {
+                    model.c[(i, j)]
                 } else {
-                    model.d[(STATES + i, j - STATES)]
+                    model.d[(i, j - STATES)]
                 }
             }))
         });
@@ -347,6 +513,7 @@ impl Stepper {
             output_force,
             outputs: [0.0; SIGNALS],
             outputs_valid: false,
+            outputs_finite: true,
             knot: None,
             recent: [(i64::MIN, RoadInput::zeros()); 2],
             cursor: (0, 0),
@@ -496,18 +663,31 @@ impl Stepper {
     /// Road under the tyres at knot k (internal sources).
     #[inline]
     fn sample(&mut self, k: i64) -> RoadInput {
+        // The next knot of a road table, as every step asks: the entry after the last one
+        // looked up, wrapping, without the division of k mod M.
+        if let RoadSamples::Table(table) = &self.samples {
+            let (last, entry) = self.cursor;
+            if k == last + 1 {
+                let next = if entry + 1 == table.len() {
+                    0
+                } else {
+                    entry + 1
+                };
+                self.cursor = (k, next);
+                return table[next];
+            }
+        }
+        self.sample_elsewhere(k)
+    }
+
+    /// [`Stepper::sample`] of any other knot.
+    #[inline(never)]
+    fn sample_elsewhere(&mut self, k: i64) -> RoadInput {
         if let RoadSamples::Table(table) = &self.samples {
             // A table entry costs less than the search of `recent`.
             let (last, entry) = self.cursor;
             let entry = if k == last {
                 entry
-            } else if k == last + 1 {
-                // The next knot, as every step asks: the next entry, wrapping.
-                if entry + 1 == table.len() {
-                    0
-                } else {
-                    entry + 1
-                }
             } else {
                 let m = i64::try_from(table.len()).expect("a table length fits i64");
                 usize::try_from(k.rem_euclid(m)).expect("non-negative")
@@ -560,14 +740,23 @@ impl Stepper {
     }
 
     /// Road under the tyres at time `t`.
+    #[inline]
     fn road_at(&mut self, t: f64) -> RoadInput {
-        if self.external_road() {
-            return RoadInput::from([self.lines[0].at(t), self.lines[1].at(t)]);
-        }
+        // At the knot the time is on, the sample the step to it looked up.
         if let Some((_, road)) = self.knot
             && t == self.time
+            && !self.external_road()
         {
             return road;
+        }
+        self.road_elsewhere(t)
+    }
+
+    /// [`Stepper::road_at`] off the current knot, or from the road inputs.
+    #[inline(never)]
+    fn road_elsewhere(&mut self, t: f64) -> RoadInput {
+        if self.external_road() {
+            return RoadInput::from([self.lines[0].at(t), self.lines[1].at(t)]);
         }
         let (k, fraction, on_knot) = self.grid_position(t);
         let u0 = self.sample(k);
@@ -615,33 +804,61 @@ impl Stepper {
     }
 
     /// Every signal now, in [`crate::Signal::ALL`] order (computed once per time and state).
+    #[inline]
     pub fn outputs(&mut self) -> &[f64; SIGNALS] {
-        if self.outputs_valid {
-            return &self.outputs;
+        if !self.outputs_valid {
+            self.compute_outputs();
         }
-        let (road, forces) = if self.forces_act() {
-            let u = self.input_now();
-            (
-                u.fixed_rows::<ROAD_INPUTS>(0).into_owned(),
-                Some(u.fixed_rows::<4>(ROAD_INPUTS).into_owned()),
-            )
+        &self.outputs
+    }
+
+    /// [`Stepper::outputs`] when every one is finite, `None` when one is not (a state or
+    /// input so large that a product overflowed). Whether they are is found once per state,
+    /// with them, so a caller that may hand out only finite values (the FMI layer) need not
+    /// check each one at every read.
+    #[inline]
+    pub fn finite_outputs(&mut self) -> Option<&[f64; SIGNALS]> {
+        if !self.outputs_valid {
+            self.compute_outputs();
+        }
+        self.outputs_finite.then_some(&self.outputs)
+    }
+
+    /// Fills [`Stepper::outputs`] for the current time and state. Inlined into the read:
+    /// without a force it is the road at the knot and the product; with one, a call.
+    #[inline]
+    fn compute_outputs(&mut self) {
+        if self.forces_act() {
+            self.compute_outputs_with_forces();
         } else {
-            (self.road_at(self.time), None)
-        };
-        let x = &self.x;
-        let z = [
-            x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], road[0], road[1],
-        ];
-        let y = columns_times(&self.output_columns, &z);
-        self.outputs[..STATES].copy_from_slice(x.as_slice());
-        self.outputs[STATES..].copy_from_slice(&y[..COMPUTED_SIGNALS]);
-        if let Some(f) = forces {
-            for (y, extra) in self.outputs.iter_mut().zip((self.output_force * f).iter()) {
-                *y += extra;
-            }
+            let road = self.road_at(self.time);
+            self.compute_outputs_of(road);
         }
         self.outputs_valid = true;
-        &self.outputs
+    }
+
+    /// [`Stepper::compute_outputs`] when a force acts: its feedthrough added.
+    #[inline(never)]
+    fn compute_outputs_with_forces(&mut self) {
+        let u = self.input_now();
+        self.compute_outputs_of(u.fixed_rows::<ROAD_INPUTS>(0).into_owned());
+        let forces = u.fixed_rows::<4>(ROAD_INPUTS).into_owned();
+        for (y, extra) in self
+            .outputs
+            .iter_mut()
+            .zip((self.output_force * forces).iter())
+        {
+            *y += extra;
+        }
+        self.outputs_finite = all_finite(&self.outputs);
+    }
+
+    /// The outputs of the state and `road`, without a force.
+    #[inline]
+    fn compute_outputs_of(&mut self, road: RoadInput) {
+        let x: &[f64; STATES] = self.x.as_slice().try_into().expect("STATES values");
+        let road = [road[0], road[1]];
+        self.outputs_finite = output_product(&self.output_columns, x, &road, &mut self.outputs);
     }
 
     /// ẋ now. Reading it changes nothing: a semi-active force is the one held over the
@@ -709,7 +926,7 @@ impl Stepper {
         } else {
             self.advance_over_grid(end)
         };
-        if result.is_ok() && self.x.iter().any(|v| !v.is_finite()) {
+        if result.is_ok() && !all_finite(self.x.as_slice()) {
             result = Err(Self::not_finite(end));
         }
         match result {
@@ -735,7 +952,36 @@ impl Stepper {
     /// (1.7e-5 of an interval after 10^6 steps of 1 ms), which [`Stepper::advance_to`]
     /// would take for a partial step; here it takes the fixed-step path and gives the
     /// state of a master that computes t = t_0 + k·h, bit for bit.
+    #[inline]
     pub fn advance_step(&mut self, current: f64, step: f64) -> Result<(), StepError> {
+        let end = current + step;
+        // The step of every fixed-step master: one interval from a knot on the road's own
+        // samples. It is the loop below for n = 1, computed into a local state that is kept
+        // only if finite, so that nothing is saved and put back.
+        if step == self.interval
+            && end.is_finite()
+            && let Some((k, road)) = self.knot
+            && !self.external_road()
+        {
+            let held = self.held;
+            let (next, road_next) = self.next_interval(k, road);
+            if !all_finite(next.as_slice()) {
+                self.held = held;
+                return Err(Self::not_finite(end));
+            }
+            self.x = next;
+            self.knot = Some((k + 1, road_next));
+            self.time = end;
+            self.outputs_valid = false;
+            return Ok(());
+        }
+        self.advance_steps(current, step)
+    }
+
+    /// [`Stepper::advance_step`] for every other step: several intervals, off the grid, or
+    /// with the road inputs set from outside.
+    #[inline(never)]
+    fn advance_steps(&mut self, current: f64, step: f64) -> Result<(), StepError> {
         let end = current + step;
         // The usual step is one sample interval exactly: no division, no rounding (a call
         // of libm without SSE4.1).
@@ -769,7 +1015,7 @@ impl Stepper {
             }
             self.advance_one_interval(k + j);
         }
-        if self.x.iter().any(|v| !v.is_finite()) {
+        if !all_finite(self.x.as_slice()) {
             (self.x, self.held, self.knot, self.time) = saved;
             return Err(Self::not_finite(end));
         }
@@ -844,18 +1090,28 @@ impl Stepper {
     /// From knot k exactly to knot k+1: the step every fixed-step run takes, without the
     /// search of [`Stepper::advance_over_grid`].
     fn advance_one_interval(&mut self, k: i64) {
+        let road = match self.knot {
+            _ if self.external_road() => RoadInput::zeros(), // read from the road inputs
+            Some((j, road)) if j == k => road,
+            _ => self.sample(k),
+        };
+        let (x, road_next) = self.next_interval(k, road);
+        self.x = x;
+        self.knot = Some((k + 1, road_next));
+    }
+
+    /// The state at knot k+1 from the current one at knot k, whose road sample is `road`
+    /// (internal sources; unused with the road inputs), and the road at k+1. Changes only the caches of road samples and
+    /// the semi-active force held from knot k.
+    #[inline]
+    fn next_interval(&mut self, k: i64, road: RoadInput) -> (State, RoadInput) {
         let (road, road_next) = if self.external_road() {
             let t_next = self.start_time + (k + 1) as f64 * self.interval;
             (self.road_at(self.time), self.road_at(t_next))
         } else {
-            let road = match self.knot {
-                Some((j, road)) if j == k => road,
-                _ => self.sample(k),
-            };
             (road, self.sample(k + 1))
         };
-        let x = self.x;
-        self.x = if self.forces_act() {
+        let next = if self.forces_act() {
             let t_next = self.start_time + (k + 1) as f64 * self.interval;
             let mut forces = self.external_forces(self.time);
             let mut forces_next = self.external_forces(t_next);
@@ -867,11 +1123,11 @@ impl Stepper {
                 }
             }
             self.full
-                .advance(&x, &road, &road_next, Some((&forces, &forces_next)))
+                .advance(&self.x, &road, &road_next, Some((&forces, &forces_next)))
         } else {
-            self.full.advance(&x, &road, &road_next, None)
+            self.full.advance(&self.x, &road, &road_next, None)
         };
-        self.knot = Some((k + 1, road_next));
+        (next, road_next)
     }
 
     fn advance_over_grid(&mut self, end: f64) -> Result<(), StepError> {
@@ -1034,16 +1290,57 @@ mod tests {
         assert_eq!(s.outputs()[Signal::BodyBounce.index()], x[0]);
     }
 
-    /// The outputs skip the product for the first STATES signals, which are the states.
+    /// The outputs are lent as finite only when every one is: after a state that makes a
+    /// product overflow they are not, and after a finite one again they are.
+    #[test]
+    fn finite_outputs_are_the_outputs_when_every_one_is_finite() {
+        let mut s = stepper(&Parameters::default());
+        s.advance_step(0.0, 1e-3).unwrap();
+        let outputs = *s.outputs();
+        assert_eq!(s.finite_outputs(), Some(&outputs));
+        // Finite states whose accelerations overflow.
+        s.set_state(State::from_element(1e308));
+        assert!(s.outputs().iter().any(|v| !v.is_finite()));
+        assert_eq!(s.finite_outputs(), None);
+        s.set_state(State::from_element(1e-3));
+        let outputs = *s.outputs();
+        assert!(outputs.iter().all(|v| v.is_finite()));
+        assert_eq!(s.finite_outputs(), Some(&outputs));
+    }
+
+    /// The output product computes every signal after the states but the road elevations,
+    /// each once, in runs of four and two as its vector stores assume.
+    #[test]
+    fn the_computed_signals_are_placed_in_runs() {
+        let mut expected: Vec<usize> = (STATES..SIGNALS)
+            .filter(|i| !(ROAD_SIGNAL..ROAD_SIGNAL + ROAD_INPUTS).contains(i))
+            .collect();
+        let mut lanes = COMPUTED_SIGNALS.to_vec();
+        lanes.sort_unstable();
+        expected.sort_unstable();
+        assert_eq!(lanes, expected);
+        for (first, len) in [(0, 4), (4, 4), (8, 2), (10, 2)] {
+            for k in 1..len {
+                assert_eq!(COMPUTED_SIGNALS[first + k], COMPUTED_SIGNALS[first] + k);
+            }
+        }
+        // The AVX product stores lanes 8–9 and the road elevations as one vector.
+        assert_eq!(COMPUTED_SIGNALS[9] + 1, ROAD_SIGNAL);
+        assert_eq!(ROAD_SIGNAL, crate::Signal::FrontRoadElevation.index());
+        assert_eq!(ROAD_SIGNAL + 1, crate::Signal::RearRoadElevation.index());
+    }
+
+    /// The outputs skip the product for the first STATES signals, which are the states, and
+    /// for the road elevations, which are the road inputs.
     #[test]
     fn the_first_signals_are_the_states_in_every_mode() {
-        for params in [Parameters::default(), semi_active()] {
-            let s = stepper(&params);
-            assert!(states_are_the_first_signals(s.model()));
-        }
         let mut active = Parameters::default();
         active.control.law = ControlLaw::Skyhook;
-        assert!(states_are_the_first_signals(stepper(&active).model()));
+        for params in [Parameters::default(), semi_active(), active] {
+            let s = stepper(&params);
+            assert!(states_are_the_first_signals(s.model()));
+            assert!(road_signals_are_the_road_inputs(s.model()));
+        }
     }
 
     /// The products run on AVX where the processor has it: the same multiplications and
@@ -1069,6 +1366,98 @@ mod tests {
             let plain = sum_of_columns(&columns, &z);
             let fast = columns_times(&columns, &z);
             assert_eq!(plain.map(f64::to_bits), fast.map(f64::to_bits));
+            // The outputs' product, placed among the signals with x and the road.
+            let (x, road) = z.split_first_chunk::<STATES>().unwrap();
+            let road: &[f64; ROAD_INPUTS] = road.try_into().unwrap();
+            let mut plain_placed = [0.0; SIGNALS];
+            place_signals(x, road, &plain, &mut plain_placed);
+            let mut placed = [0.0; SIGNALS];
+            let finite = output_product(&columns, x, road, &mut placed);
+            assert_eq!(placed.map(f64::to_bits), plain_placed.map(f64::to_bits));
+            assert!(finite);
+            // One value that is not finite, in z or in a product lane, is found.
+            for bad in [f64::INFINITY, f64::NAN] {
+                for i in 0..STATES {
+                    let mut x = *x;
+                    x[i] = bad;
+                    assert!(
+                        !output_product(&columns, &x, road, &mut placed),
+                        "x[{i}] = {bad}"
+                    );
+                }
+                for i in 0..ROAD_INPUTS {
+                    let mut road = *road;
+                    road[i] = bad;
+                    assert!(
+                        !output_product(&columns, x, &road, &mut placed),
+                        "road[{i}] = {bad}"
+                    );
+                }
+            }
+            let mut huge = columns;
+            huge[0].0[5] = f64::MAX;
+            let mut x = *x;
+            x[0] = f64::MAX;
+            assert!(
+                !output_product(&huge, &x, road, &mut placed),
+                "a lane overflows"
+            );
+        }
+    }
+
+    /// The one-interval path of `advance_step` (what every fixed-step master takes) gives
+    /// the state and outputs of `advance_to` along the grid, bit for bit, in every mode:
+    /// passive, semi-active, with a force input and with the road inputs.
+    #[test]
+    fn a_step_of_one_interval_is_the_step_along_the_grid() {
+        let mut external = Parameters::default();
+        external.road.source = RoadSource::External;
+        for (case, params) in [
+            ("passive", Parameters::default()),
+            ("semi-active", semi_active()),
+            ("force input", Parameters::default()),
+            ("external road", external),
+        ] {
+            let mut by_step = stepper(&params);
+            let mut by_time = stepper(&params);
+            for s in [&mut by_step, &mut by_time] {
+                if case == "force input" {
+                    s.set_input(InputKind::FrontActuatorForce, 250.0, -40.0);
+                }
+                if case == "external road" {
+                    s.set_input(InputKind::FrontRoad, 0.01, 0.2);
+                }
+            }
+            for k in 1..=400 {
+                // The same end time for both (k·h itself may differ from it by an ulp, and
+                // a force input is a line in time).
+                let current = f64::from(k - 1) * 1e-3;
+                by_step.advance_step(current, 1e-3).unwrap();
+                by_time.advance_to(current + 1e-3).unwrap();
+                let bits = |s: &mut Stepper| s.outputs().map(f64::to_bits);
+                assert_eq!(bits(&mut by_step), bits(&mut by_time), "{case}, step {k}");
+            }
+        }
+    }
+
+    /// A one-interval step that overflows is refused like any other: state, time, held
+    /// force and outputs as before.
+    #[test]
+    fn a_step_of_one_interval_that_blows_up_changes_nothing() {
+        for params in [Parameters::default(), semi_active()] {
+            let mut s = stepper(&params);
+            s.advance_step(0.0, 1e-3).unwrap();
+            s.set_state(State::from_element(1e308));
+            let outputs = *s.outputs();
+            let (time, held) = (s.time(), s.held_forces_now());
+            let error = s.advance_step(1e-3, 1e-3).unwrap_err();
+            assert!(error.0.contains("no longer finite"), "{error}");
+            assert_eq!(*s.state(), State::from_element(1e308));
+            assert_eq!(s.time(), time);
+            // Bits: a held force computed from that state is not finite either.
+            let bits = |h: Option<(i64, [f64; 2])>| h.map(|(k, f)| (k, f.map(f64::to_bits)));
+            assert_eq!(bits(s.held_forces_now()), bits(held));
+            assert_eq!(s.outputs().map(f64::to_bits), outputs.map(f64::to_bits));
         }
     }
 
