@@ -8,9 +8,10 @@
 //! Pure data and string formatting only: no terminal, no I/O, no FMI types. Numbers shown
 //! are scaled SI values from the core; this module never computes a physical quantity.
 
+use crate::InputKind;
 use crate::Signal;
 use crate::metrics::RideMetrics;
-use crate::model::SIGNALS;
+use crate::model::{INPUTS, SIGNALS};
 
 /// How a quantity with an SI unit is shown.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -118,6 +119,30 @@ const SYMBOLS: [&str; SIGNALS] = [
 /// The paper's symbol of a signal (docs/model.md §3.3), e.g. `θ` for the body pitch.
 pub fn symbol(signal: Signal) -> &'static str {
     SYMBOLS[signal.index()]
+}
+
+/// The paper's symbol of each input, in `InputKind::ALL` order: the road under each tyre
+/// (the signals `y_pd`, `y_pt` report it), the strut actuators and the loads on the body.
+const INPUT_SYMBOLS: [&str; INPUTS] = ["y_pd", "y_pt", "F_ad", "F_at", "F_v", "M_v"];
+
+/// What drives a response when one input acts alone, as a screen names it.
+const INPUT_LABELS: [&str; INPUTS] = [
+    "front tyre only",
+    "rear tyre only",
+    "front actuator F_ad",
+    "rear actuator F_at",
+    "body force F_v",
+    "body moment M_v",
+];
+
+/// The paper's symbol of an input, e.g. `F_ad` for the front actuator force.
+pub fn input_symbol(input: InputKind) -> &'static str {
+    INPUT_SYMBOLS[input.index()]
+}
+
+/// A short name of one input acting alone, e.g. "front tyre only".
+pub fn input_label(input: InputKind) -> &'static str {
+    INPUT_LABELS[input.index()]
 }
 
 /// One shown ride metric: a row of the summary, the Ride screen and its CSV export.
@@ -239,6 +264,33 @@ mod tests {
         keys.sort_unstable();
         keys.dedup();
         assert_eq!(keys.len(), RIDE_ROWS.len());
+    }
+
+    #[test]
+    fn an_input_that_is_also_a_signal_has_the_signal_symbol() {
+        // The road under a tyre and the actuator forces are inputs and reported signals;
+        // one quantity, one symbol.
+        for (input, signal) in [
+            (InputKind::FrontRoad, Signal::FrontRoadElevation),
+            (InputKind::RearRoad, Signal::RearRoadElevation),
+            (InputKind::FrontActuatorForce, Signal::FrontActuatorForce),
+            (InputKind::RearActuatorForce, Signal::RearActuatorForce),
+        ] {
+            assert_eq!(input_symbol(input), symbol(signal), "{}", input.key());
+        }
+        // Each input alone is named by its own words, and the forces by their symbol.
+        for input in InputKind::ALL {
+            assert_eq!(
+                InputKind::ALL
+                    .iter()
+                    .filter(|i| input_label(**i) == input_label(input))
+                    .count(),
+                1
+            );
+            if input.is_force() {
+                assert!(input_label(input).ends_with(input_symbol(input)));
+            }
+        }
     }
 
     #[test]

@@ -15,7 +15,7 @@ use super::ride::not_linear;
 use super::time::{SIGNAL_LIST, first_four, render_signal_list};
 use super::{App, Outcome, Results, Screen, View};
 use halfcar_core::frequency::FrequencyResponse;
-use halfcar_core::vocabulary::{si_symbol, symbol};
+use halfcar_core::vocabulary::{self, si_symbol, symbol};
 
 /// State of the Frequency screen.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,15 +55,7 @@ pub fn single_input(app: &App) -> Option<InputKind> {
 /// Per what the responses are: the input's unit (in SI, as the responses are ratios of SI
 /// values, spelled by the core's vocabulary), and its symbol.
 fn per(app: &App) -> (&'static str, &'static str) {
-    let symbol = match single_input(app) {
-        None => "road",
-        Some(InputKind::FrontRoad) => "y_pd",
-        Some(InputKind::RearRoad) => "y_pt",
-        Some(InputKind::FrontActuatorForce) => "F_ad",
-        Some(InputKind::RearActuatorForce) => "F_at",
-        Some(InputKind::BodyVerticalForce) => "F_v",
-        Some(InputKind::BodyPitchMoment) => "M_v",
-    };
+    let symbol = single_input(app).map_or("road", vocabulary::input_symbol);
     // The road is a length, as each tyre's input is.
     let unit = single_input(app).map_or("m", InputKind::unit);
     (si_symbol(unit), symbol)
@@ -225,12 +217,7 @@ pub fn input_name(app: &App) -> String {
             "road, rear {:.3} s later",
             app.params.vehicle.wheelbase() / app.params.road.speed
         ),
-        Some(InputKind::FrontRoad) => "front tyre only".to_string(),
-        Some(InputKind::RearRoad) => "rear tyre only".to_string(),
-        Some(InputKind::FrontActuatorForce) => "front actuator F_ad".to_string(),
-        Some(InputKind::RearActuatorForce) => "rear actuator F_at".to_string(),
-        Some(InputKind::BodyVerticalForce) => "body force F_v".to_string(),
-        Some(InputKind::BodyPitchMoment) => "body moment M_v".to_string(),
+        Some(input) => vocabulary::input_label(input).to_string(),
     }
 }
 
