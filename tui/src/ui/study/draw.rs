@@ -383,9 +383,19 @@ fn pareto_plot(view: &StudyView, sweep: &Sweep, current: Option<(usize, usize)>)
             points: on_front,
         },
     ];
+    let cursor = at(view.cursor);
     series.push(Series {
         name: "cursor".into(),
-        points: at(view.cursor).into_iter().collect(),
+        points: cursor.into_iter().collect(),
+    });
+    // One Braille dot among hundreds is lost: a cross-hair of reference lines through the
+    // cursor design finds it (the panel beside gives its numbers).
+    let (vertical, horizontal) = cursor.map_or_else(Default::default, |(x, y)| {
+        let mark = |at| Mark {
+            at,
+            label: "cursor".into(),
+        };
+        (vec![mark(x)], vec![mark(y)])
     });
     if let Some(p) = current.and_then(at) {
         series.push(Series {
@@ -404,8 +414,8 @@ fn pareto_plot(view: &StudyView, sweep: &Sweep, current: Option<(usize, usize)>)
         // A study's designs are compared on its own chart; the pinned baseline is drawn
         // on Time, Frequency, Modes and Ride.
         baseline: Vec::new(),
-        vertical: Vec::new(),
-        horizontal: Vec::new(),
+        vertical,
+        horizontal,
     }
 }
 
