@@ -3,7 +3,7 @@
 //! the description checks catch illegal tables; a state saved by one interface is not
 //! restored into the other.
 
-use std::ffi::{CStr, CString, c_char, c_void};
+use std::ffi::CString;
 
 use fmi2_export::abi;
 use fmi2_export::description::{
@@ -12,6 +12,7 @@ use fmi2_export::description::{
 };
 use fmi2_export::types::{fmi2CallbackFunctions, fmi2Status};
 use fmi2_export::{Interface, Model};
+use fmi2_host::Host;
 
 #[derive(Debug, Clone)]
 struct Toy {
@@ -202,48 +203,10 @@ impl Model for Toy {
     }
 }
 
-/// Rust cannot define a C-variadic function; on x86-64 System V the fixed arguments of a
-/// variadic call are passed as in a plain call, which is what ctypes loggers rely on too.
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _: *const c_char,
-    status: fmi2Status,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let log = unsafe { &mut *env.cast::<Vec<(fmi2Status, String, String)>>() };
-    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    log.push((status, text(category), text(message)));
-}
-
-type Plain =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
-type Variadic =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
-
-unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
-    unsafe { fmi2_export::libc::calloc(n, size) }
-}
-unsafe extern "C" fn release(p: *mut c_void) {
-    unsafe { fmi2_export::libc::free(p) }
-}
-
-/// Callbacks whose logger records into `log` (which must outlive the instances).
-fn recording_into(log: &mut Vec<(fmi2Status, String, String)>) -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        // SAFETY: see `record`.
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
-        allocateMemory: Some(allocate),
-        freeMemory: Some(release),
-        stepFinished: None,
-        componentEnvironment: std::ptr::from_mut(log).cast(),
-    }
-}
-
 #[test]
 fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
-    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
-    let callbacks = recording_into(&mut log);
+    let log = Host::new();
+    let callbacks = log.callbacks();
     let name = CString::new("toy").unwrap();
     let guid = CString::new("{toy}").unwrap();
     unsafe {
@@ -291,7 +254,7 @@ fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
         let status = abi::do_step::<Toy>(c, 0.5, 500.0, 0);
         std::panic::set_hook(hook);
         assert_eq!(status, fmi2Status::fmi2Fatal);
-        let (s, category, message) = log.last().unwrap().clone();
+        let (s, category, message) = log.last().unwrap();
         assert_eq!(
             (s, category.as_str()),
             (fmi2Status::fmi2Fatal, "logStatusFatal")
@@ -430,8 +393,8 @@ unsafe fn step_half_a_second(c: fmi2_export::types::fmi2Component) -> f64 {
 
 #[test]
 fn a_variant_guid_chooses_its_start_values_through_reset_and_saved_states() {
-    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
-    let callbacks = recording_into(&mut log);
+    let log = Host::new();
+    let callbacks = log.callbacks();
     unsafe {
         let own = toy_instance("{toy}", &callbacks);
         let variant = toy_instance("{toy with k = 2}", &callbacks);
@@ -539,8 +502,8 @@ type Step =
 #[test]
 #[allow(clippy::too_many_lines)] // three saved states, five restores
 fn a_state_of_the_other_interface_is_refused() {
-    let mut log: Vec<(fmi2Status, String, String)> = Vec::new();
-    let callbacks = recording_into(&mut log);
+    let log = Host::new();
+    let callbacks = log.callbacks();
     let name = CString::new("toy").unwrap();
     let guid = CString::new("{toy}").unwrap();
     let instantiate = |kind| unsafe {

@@ -4,15 +4,14 @@
 //! nx = 0 and NULL arrays, the Boolean functions, and multi-value sets that must apply all
 //! or nothing.
 
-use std::ffi::{CStr, CString, c_char, c_void};
-
 use fmi2_export::description::{
     Capabilities, Causality, DefaultExperiment, DependencyKind, ModelDescription, ScalarVariable,
     Unknown, Variability, VariableType,
 };
 use fmi2_export::instance::Reader;
-use fmi2_export::types::{fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Status};
+use fmi2_export::types::{fmi2Component, fmi2EventInfo};
 use fmi2_export::{Interface, Model};
+use fmi2_host::Host;
 
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
 
@@ -258,63 +257,13 @@ impl Model for Amplifier {
 fmi2_export::export_fmi2!(crate::Amplifier);
 use fmi2_exports::*;
 
-type Log = Vec<(fmi2Status, String, String)>;
-
-/// See `record` in `lifecycle.rs`.
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _: *const c_char,
-    status: fmi2Status,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let log = unsafe { &mut *env.cast::<Log>() };
-    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    log.push((status, text(category), text(message)));
-}
-
-type Plain =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
-type Variadic =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
-
-unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
-    unsafe { fmi2_export::libc::calloc(n, size) }
-}
-unsafe extern "C" fn release(p: *mut c_void) {
-    unsafe { fmi2_export::libc::free(p) }
-}
-
 /// An instance of `Amplifier` for `fmu_type` (0 model exchange, 1 co-simulation), logging into
 /// `log`, which must outlive it.
-fn instantiate(fmu_type: i32, log: &mut Log) -> fmi2Component {
-    let callbacks = fmi2CallbackFunctions {
-        // SAFETY: see `record`.
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
-        allocateMemory: Some(allocate),
-        freeMemory: Some(release),
-        stepFinished: None,
-        componentEnvironment: std::ptr::from_mut(log).cast(),
-    };
-    let name = CString::new("gain").unwrap();
-    let guid = CString::new("{gain}").unwrap();
-    let c = unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmu_type,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &raw const callbacks,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
+fn instantiate(fmu_type: i32, log: &Host) -> fmi2Component {
+    // SAFETY: fmi2Instantiate is the layer's; every test frees its instance before `log` goes.
+    let c = unsafe { log.instantiate(fmi2Instantiate, fmu_type, "gain", "{gain}") };
+    assert!(!c.is_null(), "{log:?}");
     c
-}
-
-fn last_message(log: &Log) -> String {
-    log.last().map(|(_, _, m)| m.clone()).unwrap_or_default()
 }
 
 unsafe fn get_real(c: fmi2Component, vr: u32) -> f64 {
@@ -360,9 +309,10 @@ fn the_description_is_legal_with_no_states() {
 }
 
 #[test]
+#[allow(clippy::too_many_lines)] // one instance through every state, each refusal checked
 fn co_simulation_with_no_states_and_a_boolean_parameter() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         // Booleans: any non-zero int is true, read back as fmi2True.
@@ -371,7 +321,10 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
         // fmi2GetBoolean is not allowed before initialization mode (the standard's table).
         let mut b = [-99];
         assert_eq!(fmi2GetBoolean(c, &SATURATE, 1, b.as_mut_ptr()), fmi2Error);
-        assert!(last_message(&log).contains("not allowed in the instantiated state"));
+        assert!(
+            log.last_message()
+                .contains("not allowed in the instantiated state")
+        );
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         assert_eq!(get_boolean(c, SATURATE), 1);
         let limit = 3;
@@ -395,24 +348,34 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
             fmi2GetBoolean(c, &raw const unknown, 1, b.as_mut_ptr()),
             fmi2Error
         );
-        assert!(last_message(&log).contains("no Boolean variable has value reference 9"));
+        assert!(
+            log.last_message()
+                .contains("no Boolean variable has value reference 9")
+        );
         assert_eq!(fmi2GetBoolean(c, &GAIN, 1, b.as_mut_ptr()), fmi2Error);
         assert!(
-            last_message(&log).contains("value reference 3 is gain, of type Real, not Boolean"),
+            log.last_message()
+                .contains("value reference 3 is gain, of type Real, not Boolean"),
             "{}",
-            last_message(&log)
+            log.last_message()
         );
         assert_eq!(fmi2SetBoolean(c, &GAIN, 1, &raw const off), fmi2Error);
         assert_eq!(
             fmi2GetBoolean(c, &SATURATE, 1, std::ptr::null_mut()),
             fmi2Error
         );
-        assert!(last_message(&log).contains("fmi2GetBoolean: value is NULL but its length is 1"));
+        assert!(
+            log.last_message()
+                .contains("fmi2GetBoolean: value is NULL but its length is 1")
+        );
         assert_eq!(
             fmi2SetBoolean(c, std::ptr::null(), 1, &raw const off),
             fmi2Error
         );
-        assert!(last_message(&log).contains("fmi2SetBoolean: vr is NULL but its length is 1"));
+        assert!(
+            log.last_message()
+                .contains("fmi2SetBoolean: vr is NULL but its length is 1")
+        );
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, std::ptr::null()), fmi2Error);
         assert_eq!(
             fmi2GetBoolean(c, std::ptr::null(), 0, std::ptr::null_mut()),
@@ -459,7 +422,10 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
         assert_eq!(fmi2Terminate(c), fmi2OK);
         assert_eq!(get_boolean(c, SATURATE), 0);
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const on), fmi2Error);
-        assert!(last_message(&log).contains("not allowed in the terminated state"));
+        assert!(
+            log.last_message()
+                .contains("not allowed in the terminated state")
+        );
         fmi2FreeInstance(c);
     }
 }
@@ -475,8 +441,8 @@ unsafe fn get_real_status(c: fmi2Component) -> f64 {
 
 #[test]
 fn model_exchange_with_no_states_accepts_nx_zero_and_null_arrays() {
-    let mut log = Log::new();
-    let c = instantiate(0, &mut log);
+    let log = Host::new();
+    let c = instantiate(0, &log);
     unsafe {
         let null = std::ptr::null_mut::<f64>();
         assert_eq!(fmi2GetNominalsOfContinuousStates(c, null, 0), fmi2OK);
@@ -518,15 +484,19 @@ fn model_exchange_with_no_states_accepts_nx_zero_and_null_arrays() {
         let mut x = [0.0];
         assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 1), fmi2Error);
         assert!(
-            last_message(&log).contains("nx = 1, but the model has 0 continuous states"),
+            log.last_message()
+                .contains("nx = 1, but the model has 0 continuous states"),
             "{}",
-            last_message(&log)
+            log.last_message()
         );
         assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), 1), fmi2Error);
         // Booleans are set only in event mode, not in continuous-time mode.
         let off = 0;
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const off), fmi2Error);
-        assert!(last_message(&log).contains("not allowed in the continuous-time mode state"));
+        assert!(
+            log.last_message()
+                .contains("not allowed in the continuous-time mode state")
+        );
         assert_eq!(get_boolean(c, SATURATE), 1);
         assert_eq!(fmi2EnterEventMode(c), fmi2OK);
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const off), fmi2OK);
@@ -540,8 +510,8 @@ fn model_exchange_with_no_states_accepts_nx_zero_and_null_arrays() {
 
 #[test]
 fn a_set_of_several_values_is_all_or_nothing() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
 
@@ -549,15 +519,18 @@ fn a_set_of_several_values_is_all_or_nothing() {
         let vrs = [GAIN, U, GAIN];
         let values = [2.0, 3.0, -1.0];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
-        assert!(last_message(&log).contains("gain -1 must not be negative"));
+        assert!(log.last_message().contains("gain -1 must not be negative"));
         assert_eq!((get_real(c, GAIN), get_real(c, U)), (1.0, 0.0));
         let vrs = [GAIN, U, 99];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
-        assert!(last_message(&log).contains("no Real variable has value reference 99"));
+        assert!(
+            log.last_message()
+                .contains("no Real variable has value reference 99")
+        );
         assert_eq!((get_real(c, GAIN), get_real(c, U)), (1.0, 0.0));
         let vrs = [GAIN, U, Y];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
-        assert!(last_message(&log).contains("it is calculated by the FMU"));
+        assert!(log.last_message().contains("it is calculated by the FMU"));
         assert_eq!((get_real(c, GAIN), get_real(c, U)), (1.0, 0.0));
         let values = [2.0, 3.0, 4.0];
         let vrs = [GAIN, U, GAIN];
@@ -571,7 +544,7 @@ fn a_set_of_several_values_is_all_or_nothing() {
             fmi2SetInteger(c, vrs.as_ptr(), 3, values.as_ptr()),
             fmi2Error
         );
-        assert!(last_message(&log).contains("limit -1 must not be negative"));
+        assert!(log.last_message().contains("limit -1 must not be negative"));
         assert_eq!(get_integer(c, LIMIT), 10);
         let vrs = [LIMIT, LIMIT, 7];
         assert_eq!(
@@ -587,7 +560,10 @@ fn a_set_of_several_values_is_all_or_nothing() {
             fmi2SetBoolean(c, vrs.as_ptr(), 3, values.as_ptr()),
             fmi2Error
         );
-        assert!(last_message(&log).contains("no Boolean variable has value reference 42"));
+        assert!(
+            log.last_message()
+                .contains("no Boolean variable has value reference 42")
+        );
         assert_eq!(get_boolean(c, SATURATE), 0);
         let vrs = [SATURATE; 3];
         assert_eq!(fmi2SetBoolean(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2OK);
@@ -598,7 +574,7 @@ fn a_set_of_several_values_is_all_or_nothing() {
         let vrs = [U, U, GAIN];
         let values = [7.0, 8.0, 1.0];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
-        assert!(last_message(&log).contains("it is a fixed parameter"));
+        assert!(log.last_message().contains("it is a fixed parameter"));
         assert_eq!(get_real(c, U), 3.0);
         fmi2FreeInstance(c);
     }
@@ -606,8 +582,8 @@ fn a_set_of_several_values_is_all_or_nothing() {
 
 #[test]
 fn do_step_accepts_rounding_only_in_the_communication_point() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, -0.3, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
@@ -620,7 +596,7 @@ fn do_step_accepts_rounding_only_in_the_communication_point() {
                 fmi2DoStep(c, t, 0.1, 1),
                 fmi2OK,
                 "{n}: {}",
-                last_message(&log)
+                log.last_message()
             );
         }
         assert_eq!(fmi2Reset(c), fmi2OK);
@@ -629,7 +605,7 @@ fn do_step_accepts_rounding_only_in_the_communication_point() {
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         // 1 µs off at time 0 is no rounding, however long the step.
         assert_eq!(fmi2DoStep(c, 1e-6, 1000.0, 1), fmi2Error);
-        let message = last_message(&log);
+        let message = log.last_message();
         assert!(
             message.contains("currentCommunicationPoint 1e-6 s is not the FMU's time 0.0 s"),
             "{message}"
@@ -654,8 +630,8 @@ fn do_step_accepts_rounding_only_in_the_communication_point() {
 /// and the finite values stay readable.
 #[test]
 fn a_result_that_is_not_finite_is_never_fmi2ok() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         let vrs = [GAIN, U];
@@ -669,7 +645,7 @@ fn a_result_that_is_not_finite_is_never_fmi2ok() {
                 fmi2Error,
                 "{vrs:?}"
             );
-            let message = last_message(&log);
+            let message = log.last_message();
             assert!(
                 message.contains("`y` evaluates to inf") && message.contains("not finite"),
                 "{message}"

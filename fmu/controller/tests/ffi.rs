@@ -2,14 +2,13 @@
 //! with no states, refused inputs and parameters, fmi2Reset, saved and serialized states,
 //! directional derivatives, and two instances (also on two threads) that share nothing.
 
-use std::ffi::{CStr, CString, c_char, c_void};
-
 use halfcar_core::control::{AxleVelocities, Control, ControlLaw};
 use suspension_controller_fmu::variables::{FIRST_INPUT, FIRST_OUTPUT, parameter_reference};
 use suspension_controller_fmu::*;
 
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
-use fmi2_export::types::{fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2Status};
+use fmi2_export::types::{fmi2Component, fmi2EventInfo, fmi2Status};
+use fmi2_host::Host;
 
 const FRONT_BODY: u32 = FIRST_INPUT;
 const REAR_BODY: u32 = FIRST_INPUT + 1;
@@ -22,68 +21,17 @@ fn vr(key: &str) -> u32 {
     parameter_reference(key).unwrap()
 }
 
-type Log = Vec<(fmi2Status, String, String)>;
-
-/// The logger, declared without the variadic tail (the layer passes no arguments beyond the
-/// message, with `%` doubled), as in `crates/fmi/tests/lifecycle.rs`.
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _: *const c_char,
-    status: fmi2Status,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let log = unsafe { &mut *env.cast::<Log>() };
-    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
-    log.push((status, text(category), text(message)));
-}
-
-type Plain =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
-type Variadic =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
-
-unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
-    unsafe { fmi2_export::libc::calloc(n, size) }
-}
-unsafe extern "C" fn release(p: *mut c_void) {
-    unsafe { fmi2_export::libc::free(p) }
-}
-
 /// An instance for `fmu_type` (0 model exchange, 1 co-simulation) with `guid`, logging into
 /// `log`, which must outlive it; NULL when instantiation fails.
-fn instantiate_with(fmu_type: i32, guid: &str, log: &mut Log) -> fmi2Component {
-    let callbacks = fmi2CallbackFunctions {
-        // SAFETY: see `record`.
-        logger: Some(unsafe { std::mem::transmute::<Plain, Variadic>(record as Plain) }),
-        allocateMemory: Some(allocate),
-        freeMemory: Some(release),
-        stepFinished: None,
-        componentEnvironment: std::ptr::from_mut(log).cast(),
-    };
-    let name = CString::new("controller").unwrap();
-    let guid = CString::new(guid).unwrap();
-    unsafe {
-        fmi2Instantiate(
-            name.as_ptr(),
-            fmu_type,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &raw const callbacks,
-            0,
-            0,
-        )
-    }
+fn instantiate_with(fmu_type: i32, guid: &str, log: &Host) -> fmi2Component {
+    // SAFETY: fmi2Instantiate is the FMU's; every test frees its instances before `log` goes.
+    unsafe { log.instantiate(fmi2Instantiate, fmu_type, "controller", guid) }
 }
 
-fn instantiate(fmu_type: i32, log: &mut Log) -> fmi2Component {
+fn instantiate(fmu_type: i32, log: &Host) -> fmi2Component {
     let c = instantiate_with(fmu_type, guid(), log);
     assert!(!c.is_null(), "{log:?}");
     c
-}
-
-fn last_message(log: &Log) -> String {
-    log.last().map(|(_, _, m)| m.clone()).unwrap_or_default()
 }
 
 unsafe fn get_real(c: fmi2Component, vr: u32) -> f64 {
@@ -128,10 +76,10 @@ fn v(body: f64, wheel: f64) -> AxleVelocities {
 
 #[test]
 fn a_wrong_guid_gives_null_and_says_why() {
-    let mut log = Log::new();
-    let c = instantiate_with(1, "{00000000-0000-0000-0000-000000000000}", &mut log);
+    let log = Host::new();
+    let c = instantiate_with(1, "{00000000-0000-0000-0000-000000000000}", &log);
     assert!(c.is_null());
-    let message = last_message(&log);
+    let message = log.last_message();
     assert!(
         message.contains("{00000000-0000-0000-0000-000000000000}") && message.contains(guid()),
         "{message}"
@@ -141,8 +89,8 @@ fn a_wrong_guid_gives_null_and_says_why() {
 
 #[test]
 fn co_simulation_forces_follow_the_inputs_and_the_law() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     let control = Control {
         law: ControlLaw::Hybrid,
         semi_active: true,
@@ -173,7 +121,7 @@ fn co_simulation_forces_follow_the_inputs_and_the_law() {
             fmi2SetReal(c, inputs.as_ptr(), 4, values.as_ptr()),
             fmi2Error
         );
-        let message = last_message(&log);
+        let message = log.last_message();
         assert!(
             message.contains("front.wheelVelocity") && message.contains("NaN"),
             "{message}"
@@ -182,7 +130,7 @@ fn co_simulation_forces_follow_the_inputs_and_the_law() {
         assert_eq!(get_real(c, FRONT_FORCE), forces[0]);
         // Fixed parameters cannot change after initialization.
         assert_eq!(set_real(c, vr("control.skyhookDamping"), 1.0), fmi2Error);
-        assert!(last_message(&log).contains("fixed parameter"));
+        assert!(log.last_message().contains("fixed parameter"));
         assert_eq!(set_real(c, FRONT_FORCE, 1.0), fmi2Error);
         // Directional derivatives: the law's local slopes, zero across axles.
         let unknowns = [FRONT_FORCE, REAR_FORCE];
@@ -210,14 +158,14 @@ fn co_simulation_forces_follow_the_inputs_and_the_law() {
 
 #[test]
 fn min_above_max_fails_exit_initialization_naming_both_and_can_be_corrected() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         set_law(c, 2, true);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
         assert_eq!(set_real(c, vr("control.maxDamping"), 50.0), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Error);
-        let message = last_message(&log);
+        let message = log.last_message();
         assert!(
             message.contains("control.minDamping") && message.contains("control.maxDamping"),
             "{message}"
@@ -232,8 +180,8 @@ fn min_above_max_fails_exit_initialization_naming_both_and_can_be_corrected() {
 
 #[test]
 fn reset_brings_back_every_start_value() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         set_law(c, 2, false);
         assert_eq!(set_real(c, vr("control.skyhookDamping"), 4000.0), fmi2OK);
@@ -263,8 +211,8 @@ fn reset_brings_back_every_start_value() {
 
 #[test]
 fn saved_and_serialized_states_round_trip() {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     unsafe {
         set_law(c, 3, false);
         initialize(c);
@@ -306,8 +254,8 @@ fn saved_and_serialized_states_round_trip() {
 
 #[test]
 fn model_exchange_with_no_states() {
-    let mut log = Log::new();
-    let c = instantiate(0, &mut log);
+    let log = Host::new();
+    let c = instantiate(0, &log);
     let null = std::ptr::null_mut::<f64>();
     unsafe {
         set_law(c, 2, false);
@@ -339,7 +287,7 @@ fn model_exchange_with_no_states() {
             assert_eq!((event, terminate), (0, 0));
         }
         assert_eq!(set_real(c, REAR_BODY, f64::INFINITY), fmi2Error);
-        assert!(last_message(&log).contains("rear.bodyVelocity"));
+        assert!(log.last_message().contains("rear.bodyVelocity"));
         assert_eq!(fmi2DoStep(c, 0.3, 0.1, 1), fmi2Error);
         fmi2FreeInstance(c);
     }
@@ -347,8 +295,8 @@ fn model_exchange_with_no_states() {
 
 /// One instance's whole run with its own law and inputs; returns its forces.
 fn run(law: i32, body: f64, steps: u32) -> Vec<f64> {
-    let mut log = Log::new();
-    let c = instantiate(1, &mut log);
+    let log = Host::new();
+    let c = instantiate(1, &log);
     let mut forces = Vec::new();
     unsafe {
         set_law(c, law, false);
@@ -380,10 +328,10 @@ fn expected(law: ControlLaw, body: f64, steps: u32) -> Vec<f64> {
 
 #[test]
 fn two_instances_share_nothing() {
-    let mut log_a = Log::new();
-    let mut log_b = Log::new();
-    let a = instantiate(1, &mut log_a);
-    let b = instantiate(1, &mut log_b);
+    let log_a = Host::new();
+    let log_b = Host::new();
+    let a = instantiate(1, &log_a);
+    let b = instantiate(1, &log_b);
     unsafe {
         set_law(a, 2, false);
         set_law(b, 3, false);
@@ -399,7 +347,10 @@ fn two_instances_share_nothing() {
         assert_eq!(fmi2DoStep(a, 0.5, 0.5, 1), fmi2OK);
         assert_eq!(fmi2DoStep(b, 0.1, 0.1, 1), fmi2OK);
         assert_eq!(set_real(a, FRONT_BODY, f64::NAN), fmi2Error);
-        assert!(log_b.iter().all(|(s, _, _)| *s == fmi2OK), "{log_b:?}");
+        assert!(
+            log_b.entries().iter().all(|(s, _, _)| *s == fmi2OK),
+            "{log_b:?}"
+        );
         fmi2FreeInstance(a);
         assert_eq!(get_real(b, FRONT_FORCE), 100.0);
         fmi2FreeInstance(b);
