@@ -1,11 +1,14 @@
 //! The importer's side of FMI 2.0, for tests: what a test hands to fmi2Instantiate
-//! ([`Host`]: a logger that records every message, calloc/free).
+//! ([`Host`]: a logger that records every message, calloc/free) and the checks that the
+//! committed model descriptions and documentation pages are the ones the code generates
+//! ([`fresh`]).
 //!
 //! A separate crate rather than a module of `fmi2-export`: the layer ships inside every
-//! FMU, and test-only code and a logger built on a calling-convention detail do
+//! FMU, and test-only code, file I/O and a logger built on a calling-convention detail do
 //! not belong in what ships, behind a feature or not. `publish = false`; only
 //! dev-dependencies name it.
 
+pub mod fresh;
 mod host;
 
 pub use host::{Entry, Host};

@@ -1,59 +1,30 @@
 //! The committed modelDescription.xml is the one the variable table generates, the table
 //! is legal FMI 2.0.4, and the library's GUID is the file's.
 
-use std::path::Path;
-
 use fmi2_export::Model;
+use fmi2_host::fresh::Committed;
 use suspension_controller_fmu::SuspensionController;
 
-const REFRESH: &str =
-    "UPDATE_MODEL_DESCRIPTION=1 cargo test -p suspension-controller-fmu --test model_description";
+const COMMITTED: Committed = Committed {
+    manifest_dir: env!("CARGO_MANIFEST_DIR"),
+    folder: "fmu/controller",
+    page: suspension_controller_fmu::documentation::index_html,
+    refresh: "UPDATE_MODEL_DESCRIPTION=1 cargo test -p suspension-controller-fmu --test model_description",
+};
 
 #[test]
 fn the_variable_table_is_legal_fmi() {
-    if let Err(problems) = SuspensionController::description().validate() {
-        panic!("modelDescription problems:\n{}", problems.join("\n"));
-    }
+    COMMITTED.check_legal::<SuspensionController>();
 }
 
 #[test]
 fn the_committed_model_description_is_fresh() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../modelDescription/SuspensionController.xml");
-    let generated = SuspensionController::description().to_xml();
-    let documentation = Path::new(env!("CARGO_MANIFEST_DIR")).join("documentation/index.html");
-    let page =
-        suspension_controller_fmu::documentation::index_html(&SuspensionController::description());
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(&path, &generated).expect("write modelDescription.xml");
-        std::fs::write(&documentation, &page).expect("write index.html");
-        return;
-    }
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        std::fs::read_to_string(&documentation).unwrap_or_default() == page,
-        "fmu/controller/documentation/index.html is stale. Refresh it with\n    {REFRESH}"
-    );
-    assert!(
-        committed == generated,
-        "modelDescription/SuspensionController.xml is stale: the variable table changed. \
-         Refresh it with\n    {REFRESH}\nthen rebuild (the GUID is compiled in) and commit it."
-    );
-    assert_eq!(
-        suspension_controller_fmu::guid(),
-        fmi2_export::description::guid_of(&generated).unwrap()
-    );
+    COMMITTED.check_model::<SuspensionController>();
 }
 
 #[test]
 fn the_readme_lists_every_variable() {
-    let readme =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md"))
-            .expect("fmu/README.md");
-    for v in SuspensionController::description().variables {
-        let row = format!("| `{}` | {} |", v.name, v.value_reference);
-        assert!(readme.contains(&row), "fmu/README.md has no row {row}");
-    }
+    COMMITTED.check_readme::<SuspensionController>();
 }
 
 #[test]
@@ -75,49 +46,8 @@ fn the_forces_depend_on_their_own_axle_only() {
 /// SuspensionController's only as a variant may.
 #[test]
 fn every_variant_is_fresh_and_differs_only_in_its_start_values() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let own = SuspensionController::description();
-    for (index, variant) in suspension_controller_fmu::variants::VARIANTS
-        .iter()
-        .enumerate()
-    {
-        let description = suspension_controller_fmu::variants::description(variant);
-        if let Err(problems) = description.validate() {
-            panic!("{}: {}", variant.identifier, problems.join("\n"));
-        }
-        let generated = description.to_xml();
-        let page = suspension_controller_fmu::documentation::index_html(&description);
-        let xml_path = root.join(format!("modelDescription/{}.xml", variant.identifier));
-        let page_path = root.join(format!(
-            "fmu/controller/documentation/variants/{}/index.html",
-            variant.identifier
-        ));
-        if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-            std::fs::create_dir_all(page_path.parent().unwrap()).expect("documentation folder");
-            std::fs::write(&xml_path, &generated).expect("write the variant's XML");
-            std::fs::write(&page_path, &page).expect("write the variant's page");
-            continue;
-        }
-        assert!(
-            std::fs::read_to_string(&xml_path).unwrap_or_default() == generated,
-            "{} is stale. Refresh it with\n    {REFRESH}",
-            xml_path.display()
-        );
-        assert!(
-            std::fs::read_to_string(&page_path).unwrap_or_default() == page,
-            "{} is stale. Refresh it with\n    {REFRESH}",
-            page_path.display()
-        );
-        assert_eq!(
-            SuspensionController::variant_guid(index),
-            fmi2_export::description::guid_of(&generated)
-        );
-        assert_ne!(
-            SuspensionController::variant_guid(index),
-            Some(SuspensionController::guid())
-        );
-        if let Err(problems) = variant.check(&own, &description) {
-            panic!("{}:\n{}", variant.identifier, problems.join("\n"));
-        }
-    }
+    COMMITTED.check_variants::<SuspensionController>(
+        &suspension_controller_fmu::variants::VARIANTS,
+        suspension_controller_fmu::variants::description,
+    );
 }
