@@ -37,6 +37,16 @@ impl Committed {
         Path::new(self.manifest_dir).join("../..")
     }
 
+    /// The file at `path` holds `generated`; else the test fails with `stale`, how to
+    /// refresh, and `then`.
+    fn assert_fresh(&self, path: &Path, generated: &str, stale: &str, then: &str) {
+        assert!(
+            read(path) == generated,
+            "{stale}. Refresh it with\n    {}{then}",
+            self.refresh
+        );
+    }
+
     /// `M`'s variable table is legal FMI 2.0.4 (every problem listed when not).
     pub fn check_legal<M: Model>(&self) {
         if let Err(problems) = M::description().validate() {
@@ -58,17 +68,17 @@ impl Committed {
             std::fs::write(&page_path, &page).expect("write index.html");
             return;
         }
-        assert!(
-            read(&page_path) == page,
-            "{}/documentation/index.html is stale. Refresh it with\n    {}",
-            self.folder,
-            self.refresh
+        self.assert_fresh(
+            &page_path,
+            &page,
+            &format!("{}/documentation/index.html is stale", self.folder),
+            "",
         );
-        assert!(
-            read(&xml_path) == generated,
-            "{xml} is stale: the variable table changed. Refresh it with\n    {}\nthen \
-             rebuild (the GUID is compiled in) and commit it.",
-            self.refresh
+        self.assert_fresh(
+            &xml_path,
+            &generated,
+            &format!("{xml} is stale: the variable table changed"),
+            "\nthen rebuild (the GUID is compiled in) and commit it.",
         );
         assert_eq!(
             M::guid(),
@@ -117,17 +127,17 @@ impl Committed {
                 std::fs::write(&page_path, &page).expect("write the variant's page");
                 continue;
             }
-            assert!(
-                read(&xml_path) == generated,
-                "{} is stale. Refresh it with\n    {}",
-                xml_path.display(),
-                self.refresh
+            self.assert_fresh(
+                &xml_path,
+                &generated,
+                &format!("{} is stale", xml_path.display()),
+                "",
             );
-            assert!(
-                read(&page_path) == page,
-                "{} is stale. Refresh it with\n    {}",
-                page_path.display(),
-                self.refresh
+            self.assert_fresh(
+                &page_path,
+                &page,
+                &format!("{} is stale", page_path.display()),
+                "",
             );
             assert_eq!(
                 M::variant_guid(index),

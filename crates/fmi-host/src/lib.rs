@@ -11,4 +11,4 @@
 pub mod fresh;
 mod host;
 
-pub use host::{Entry, Host};
+pub use host::{Entry, Host, Instantiate};
