@@ -1,7 +1,8 @@
 //! End to end: the real `halfcar` binary in a pseudo-terminal (portable-pty), its screen
 //! read back through a vt100 parser: switch screens, edit a value, read the results, quit;
 //! `halfcar sweep`'s progress bar on a terminal's stderr; Esc answered at once after a long
-//! paste; the terminal given back after a panic; a Study screen sweep cancelled with Esc,
+//! paste; the terminal given back after a panic, and a panic of the analysis reported while
+//! the UI goes on; a Study screen sweep cancelled with Esc,
 //! and `q` answered while one runs.
 
 use std::io::{Read, Write};
@@ -504,4 +505,52 @@ fn esc_cancels_a_running_study_and_q_is_answered_while_one_runs() {
     assert!(exit_status(&mut child, wait).success());
     let answered = pressed.elapsed();
     assert!(answered < Duration::from_secs(2), "q took {answered:?}");
+}
+
+/// Issue 10: a panic of the analysis (the test mass of HALFCAR_TEST_PANIC_MASS) is caught
+/// on its thread and reported on the status line with its message; the UI still answers
+/// keys, the set in force is the last good one, and the next good edit is analysed and
+/// applied by the same thread.
+#[test]
+fn a_panic_of_the_analysis_is_reported_and_the_ui_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.env("HALFCAR_TEST_PANIC_MASS", "1234");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(30);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    let mass_row = |contents: &str| {
+        let row = contents
+            .lines()
+            .find(|line| line.contains("sprung mass") && line.contains("body.mass"))
+            .unwrap_or_else(|| panic!("no sprung mass row:\n{contents}"));
+        row.split_whitespace().collect::<Vec<_>>().join(" ")
+    };
+    let before = mass_row(&screen.wait_for("sprung mass", wait));
+    assert!(before.contains("sprung mass 1500 kg"), "{before}");
+    press(b"\r\x151234\r");
+    let failed = screen.wait_for(
+        "not applied: the analysis failed: HALFCAR_TEST_PANIC_MASS: test panic",
+        wait,
+    );
+    // The set in force is still the last good one: the row shows 1500 kg once the field is
+    // left (Esc closes an editor that kept the refused text).
+    press(b"\x1b");
+    let after = mass_row(&screen.settle(Duration::from_millis(500)));
+    assert!(after.contains("sprung mass 1500 kg"), "{after}\n{failed}");
+    // The UI answers keys, and the analysis thread answers the next edit.
+    press(b"\r\x151600\r");
+    let applied = screen.wait_for("applied body.mass = 1600 kg", wait);
+    assert!(
+        mass_row(&applied).contains("sprung mass 1600 kg"),
+        "{applied}"
+    );
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
 }

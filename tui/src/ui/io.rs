@@ -34,6 +34,18 @@ const RESIZE_CHECK: Duration = Duration::from_millis(100);
 /// terminal restored and the message printed. Nobody sets it in use.
 pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 
+/// The environment variable of the test of the analysis thread's panic path
+/// (`tui/tests/pty.rs`): when it holds a sprung mass in kg, the analysis of a set with
+/// exactly that body mass panics, so that the test can see the panic reported on the status
+/// line and the UI go on. No input is known that makes the analysis panic, so without it
+/// the path could not be exercised. It is read once, when the analysis thread starts, and
+/// it takes an exact number in an environment variable nobody sets in use: it cannot be
+/// triggered by accident, and costs one comparison per analysis otherwise.
+pub const TEST_PANIC_MASS: &str = "HALFCAR_TEST_PANIC_MASS";
+
+/// The panic message of the [`TEST_PANIC_MASS`] hook.
+const TEST_PANIC_MESSAGE: &str = "HALFCAR_TEST_PANIC_MASS: test panic";
+
 /// Carries out `effect` and returns the message that reports it (None for Quit, which the
 /// event loop handles itself).
 pub fn perform(effect: Effect) -> Option<Msg> {
@@ -133,6 +145,7 @@ const ANALYSIS_THREAD: &str = "analysis";
 /// sends each answer to the event loop. A panic inside one is the answer's error.
 fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
     let (ask, requests) = mpsc::channel::<Effect>();
+    let panic_mass = test_panic_mass();
     std::thread::Builder::new()
         .name(ANALYSIS_THREAD.into())
         .spawn(move || {
@@ -140,21 +153,9 @@ fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
                 let Effect::Analyse(request) = effect else {
                     continue;
                 };
-                let asked = request.clone();
-                let reply = std::panic::catch_unwind(move || perform(Effect::Analyse(request)))
-                    .unwrap_or_else(|panic| {
-                        let why = panic
-                            .downcast_ref::<&str>()
-                            .map(|s| (*s).to_string())
-                            .or_else(|| panic.downcast_ref::<String>().cloned())
-                            .unwrap_or_default();
-                        Some(Msg::Analysed {
-                            request: asked,
-                            result: Err(format!("the analysis failed: {why}")),
-                        })
-                    });
-                if let Some(reply) = reply
-                    && send.send(Incoming::Reply(reply)).is_err()
+                if send
+                    .send(Incoming::Reply(analyse_caught(request, panic_mass)))
+                    .is_err()
                 {
                     break;
                 }
@@ -162,6 +163,40 @@ fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
         })
         .expect("a thread for the analysis");
     ask
+}
+
+/// The sprung mass of the [`TEST_PANIC_MASS`] hook, if the variable holds a finite number.
+fn test_panic_mass() -> Option<f64> {
+    std::env::var(TEST_PANIC_MASS)
+        .ok()
+        .and_then(|text| text.trim().parse::<f64>().ok())
+        .filter(|mass| mass.is_finite())
+}
+
+/// Analyses `request`, turning a panic into the [`Msg::Analysed`] error that names its
+/// message, so that the UI keeps the set in force and goes on. `panic_mass` is the
+/// [`TEST_PANIC_MASS`] hook: a set with exactly that body mass panics.
+fn analyse_caught(request: Box<super::Analyse>, panic_mass: Option<f64>) -> Msg {
+    let asked = request.clone();
+    let analysis = std::panic::catch_unwind(move || {
+        assert!(
+            panic_mass != Some(request.params.vehicle.body_mass),
+            "{TEST_PANIC_MESSAGE}"
+        );
+        let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
+        Msg::Analysed { request, result }
+    });
+    analysis.unwrap_or_else(|panic| {
+        let why = panic
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_string())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic without a message".into());
+        Msg::Analysed {
+            request: asked,
+            result: Err(format!("the analysis failed: {why}")),
+        }
+    })
 }
 
 /// Reads the terminal's bytes on a thread of its own, so that the event loop can wait
@@ -275,5 +310,45 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use halfcar_core::Parameters;
+
+    fn request(params: Parameters) -> Box<super::super::Analyse> {
+        Box::new(super::super::Analyse {
+            params,
+            profile: None,
+            done: Some("done".into()),
+            opened: None,
+            study: None,
+        })
+    }
+
+    /// A panic inside the analysis comes back as the answer's error with its message, and
+    /// the request it answers; the next analysis, of another mass, is answered as usual.
+    #[test]
+    fn a_panic_of_the_analysis_is_its_answers_error() {
+        let params = Parameters::default();
+        let mass = params.vehicle.body_mass;
+        let Msg::Analysed {
+            request: asked,
+            result,
+        } = analyse_caught(request(params.clone()), Some(mass))
+        else {
+            panic!("not an analysis answer");
+        };
+        assert_eq!(asked.params, params);
+        let Err(error) = result else {
+            panic!("the panic is not an error");
+        };
+        assert_eq!(error, format!("the analysis failed: {TEST_PANIC_MESSAGE}"));
+        let Msg::Analysed { result, .. } = analyse_caught(request(params), Some(mass + 1.0)) else {
+            panic!("not an analysis answer");
+        };
+        assert!(result.is_ok(), "{:?}", result.err());
     }
 }
