@@ -368,7 +368,9 @@ pub trait Target: Send + Sync + 'static {
 /// How long a run may go on, and where its findings are written.
 #[derive(Debug, Clone)]
 pub struct Budget {
-    /// Most cases to run.
+    /// The first case to run (0, except in a child process of [`crate::isolate`]).
+    pub first: u64,
+    /// Most cases to run, from `first` on.
     pub cases: u64,
     /// Wall-clock limit of the whole run, if any: no case starts after it.
     pub seconds: Option<f64>,
@@ -400,6 +402,7 @@ impl Budget {
         let cases =
             var("HALFCAR_FUZZ_CASES").unwrap_or(if seconds.is_some() { u64::MAX } else { cases });
         Self {
+            first: 0,
             cases,
             seconds,
             seed: var("HALFCAR_FUZZ_SEED").unwrap_or(1),
@@ -445,12 +448,27 @@ pub struct Report {
 }
 
 impl Report {
+    /// The report of a run that has not run a case yet.
+    pub fn empty(target: &'static str, seed: u64) -> Self {
+        Self {
+            target,
+            seed,
+            cases: 0,
+            calls: 0,
+            crashes: 0,
+            hangs: 0,
+            wrong: 0,
+            findings: Vec::new(),
+            elapsed: Duration::ZERO,
+        }
+    }
+
     /// Whether nothing went wrong.
     pub fn is_clean(&self) -> bool {
         self.crashes == 0 && self.hangs == 0 && self.wrong == 0
     }
 
-    fn record(&mut self, case: u64, problem: Problem, input: &[u8], dir: &Path) {
+    pub(crate) fn record(&mut self, case: u64, problem: Problem, input: &[u8], dir: &Path) {
         match problem.kind {
             Kind::Crash => self.crashes += 1,
             Kind::Hang => self.hangs += 1,
@@ -516,17 +534,7 @@ struct Current {
 /// process, and the report must not wait for it).
 pub fn run(target: Arc<dyn Target>, budget: &Budget) -> Report {
     let start = Instant::now();
-    let report = Arc::new(Mutex::new(Report {
-        target: target.name(),
-        seed: budget.seed,
-        cases: 0,
-        calls: 0,
-        crashes: 0,
-        hangs: 0,
-        wrong: 0,
-        findings: Vec::new(),
-        elapsed: Duration::ZERO,
-    }));
+    let report = Arc::new(Mutex::new(Report::empty(target.name(), budget.seed)));
     let current: Arc<Mutex<Option<Current>>> = Arc::new(Mutex::new(None));
     let done = Arc::new(AtomicBool::new(false));
     let worker = {
@@ -539,7 +547,7 @@ pub fn run(target: Arc<dyn Target>, budget: &Budget) -> Report {
         std::thread::spawn(move || {
             let cases: Box<dyn Iterator<Item = u64>> = match budget.only {
                 Some(case) => Box::new(std::iter::once(case)),
-                None => Box::new(0..budget.cases),
+                None => Box::new(budget.first..budget.first.saturating_add(budget.cases)),
             };
             for case in cases {
                 if budget
@@ -678,6 +686,7 @@ mod tests {
     fn the_runner_counts_panics_and_stops_a_case_past_its_limit() {
         let dir = std::env::temp_dir().join("halfcar-fuzz-engine-test");
         let budget = Budget {
+            first: 0,
             cases: 1000,
             seconds: None,
             seed: 5,

@@ -8,7 +8,8 @@ use std::path::Path;
 use std::sync::Arc;
 
 use halfcar_fuzz::fmi::{CallsTarget, Fmu, StateTarget};
-use halfcar_fuzz::{Budget, Target, fmi_api, run};
+use halfcar_fuzz::isolate::{is_child, run_isolated};
+use halfcar_fuzz::{Budget, Target, fmi_api};
 
 fn fmu() -> Fmu {
     Fmu {
@@ -19,9 +20,14 @@ fn fmu() -> Fmu {
     }
 }
 
-fn smoke(target: Arc<dyn Target>, cases: u64) {
+/// Runs `target` from the test `test`: in process for the smoke run, in child processes
+/// under `cargo xtask fuzz` (`halfcar_fuzz::isolate`), where the parent judges the counts.
+fn smoke(target: Arc<dyn Target>, cases: u64, test: &'static str) {
     let budget = Budget::from_env(cases, &Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz"));
-    let report = run(target, &budget);
+    let report = run_isolated(target, &budget, test);
+    if is_child() {
+        return;
+    }
     println!("{}", report.summary());
     assert!(report.cases > 0, "{}", report.summary());
     assert!(report.is_clean(), "{}", report.summary());
@@ -29,7 +35,11 @@ fn smoke(target: Arc<dyn Target>, cases: u64) {
 
 #[test]
 fn calls_halfcar() {
-    smoke(Arc::new(CallsTarget::new(fmu(), "calls-halfcar")), 150);
+    smoke(
+        Arc::new(CallsTarget::new(fmu(), "calls-halfcar")),
+        150,
+        "calls_halfcar",
+    );
 }
 
 #[test]
@@ -39,7 +49,7 @@ fn state_halfcar() {
         target.seed_count() >= 6,
         "the scripts serialize too few states"
     );
-    smoke(Arc::new(target), 300);
+    smoke(Arc::new(target), 300, "state_halfcar");
 }
 
 /// The oracle is not blind: the committed scripts run clean against the real FMU, and

@@ -6,7 +6,10 @@
 //! budget in the environment (`HALFCAR_FUZZ_SECONDS`, `HALFCAR_FUZZ_CASES`,
 //! `HALFCAR_FUZZ_SEED`, read by `halfcar_fuzz::Budget::from_env`), and the test prints the
 //! counts (cases, calls, crashes, hangs, wrong answers) and fails on any finding, with the
-//! case number that reproduces it. Orchestration only: no fuzzing logic lives here.
+//! case number that reproduces it. The FMU targets' tests run their cases in child
+//! processes here (`HALFCAR_FUZZ_ISOLATE=1`, read by `halfcar_fuzz::isolate`), so that a
+//! segfault or an abort in an FMU is reported with its case and the run goes on.
+//! Orchestration only: no fuzzing logic lives here.
 
 use std::process::Command;
 
@@ -130,6 +133,8 @@ pub fn fuzz(args: &[String]) -> Result<(), String> {
         if let Some(seed) = options.seed {
             command.env("HALFCAR_FUZZ_SEED", seed.to_string());
         }
+        // Read by the FMU targets' tests only; the text targets run in process.
+        command.env("HALFCAR_FUZZ_ISOLATE", "1");
         if let Err(e) = super::run(&format!("fuzz {name}"), &mut command) {
             failed.push(e);
         }
@@ -178,6 +183,7 @@ mod tests {
         }
     }
 
+    /// Every target names a test of its file, and the FMU targets run in child processes.
     #[test]
     fn every_target_names_a_test_that_exists() {
         let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../fuzz/tests");
@@ -188,6 +194,14 @@ mod tests {
                 source.contains(&format!("fn {test}()")),
                 "{name}: no fn {test} in {file}.rs"
             );
+            // The FMU targets must honour HALFCAR_FUZZ_ISOLATE, and name their own test
+            // for the children to run.
+            if name.starts_with("calls-") || name.starts_with("state-") {
+                assert!(
+                    source.contains("run_isolated(") && source.contains(&format!("\"{test}\"")),
+                    "{name}: {file}.rs does not run {test} through run_isolated"
+                );
+            }
         }
     }
 }
