@@ -2,7 +2,8 @@
 //! functions ends only the child, and the parent reports it as a crash with its case.
 //!
 //! The parent (`cargo xtask fuzz` sets [`ISOLATE`]) re-executes its own test binary, the
-//! same test, once per batch of cases, with the batch's case range in [`CHILD_RANGE`]. The
+//! same test, once per batch of cases (sized to take about a second), with the batch's
+//! case range in [`CHILD_RANGE`]. The
 //! child runs the batch in process with [`run`] (its watchdog still bounds every case) and
 //! prints its counts and findings as lines the parent reads. A child that dies without
 //! them (a signal, an abort, an exit from inside the FMU) is bisected: each half of its
@@ -28,9 +29,16 @@ pub const ISOLATE: &str = "HALFCAR_FUZZ_ISOLATE";
 /// Set by the parent in a child's environment: the child's cases, as `first..end`.
 pub const CHILD_RANGE: &str = "HALFCAR_FUZZ_CHILD_RANGE";
 
-/// Cases per child: a child costs a few milliseconds to start, a batch of the FMU targets
-/// a second or so, and a crash costs about eight more children to bisect.
+/// Cases of the first child. A child costs tens of milliseconds to start (the state
+/// targets run their corpus scripts first), so later batches are sized to take about
+/// [`CHILD_SECONDS`]; a crash costs two children per halving to bisect.
 pub const BATCH: u64 = 200;
+
+/// What a child's batch should take, once the first one has shown the target's speed.
+const CHILD_SECONDS: f64 = 1.0;
+
+/// The largest batch: bisecting it takes 17 halvings.
+const MAX_BATCH: u64 = 100_000;
 
 /// The prefix of the child's line of counts.
 const COUNTS: &str = "halfcar-fuzz-child counts";
@@ -42,7 +50,7 @@ const FINDING: &str = "halfcar-fuzz-child finding";
 pub struct Isolation {
     /// The test that runs the target, as the test binary names it (`calls_halfcar`).
     pub test: &'static str,
-    /// Cases per child.
+    /// Cases of the first child, and the fewest of any.
     pub batch: u64,
 }
 
@@ -115,14 +123,21 @@ fn parent(target: &dyn Target, budget: &Budget, isolation: &Isolation) -> Report
     let mut report = Report::empty(target.name(), budget.seed);
     let end = budget.first.saturating_add(budget.cases);
     let mut next = budget.first;
+    let mut batch = isolation.batch.max(1);
     while next < end {
         let left = budget.seconds.map(|s| s - start.elapsed().as_secs_f64());
         if left.is_some_and(|s| s <= 0.0) {
             break;
         }
-        let range = next..next.saturating_add(isolation.batch.max(1)).min(end);
+        let range = next..next.saturating_add(batch).min(end);
+        let started = Instant::now();
         match spawn(target.name(), budget, isolation, &range, left) {
             Batch::Reported(child) => {
+                let took = started.elapsed().as_secs_f64();
+                if child.cases > 0 && took > 0.0 {
+                    let sized = (child.cases as f64 * CHILD_SECONDS / took) as u64;
+                    batch = sized.clamp(isolation.batch.max(1), MAX_BATCH);
+                }
                 // A child stops early only at its time limit or at a hang.
                 next = range.start + child.cases.max(1);
                 let stop = child.cases == 0;
@@ -330,34 +345,46 @@ mod tests {
     use crate::engine::Outcome;
     use std::time::Duration;
 
-    /// A target that aborts the process on one case in twenty-five (test only: the flag is
-    /// that this type exists only in the tests), and answers clean otherwise.
-    struct Aborter;
-    impl Target for Aborter {
+    /// A target that aborts the process on one case in twenty-five and has it killed by
+    /// SIGSEGV on another (test only: the flag is that this type exists only in the
+    /// tests), and answers clean otherwise.
+    struct Crasher;
+    impl Target for Crasher {
         fn name(&self) -> &'static str {
-            "aborter"
+            "crasher"
         }
         fn generate(&self, rng: &mut Rng) -> Vec<u8> {
             vec![rng.below(25) as u8]
         }
         fn check(&self, input: &[u8]) -> Outcome {
-            if input[0] == 0 {
-                std::process::abort();
-            }
-            Outcome {
-                calls: 2,
-                problems: Vec::new(),
+            match input[0] {
+                0 => std::process::abort(),
+                1 => {
+                    // A real SIGSEGV, without undefined behaviour: the process asks for
+                    // it. The first one meets std's stack-overflow handler, which finds no
+                    // guard page, restores the default action and returns; the next kills.
+                    loop {
+                        let _ = Command::new("kill")
+                            .args(["-SEGV", &std::process::id().to_string()])
+                            .status();
+                        std::thread::sleep(Duration::from_millis(50));
+                    }
+                }
+                _ => Outcome {
+                    calls: 2,
+                    problems: Vec::new(),
+                },
             }
         }
     }
 
-    const TEST: &str = "isolate::tests::a_child_that_aborts_is_a_crash_with_its_case";
+    const TEST: &str = "isolate::tests::a_child_that_crashes_is_a_crash_with_its_case";
 
     /// The parent re-executes this very test as its children; a child whose case aborts
-    /// dies by SIGABRT, and the parent bisects the batch to the case, writes its input,
+    /// or segfaults dies by SIGABRT or SIGSEGV, and the parent bisects the batch to the case, writes its input,
     /// and goes on: every case is run, each aborting one is one crash.
     #[test]
-    fn a_child_that_aborts_is_a_crash_with_its_case() {
+    fn a_child_that_crashes_is_a_crash_with_its_case() {
         let dir = std::env::temp_dir().join("halfcar-fuzz-isolate-test");
         let budget = Budget {
             first: 0,
@@ -372,42 +399,35 @@ mod tests {
             test: TEST,
             batch: 32,
         };
-        let report = run_with(Arc::new(Aborter), &budget, &isolation, true);
+        let report = run_with(Arc::new(Crasher), &budget, &isolation, true);
         if is_child() {
             return;
         }
-        let aborting: Vec<u64> = (0..100)
-            .filter(|case| Aborter.generate(&mut Rng::new(4, *case))[0] == 0)
-            .collect();
-        assert!(
-            (2..10).contains(&aborting.len()),
-            "seed 4 gives {} aborting cases of 100",
-            aborting.len()
-        );
+        let kind = |case: u64| Crasher.generate(&mut Rng::new(4, case))[0];
+        let crashing: Vec<u64> = (0..100).filter(|case| kind(*case) <= 1).collect();
+        // Seed 4 has both kinds, and two neighbours in one batch (93 and 94).
+        assert_eq!(crashing, [24, 41, 49, 75, 79, 80, 82, 88, 93, 94]);
         assert_eq!(report.cases, 100, "{}", report.summary());
-        assert_eq!(
-            report.crashes,
-            aborting.len() as u64,
-            "{}",
-            report.summary()
-        );
-        assert_eq!(report.calls, 2 * (100 - aborting.len() as u64));
+        assert_eq!(report.crashes, 10, "{}", report.summary());
+        assert_eq!(report.calls, 2 * 90);
         assert_eq!((report.hangs, report.wrong), (0, 0));
-        let found: Vec<u64> = report.findings.iter().map(|f| f.case).collect();
-        assert_eq!(found, aborting, "{}", report.summary());
+        let mut found: Vec<u64> = report.findings.iter().map(|f| f.case).collect();
+        found.sort_unstable();
+        assert_eq!(found, crashing, "{}", report.summary());
         for f in &report.findings {
-            assert!(
-                f.problem.message.contains("died by signal 6 (SIGABRT)"),
-                "{}",
-                f.problem.message
-            );
-            assert_eq!(std::fs::read(&f.input_file).unwrap(), vec![0u8]);
+            let how = if kind(f.case) == 0 {
+                "died by signal 6 (SIGABRT)"
+            } else {
+                "died by signal 11 (SIGSEGV)"
+            };
+            assert!(f.problem.message.contains(how), "{}", f.problem.message);
+            assert_eq!(std::fs::read(&f.input_file).unwrap(), vec![kind(f.case)]);
         }
         let summary = report.summary();
         assert!(
             summary.contains(&format!(
                 "reproduce: HALFCAR_FUZZ_SEED=4 HALFCAR_FUZZ_ONLY={}",
-                aborting[0]
+                crashing[0]
             )),
             "{summary}"
         );
