@@ -230,10 +230,10 @@ fn spawn(
     range: &Range<u64>,
     seconds: Option<f64>,
 ) -> Batch {
-    let exe = match std::env::current_exe() {
-        Ok(exe) => exe,
-        Err(e) => return Batch::Died(format!("could not be started: {e}")),
-    };
+    // A child that cannot be started is no finding of the target: bisecting it would
+    // only fail again, so the run stops with the reason.
+    let exe = std::env::current_exe()
+        .unwrap_or_else(|e| panic!("the fuzz run cannot find its own test binary: {e}"));
     let mut command = Command::new(exe);
     command
         .args([isolation.test, "--exact", "--nocapture", "--test-threads=1"])
@@ -251,10 +251,9 @@ fn spawn(
         Some(s) => command.env("HALFCAR_FUZZ_SECONDS", s.max(1e-3).to_string()),
         None => command.env_remove("HALFCAR_FUZZ_SECONDS"),
     };
-    let output = match command.output() {
-        Ok(output) => output,
-        Err(e) => return Batch::Died(format!("could not be started: {e}")),
-    };
+    let output = command
+        .output()
+        .unwrap_or_else(|e| panic!("the fuzz run cannot start a child process: {e}"));
     let stdout = String::from_utf8_lossy(&output.stdout);
     if let Some(report) = read_report(&stdout, target, budget) {
         return Batch::Reported(report);
