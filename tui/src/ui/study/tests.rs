@@ -391,20 +391,26 @@ fn a_click_on_the_map_puts_the_cursor_on_the_design_drawn_there() {
     assert_eq!(view.cursor, (3, 2));
 }
 
-#[test]
-fn with_colour_the_map_is_coloured_cells_from_the_lowest_to_the_highest_colour() {
-    use ratatui::style::Color;
+/// A finished 9 × 9 study's map drawn at 80×24 with colour on, in ASCII or not.
+fn coloured_map(ascii: bool) -> ratatui::buffer::Buffer {
     let params = Parameters::default();
     let view = finished(&params, "500:2500:9", Some("500:2500:9"));
     let options = Options {
         color: true,
+        ascii,
         ..plain()
     };
     let mut terminal = Terminal::new(TestBackend::new(80, 24)).expect("test backend");
     terminal
         .draw(|frame| view.render(frame, frame.area(), &params, Theme { color: true }, options))
         .expect("draw");
-    let buffer = terminal.backend().buffer();
+    terminal.backend().buffer().clone()
+}
+
+#[test]
+fn with_colour_the_map_is_coloured_cells_from_the_lowest_to_the_highest_colour() {
+    use ratatui::style::Color;
+    let buffer = coloured_map(false);
     let cells: Vec<_> = buffer.content().iter().collect();
     // The extremes of the map take the first and the last colour of the scale (and the
     // legend shows every colour); no shade character is drawn.
@@ -420,18 +426,7 @@ fn with_colour_the_map_is_coloured_cells_from_the_lowest_to_the_highest_colour()
 
 #[test]
 fn with_ascii_the_map_is_ascii_shades_even_with_colour_on() {
-    let params = Parameters::default();
-    let view = finished(&params, "500:2500:9", Some("500:2500:9"));
-    let options = Options {
-        color: true,
-        ascii: true,
-        ..plain()
-    };
-    let mut terminal = Terminal::new(TestBackend::new(80, 24)).expect("test backend");
-    terminal
-        .draw(|frame| view.render(frame, frame.area(), &params, Theme { color: true }, options))
-        .expect("draw");
-    let buffer = terminal.backend().buffer();
+    let buffer = coloured_map(true);
     let text: String = buffer
         .content()
         .iter()
