@@ -147,11 +147,13 @@ impl StudyView {
             time: !random,
             ..SweepOptions::default()
         };
+        // The cursor starts on the design in force where the study holds it, so that its
+        // neighbours are one key away; otherwise it stays where it was, within the grid.
         let counts = level_counts(&sweep);
-        self.cursor = (
+        self.cursor = current_cell(&sweep, params).unwrap_or((
             self.cursor.0.min(counts.0 - 1),
             self.cursor.1.min(counts.1 - 1),
-        );
+        ));
         self.results.clear();
         self.last_progress = None;
         self.last_completion = None;

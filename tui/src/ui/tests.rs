@@ -1529,10 +1529,9 @@ fn the_study_screen_with_two_keys_one_key_and_the_pareto_chart() {
     keys(&mut app, "g");
     tick_until_the_study_ends(&mut app);
     assert_eq!(app.study.results().len(), 625);
-    keys(
-        &mut app,
-        "<Right><Right><Right><Up><Up><Up><Up><Up><Up><Up><Up>",
-    );
+    // The cursor starts on the design in force: 1500 and 1000 N·s/m.
+    assert_eq!(app.study.cursor, (12, 6));
+    keys(&mut app, &format!("{}<Up><Up>", "<Left>".repeat(9)));
     assert_eq!(app.study.cursor, (3, 8));
     for (w, h) in [(80, 24), (120, 40)] {
         insta::assert_snapshot!(format!("study_map_{w}x{h}"), screen(&app, w, h));
@@ -1546,7 +1545,8 @@ fn the_study_screen_with_two_keys_one_key_and_the_pareto_chart() {
     app.study.form.second = None;
     keys(&mut app, "g");
     tick_until_the_study_ends(&mut app);
-    keys(&mut app, "<Right><Right><Right><Right><Right><Right>");
+    assert_eq!(app.study.cursor, (10, 0), "on 1500 N·s/m");
+    keys(&mut app, "<Left><Left><Left><Left>");
     for (w, h) in [(80, 24), (120, 40)] {
         insta::assert_snapshot!(format!("study_one_key_{w}x{h}"), screen(&app, w, h));
     }
@@ -1575,7 +1575,9 @@ fn a_study_is_run_moved_over_adopted_and_undone_with_keys() {
     assert!(app.ticking(), "the timer runs while the study does");
     tick_until_the_study_ends(&mut app);
     assert_eq!(app.study.results().len(), 9);
-    keys(&mut app, "<Right><Right><Up>");
+    // The cursor starts on the design in force (1500 is as near 1000 as 2000: the first).
+    assert_eq!(app.study.cursor, (0, 1));
+    keys(&mut app, "<Right><Right>");
     assert_eq!(app.study.cursor, (2, 1));
     // Enter adopts through the App's apply path: an analysis, then the design is in force.
     let effects = keys(&mut app, "<Enter>");
@@ -1673,7 +1675,9 @@ fn the_mouse_over_the_study_map_moves_the_cursor_there() {
     app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
     keys(&mut app, "g");
     tick_until_the_study_ends(&mut app);
-    keys(&mut app, "<Right><Right><Up><Up>");
+    // From the design in force (1500, 1000: the cell of 1500 and 1167).
+    assert_eq!(app.study.cursor, (2, 1));
+    keys(&mut app, "<Up>");
     assert_eq!(app.study.cursor, (2, 2));
     // Where the whole UI draws the cursor's mark, the mouse finds the same design.
     let text = screen(&app, 80, 24);
