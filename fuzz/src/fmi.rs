@@ -23,7 +23,7 @@
 //! This module must never dereference a pointer an FMU did not give it, call a function
 //! with a component it freed, or pass an array shorter than the count it gives.
 
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::CString;
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
 
@@ -31,9 +31,10 @@ use fmi2_export::ModelDescription;
 use fmi2_export::description::{BaseType, Causality, Initial, ScalarVariable, Variability};
 use fmi2_export::libc::size_t;
 use fmi2_export::types::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
-    fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String, fmi2ValueReference,
+    fmi2Boolean, fmi2Byte, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
+    fmi2Status, fmi2StatusKind, fmi2String, fmi2ValueReference,
 };
+use fmi2_host::{Host, Instantiate};
 
 use crate::engine::{EXTREME_VALUES, Kind, Outcome, Problem, Rng, Target, corpus, mutate_binary};
 
@@ -49,15 +50,7 @@ pub struct Api {
     pub get_version: unsafe extern "C" fn() -> fmi2String,
     pub set_debug_logging:
         unsafe extern "C" fn(C, fmi2Boolean, size_t, *const fmi2String) -> fmi2Status,
-    pub instantiate: unsafe extern "C" fn(
-        fmi2String,
-        c_int,
-        fmi2String,
-        fmi2String,
-        *const fmi2CallbackFunctions,
-        fmi2Boolean,
-        fmi2Boolean,
-    ) -> C,
+    pub instantiate: Instantiate,
     pub free_instance: unsafe extern "C" fn(C),
     pub setup_experiment: unsafe extern "C" fn(
         C,
@@ -949,39 +942,6 @@ fn saved_state(bytes: &[u8]) -> Option<State> {
 
 // ----- running a sequence -----
 
-type Log = Vec<(fmi2Status, String)>;
-
-/// The logger, declared without the variadic tail: the layer passes no arguments beyond
-/// the message (see `crates/fmi/tests/lifecycle.rs`); on x86-64 System V the fixed
-/// arguments of a variadic call are passed as in a plain call.
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _: *const c_char,
-    status: fmi2Status,
-    _: *const c_char,
-    message: *const c_char,
-) {
-    // SAFETY: `env` is the `Log` the harness handed to fmi2Instantiate, alive as long as
-    // the instance; the message is a C string.
-    let log = unsafe { &mut *env.cast::<Log>() };
-    let text = unsafe { CStr::from_ptr(message) }
-        .to_string_lossy()
-        .into_owned();
-    log.push((status, text));
-}
-
-type Plain =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char);
-type Variadic =
-    unsafe extern "C" fn(*mut c_void, *const c_char, fmi2Status, *const c_char, *const c_char, ...);
-
-unsafe extern "C" fn allocate(n: usize, size: usize) -> *mut c_void {
-    unsafe { fmi2_export::libc::calloc(n, size) }
-}
-unsafe extern "C" fn release(p: *mut c_void) {
-    unsafe { fmi2_export::libc::free(p) }
-}
-
 /// A saved state the harness holds: the handle, and what the oracle knows of it.
 #[derive(Clone, Copy)]
 struct Slot {
@@ -994,7 +954,8 @@ struct Slot {
 pub struct Exec<'a> {
     fmu: &'a Fmu,
     c: fmi2Component,
-    log: Box<Log>,
+    /// The importer's side: the logger that records every message, calloc/free.
+    log: Host,
     oracle: Option<Oracle>,
     slots: [Option<Slot>; SLOTS],
     /// Bytes last serialized from each slot (kept across instances).
@@ -1024,13 +985,28 @@ impl<'a> Exec<'a> {
         Self {
             fmu,
             c: std::ptr::null_mut(),
-            log: Box::new(Log::new()),
+            log: Host::new(),
             oracle: None,
             slots: [None; SLOTS],
             bytes: [const { None }; SLOTS],
             call_limit,
             fatal: false,
             outcome: Outcome::default(),
+        }
+    }
+
+    /// Whether a message after the first `from` was logged with a NULL text or category.
+    /// The shared host records a NULL as "(NULL)" instead of reading it; no message or
+    /// category of the layer is that bare text, so it stands for a NULL the FMU passed,
+    /// still a finding, as it was (a crash) when the harness had its own logger. The log is
+    /// copied only when a call logged more than one message.
+    fn logged_null(&self, from: usize) -> bool {
+        let null =
+            |(_, category, message): &fmi2_host::Entry| category == "(NULL)" || message == "(NULL)";
+        match self.log.len().saturating_sub(from) {
+            0 => false,
+            1 => self.log.last().is_some_and(|entry| null(&entry)),
+            _ => self.log.entries()[from..].iter().any(null),
         }
     }
 
@@ -1152,6 +1128,13 @@ impl<'a> Exec<'a> {
                 ),
             );
         }
+        if self.logged_null(logged) {
+            self.problem(
+                Kind::Wrong,
+                text,
+                "a message logged with a NULL text or category",
+            );
+        }
         let Some(status) = status else {
             return;
         };
@@ -1159,7 +1142,7 @@ impl<'a> Exec<'a> {
         match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Error => {}
             fmi2Status::fmi2Fatal => {
-                let message = self.log.last().map(|(_, m)| m.clone()).unwrap_or_default();
+                let message = self.log.last_message();
                 self.problem(Kind::Crash, text, format!("fmi2Fatal: {message}"));
                 self.fatal = true;
                 return;
@@ -1307,13 +1290,9 @@ impl<'a> Exec<'a> {
                     name_ok,
                     logging,
                 } => {
-                    let callbacks = fmi2CallbackFunctions {
-                        logger: Some(std::mem::transmute::<Plain, Variadic>(record as Plain)),
-                        allocateMemory: Some(allocate),
-                        freeMemory: Some(release),
-                        stepFinished: None,
-                        componentEnvironment: std::ptr::from_mut(&mut *self.log).cast(),
-                    };
+                    // Not `Host::instantiate`: that passes logging off, and the call under
+                    // test chooses its own name, GUID and logging flag.
+                    let callbacks = self.log.callbacks();
                     let name = CString::new(if *name_ok { "fuzz" } else { "" }).expect("no NUL");
                     let guid = CString::new(if *guid_ok {
                         self.fmu.guid.as_str()

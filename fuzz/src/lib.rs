@@ -23,6 +23,12 @@
 //! What it must never do: change the code it tests, depend on a nightly toolchain or on
 //! coverage instrumentation, read anything but its corpus, or report a run as clean when
 //! a case was cut short.
+//!
+//! Nor may it share code with what it judges: the allowed-call tables are written out in
+//! [`fmi`], not taken from `fmi2-export`'s state machine. The importer's side of the FMI
+//! targets (the recording logger, calloc/free) is `fmi2_host::Host`, the one every C-ABI
+//! test uses: it stands where an importer stands and takes only the C types of
+//! `fmi2-export`, none of the code under judgement.
 
 pub mod engine;
 pub mod fmi;

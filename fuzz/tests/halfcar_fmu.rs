@@ -162,6 +162,57 @@ fn the_oracle_catches_a_broken_fmu() {
     );
 }
 
+/// A message logged with a NULL text is a finding: the shared host records it as "(NULL)"
+/// instead of reading the pointer, and the oracle reports it rather than count it as the
+/// message a refusal owes.
+#[test]
+fn the_oracle_catches_a_message_with_a_null_text() {
+    use fmi2_export::types::{
+        fmi2Boolean, fmi2CallbackFunctions, fmi2Component, fmi2Status, fmi2String,
+    };
+    use halfcar_fuzz::fmi::{Exec, Script};
+    use std::time::Duration;
+
+    /// Logs one message with a NULL text through the importer's logger, then instantiates.
+    unsafe extern "C" fn instantiate_logging_null(
+        name: fmi2String,
+        kind: std::ffi::c_int,
+        guid: fmi2String,
+        location: fmi2String,
+        callbacks: *const fmi2CallbackFunctions,
+        visible: fmi2Boolean,
+        logging: fmi2Boolean,
+    ) -> fmi2Component {
+        // SAFETY: the harness passes its host's callbacks, which have a logger.
+        unsafe {
+            let callbacks = &*callbacks;
+            (callbacks.logger.unwrap())(
+                callbacks.componentEnvironment,
+                name,
+                fmi2Status::fmi2OK,
+                c"logAll".as_ptr(),
+                std::ptr::null(),
+            );
+            halfcar_fmu::fmi2Instantiate(name, kind, guid, location, callbacks, visible, logging)
+        }
+    }
+
+    let mut broken = fmu();
+    broken.api.instantiate = instantiate_logging_null;
+    let calls = Script::new(&broken.description)
+        .read("instantiate cs\nfree\n")
+        .expect("a script the reader knows");
+    let mut exec = Exec::new(&broken, Duration::from_secs(10));
+    exec.run(&calls);
+    let found = &exec.outcome.problems;
+    assert!(
+        found.iter().any(|p| p.message.contains("instantiate")
+            && p.message
+                .contains("a message logged with a NULL text or category")),
+        "{found:?}"
+    );
+}
+
 /// Found by `state-halfcar` (issue 10): a saved state whose start time is -4e274 s and
 /// whose time is 0.01 s was restored, and fmi2DoStep then counted sample intervals for
 /// ever. It is refused when deserialized.

@@ -5,8 +5,8 @@
 //!
 //! A separate crate rather than a module of `fmi2-export`: the layer ships inside every
 //! FMU, and test-only code, file I/O and a logger built on a calling-convention detail do
-//! not belong in what ships, behind a feature or not. `publish = false`; only
-//! dev-dependencies name it.
+//! not belong in what ships, behind a feature or not. `publish = false`; only test code
+//! names it: dev-dependencies, and the fuzzer (`halfcar-fuzz`, itself `publish = false`).
 
 pub mod fresh;
 mod host;
