@@ -998,16 +998,12 @@ impl<'a> Exec<'a> {
     /// Whether a message after the first `from` was logged with a NULL text or category.
     /// The shared host records a NULL as "(NULL)" instead of reading it; no message or
     /// category of the layer is that bare text, so it stands for a NULL the FMU passed,
-    /// still a finding, as it was (a crash) when the harness had its own logger. The log is
-    /// copied only when a call logged more than one message.
+    /// still a finding, as it was (a crash) when the harness had its own logger.
     fn logged_null(&self, from: usize) -> bool {
-        let null =
-            |(_, category, message): &fmi2_host::Entry| category == "(NULL)" || message == "(NULL)";
-        match self.log.len().saturating_sub(from) {
-            0 => false,
-            1 => self.log.last().is_some_and(|entry| null(&entry)),
-            _ => self.log.entries()[from..].iter().any(null),
-        }
+        self.log
+            .since(from)
+            .iter()
+            .any(|(_, category, message)| category == "(NULL)" || message == "(NULL)")
     }
 
     fn problem(&mut self, kind: Kind, call: &str, message: impl Into<String>) {

@@ -117,6 +117,12 @@ impl Host {
         self.log.borrow().clone()
     }
 
+    /// The messages after the first `from`, in order: what a call logged, given the
+    /// [`len`](Self::len) before it, without copying the whole log.
+    pub fn since(&self, from: usize) -> Vec<Entry> {
+        self.log.borrow().get(from..).unwrap_or_default().to_vec()
+    }
+
     /// The last message, if any.
     pub fn last(&self) -> Option<Entry> {
         self.log.borrow().last().cloned()
@@ -230,6 +236,9 @@ mod tests {
             ]
         );
         assert_eq!(host.len(), 2);
+        assert_eq!(host.since(1), host.entries()[1..]);
+        assert_eq!(host.since(2), []);
+        assert_eq!(host.since(3), []);
         assert_eq!(host.last_message(), "gain at 100%% of its range");
     }
 
