@@ -59,6 +59,21 @@ pub fn is_child() -> bool {
     std::env::var_os(CHILD_RANGE).is_some()
 }
 
+/// An FMU target's test: `target` run from the test function `test` of an FMU's test file
+/// (`tmp`: its `CARGO_TARGET_TMPDIR`), in process for the smoke run and in child processes
+/// under `cargo xtask fuzz`, where the parent judges the counts. Outside a child it prints
+/// the summary and fails unless cases ran and none found anything.
+pub fn smoke(target: Arc<dyn Target>, cases: u64, test: &'static str, tmp: &Path) {
+    let budget = Budget::from_env(cases, &tmp.join("fuzz"));
+    let report = run_isolated(target, &budget, test);
+    if is_child() {
+        return;
+    }
+    println!("{}", report.summary());
+    assert!(report.cases > 0, "{}", report.summary());
+    assert!(report.is_clean(), "{}", report.summary());
+}
+
 /// Runs `target` within `budget` from the test `test`: in child processes when [`ISOLATE`]
 /// is `1`, as the child when this process is one, in process otherwise.
 pub fn run_isolated(target: Arc<dyn Target>, budget: &Budget, test: &'static str) -> Report {

@@ -8,8 +8,8 @@ use std::path::Path;
 use std::sync::Arc;
 
 use halfcar_fuzz::fmi::{CallsTarget, Fmu, StateTarget};
-use halfcar_fuzz::isolate::{is_child, run_isolated};
-use halfcar_fuzz::{Budget, Target, fmi_api};
+use halfcar_fuzz::isolate;
+use halfcar_fuzz::{Target, fmi_api};
 
 fn fmu() -> Fmu {
     Fmu {
@@ -20,17 +20,9 @@ fn fmu() -> Fmu {
     }
 }
 
-/// Runs `target` from the test `test`: in process for the smoke run, in child processes
-/// under `cargo xtask fuzz` (`halfcar_fuzz::isolate`), where the parent judges the counts.
+/// Runs `target` from the test `test` (`halfcar_fuzz::isolate::smoke`).
 fn smoke(target: Arc<dyn Target>, cases: u64, test: &'static str) {
-    let budget = Budget::from_env(cases, &Path::new(env!("CARGO_TARGET_TMPDIR")).join("fuzz"));
-    let report = run_isolated(target, &budget, test);
-    if is_child() {
-        return;
-    }
-    println!("{}", report.summary());
-    assert!(report.cases > 0, "{}", report.summary());
-    assert!(report.is_clean(), "{}", report.summary());
+    isolate::smoke(target, cases, test, Path::new(env!("CARGO_TARGET_TMPDIR")));
 }
 
 #[test]

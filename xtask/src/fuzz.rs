@@ -194,12 +194,12 @@ mod tests {
                 source.contains(&format!("fn {test}()")),
                 "{name}: no fn {test} in {file}.rs"
             );
-            // The FMU targets must honour HALFCAR_FUZZ_ISOLATE, and name their own test
-            // for the children to run.
+            // The FMU targets must honour HALFCAR_FUZZ_ISOLATE (isolate::smoke runs them
+            // through run_isolated), and name their own test for the children to run.
             if name.starts_with("calls-") || name.starts_with("state-") {
                 assert!(
-                    source.contains("run_isolated(") && source.contains(&format!("\"{test}\"")),
-                    "{name}: {file}.rs does not run {test} through run_isolated"
+                    source.contains("isolate::smoke(") && source.contains(&format!("\"{test}\"")),
+                    "{name}: {file}.rs does not run {test} through isolate::smoke"
                 );
             }
         }
