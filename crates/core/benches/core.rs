@@ -31,7 +31,7 @@ use halfcar_core::road::{HarmonicRoad, Road, RoadPsd};
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::statics::StaticEquilibrium;
 use halfcar_core::stepper::Discretization;
-use halfcar_core::sweep::{Profiles, Sweep, SweepOptions};
+use halfcar_core::sweep::{DesignResult, Profiles, Sweep, SweepOptions};
 use halfcar_core::{Analysis, AnalysisOptions, ControlLaw, HalfCarModel, Parameters};
 
 fn step(c: &mut Criterion) {
@@ -235,20 +235,24 @@ fn sweep(c: &mut Criterion) {
     )
     .unwrap();
     group.throughput(Throughput::Elements(study.len() as u64));
+    // The whole study on every core, each design handed to `each`.
+    let run_study = |each: &mut dyn FnMut(DesignResult)| {
+        study.run(
+            0..study.len(),
+            &Profiles::new(),
+            &options,
+            &AtomicBool::new(false),
+            &AtomicUsize::new(0),
+            each,
+        );
+    };
     group.bench_function("damping_50x50", |b| {
         b.iter(|| {
             let mut rows = 0;
-            study.run(
-                0..study.len(),
-                &Profiles::new(),
-                &options,
-                &AtomicBool::new(false),
-                &AtomicUsize::new(0),
-                |r| {
-                    assert!(r.ride.is_ok());
-                    rows += 1;
-                },
-            );
+            run_study(&mut |r| {
+                assert!(r.ride.is_ok());
+                rows += 1;
+            });
             assert_eq!(rows, 2500);
         });
     });
@@ -268,16 +272,9 @@ fn sweep(c: &mut Criterion) {
         black_box(Analysis::ride(&p, None, &options.analysis, false).unwrap());
     });
     let whole = best(3, &|| {
-        study.run(
-            0..study.len(),
-            &Profiles::new(),
-            &options,
-            &AtomicBool::new(false),
-            &AtomicUsize::new(0),
-            |r| {
-                black_box(r);
-            },
-        );
+        run_study(&mut |r| {
+            black_box(r);
+        });
     });
     let per_design = whole / study.len() as f64;
     println!(
