@@ -206,20 +206,11 @@ impl ReadPlan {
     }
 }
 
-/// Whether every value is finite: v·0 is ±0 for a finite v and NaN otherwise, and NaN
-/// survives a sum, so four independent lane sums (which the compiler vectorises) answer
-/// without a branch per value; which value failed is searched only when one did.
-#[inline]
+/// Whether every value is finite. Only the model's own reads go through this (a block the
+/// model lends is finite by `Model::with_real_block`'s contract), so the plain test is
+/// enough; the stepper keeps the vectorised one where its hot path needs it.
 fn all_finite(values: &[f64]) -> bool {
-    let (quads, rest) = values.as_chunks::<4>();
-    let mut lanes = [0.0; 4];
-    for quad in quads {
-        for (lane, v) in lanes.iter_mut().zip(quad) {
-            *lane += v * 0.0;
-        }
-    }
-    let tail: f64 = rest.iter().map(|v| v * 0.0).sum();
-    !(lanes[0] + lanes[1] + lanes[2] + lanes[3] + tail).is_nan()
+    values.iter().all(|v| v.is_finite())
 }
 
 const BASE_TYPES: [BaseType; 4] = [
