@@ -58,9 +58,13 @@ impl Baseline {
     }
 }
 
-/// The change from the baseline's `before` to the current `after` in %:
-/// (after − before)/before; None where it is not defined (a zero or non-finite baseline).
+/// The change from `before` to `after` in %: (after − before)/before, 0 from 0 to 0 (a
+/// lift-off that stays nil); None where it is not defined (from 0 to anything else, or a
+/// value that is not finite). The one definition the tables of every screen use.
 pub fn change(before: f64, after: f64) -> Option<f64> {
+    if before == 0.0 && after == 0.0 {
+        return Some(0.0);
+    }
     let change = 100.0 * (after - before) / before;
     (before != 0.0 && change.is_finite()).then_some(change)
 }

@@ -21,7 +21,7 @@ use ratatui::widgets::{Block, Paragraph, Wrap};
 
 use super::bindings::{Action, Binding};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
-use super::{App, Outcome, Screen, SweepPoint, View};
+use super::{App, Outcome, Screen, SweepPoint, View, baseline};
 
 /// A shown ride metric: one row of the core's table, read by the CLI summary too.
 type Row = RideRow;
@@ -71,17 +71,10 @@ pub fn control_name(params: &Parameters) -> String {
     format!("{}, {kind}", c.law.key())
 }
 
-/// The change from `before` to `after` in %, signed; `—` where it is not defined.
+/// The change from `before` to `after` in % ([`baseline::change`]), signed; `—` where it
+/// is not defined.
 pub fn percent_change(before: f64, after: f64) -> String {
-    if before == 0.0 {
-        if after == 0.0 {
-            "0.0%".into()
-        } else {
-            "—".into()
-        }
-    } else {
-        format!("{:+.1}%", 100.0 * (after - before) / before)
-    }
+    baseline::change(before, after).map_or_else(|| "—".into(), |c| format!("{c:+.1}%"))
 }
 
 /// The change in % of a row's figure (the number as shown, so the % matches the columns).
