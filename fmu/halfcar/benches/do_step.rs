@@ -1,9 +1,12 @@
 //! One 1 ms fmi2DoStep through the C ABI (the exported `extern "C"` functions), on the
 //! default random road, with outputs read as a master would: the first sixteen, and all
-//! twenty. Every ratio to read is between two lines of the same run.
+//! twenty. Every ratio to read is between two lines of the same run; the last line prints
+//! the two the project tracks (a master adding up its time against one multiplying, and
+//! the step with every output read against the step alone).
 
 use std::ffi::{CString, c_char, c_void};
 use std::hint::black_box;
+use std::time::Instant;
 
 use criterion::{Criterion, criterion_group};
 use fmi2_export::types::{fmi2CallbackFunctions, fmi2Component, fmi2Status};
@@ -34,8 +37,9 @@ unsafe extern "C" fn free(p: *mut c_void) {
     unsafe { fmi2_export::libc::free(p) }
 }
 
-/// A co-simulation instance of the default car, initialized at time 0.
-fn instance(callbacks: &fmi2CallbackFunctions) -> fmi2Component {
+/// A co-simulation instance of the default car, initialized at time 0, at `speed` (m/s)
+/// when one is given.
+fn instance(callbacks: &fmi2CallbackFunctions, speed: Option<f64>) -> fmi2Component {
     let name = CString::new("bench").unwrap();
     let guid = CString::new(fmu::guid()).unwrap();
     unsafe {
@@ -57,6 +61,13 @@ fn instance(callbacks: &fmi2CallbackFunctions) -> fmi2Component {
             fmu::fmi2EnterInitializationMode(instance),
             fmi2Status::fmi2OK
         );
+        if let Some(speed) = speed {
+            let vr = parameter("road.speed");
+            assert_eq!(
+                fmu::fmi2SetReal(instance, &raw const vr, 1, &raw const speed),
+                fmi2Status::fmi2OK
+            );
+        }
         assert_eq!(
             fmu::fmi2ExitInitializationMode(instance),
             fmi2Status::fmi2OK
@@ -90,94 +101,180 @@ fn output_value_references() -> Vec<u32> {
         .collect()
 }
 
-fn bench(c: &mut Criterion) {
-    let callbacks = callbacks();
-    let h = 1e-3;
-    let vrs: Vec<u32> = (1..=16).collect();
-    let mut values = [0.0; 16];
-    unsafe {
-        // A master that computes its time as t = k·h.
-        let multiplying = instance(&callbacks);
-        let mut step = 0u64;
-        c.bench_function("fmi2DoStep 1 ms (default road), t = k·h", |b| {
-            b.iter(|| {
-                let status = fmu::fmi2DoStep(multiplying, step as f64 * h, h, 1);
-                step += 1;
-                black_box(status)
-            });
-        });
-        // A master that adds up its time: off the grid by rounding after a few steps.
-        let adding = instance(&callbacks);
-        let mut time = 0.0;
-        c.bench_function("fmi2DoStep 1 ms (default road), t += h", |b| {
-            b.iter(|| {
-                let status = fmu::fmi2DoStep(adding, time, h, 1);
-                time += h;
-                black_box(status)
-            });
-        });
-        assert_eq!(fmu::fmi2DoStep(adding, time, h, 1), fmi2Status::fmi2OK);
-        c.bench_function(
-            "fmi2DoStep 1 ms + fmi2GetReal of the 16 outputs, t = k·h",
-            |b| {
-                b.iter(|| {
-                    let status = fmu::fmi2DoStep(multiplying, step as f64 * h, h, 1);
-                    step += 1;
-                    fmu::fmi2GetReal(multiplying, vrs.as_ptr(), vrs.len(), values.as_mut_ptr());
-                    black_box((status, values[0]))
-                });
-            },
-        );
-        // Every output: the sixteen above and the four controller signals (27–30).
-        let outputs = output_value_references();
-        let mut all = vec![0.0; outputs.len()];
-        c.bench_function(
-            "fmi2DoStep 1 ms + fmi2GetReal of all 20 outputs, t = k·h",
-            |b| {
-                b.iter(|| {
-                    let status = fmu::fmi2DoStep(multiplying, step as f64 * h, h, 1);
-                    step += 1;
-                    fmu::fmi2GetReal(
-                        multiplying,
-                        outputs.as_ptr(),
-                        outputs.len(),
-                        all.as_mut_ptr(),
-                    );
-                    black_box((status, all[0]))
-                });
-            },
-        );
-        assert_eq!(
-            fmu::fmi2DoStep(multiplying, step as f64 * h, h, 1),
-            fmi2Status::fmi2OK
-        );
-        assert!(all.iter().all(|v| v.is_finite()));
-        fmu::fmi2FreeInstance(multiplying);
-        fmu::fmi2FreeInstance(adding);
+/// The value reference of the parameter `key`.
+fn parameter(key: &str) -> u32 {
+    let index = fmu::variables::fmu_parameters()
+        .iter()
+        .position(|p| p.key == key)
+        .expect("a parameter of the FMU");
+    fmu::variables::FIRST_PARAMETER + u32::try_from(index).expect("few parameters")
+}
+
+/// A speed at which the default 100 m road is not a whole number of 1 ms samples (100 m at
+/// 35.65 m/s is 2805.05 samples), so the road has no one-period table: its samples are
+/// computed a chunk at a time.
+const OFF_GRID_SPEED: f64 = 35.65;
+
+/// How a master finds the time of its next communication point.
+#[derive(Clone, Copy)]
+enum Clock {
+    /// t = k·h: always on the road's sample grid.
+    Multiplying,
+    /// t += h: off the grid by rounding after a few steps.
+    Adding,
+}
+
+/// A master of one instance: 1 ms steps on its clock, each followed by one fmi2GetReal of
+/// `reads` (none: a master that reads nothing). Criterion, the ratio line and the
+/// instruction counts all run this one loop body.
+struct Master {
+    instance: fmi2Component,
+    clock: Clock,
+    steps: u64,
+    time: f64,
+    reads: Vec<u32>,
+    values: Vec<f64>,
+}
+
+const H: f64 = 1e-3;
+
+/// Steps of each run of the ratio line.
+const STEPS: u64 = 1_000_000;
+
+impl Master {
+    fn new(callbacks: &fmi2CallbackFunctions, clock: Clock, reads: Vec<u32>) -> Master {
+        Master::at(callbacks, clock, reads, None)
+    }
+
+    fn at(
+        callbacks: &fmi2CallbackFunctions,
+        clock: Clock,
+        reads: Vec<u32>,
+        speed: Option<f64>,
+    ) -> Master {
+        Master {
+            instance: instance(callbacks, speed),
+            clock,
+            steps: 0,
+            time: 0.0,
+            values: vec![0.0; reads.len()],
+            reads,
+        }
+    }
+
+    #[inline]
+    fn step(&mut self) -> fmi2Status {
+        let now = match self.clock {
+            Clock::Multiplying => self.steps as f64 * H,
+            Clock::Adding => self.time,
+        };
+        // SAFETY: a live instance, arrays of the lengths passed.
+        let status = unsafe { fmu::fmi2DoStep(self.instance, now, H, 1) };
+        self.steps += 1;
+        self.time += H;
+        if !self.reads.is_empty() {
+            // SAFETY: as above.
+            unsafe {
+                fmu::fmi2GetReal(
+                    self.instance,
+                    self.reads.as_ptr(),
+                    self.reads.len(),
+                    self.values.as_mut_ptr(),
+                );
+            }
+        }
+        black_box(&self.values);
+        black_box(status)
     }
 }
 
+impl Drop for Master {
+    fn drop(&mut self) {
+        // The last step and read went through: every value is a finite output.
+        assert_eq!(self.step(), fmi2Status::fmi2OK);
+        assert!(self.values.iter().all(|v| v.is_finite()));
+        unsafe { fmu::fmi2FreeInstance(self.instance) };
+    }
+}
+
+/// The masters of the bench, named as criterion reports them.
+fn masters(callbacks: &fmi2CallbackFunctions) -> Vec<(&'static str, Master)> {
+    let sixteen: Vec<u32> = (1..=16).collect();
+    vec![
+        (
+            "fmi2DoStep 1 ms (default road), t = k·h",
+            Master::new(callbacks, Clock::Multiplying, Vec::new()),
+        ),
+        (
+            "fmi2DoStep 1 ms (default road), t += h",
+            Master::new(callbacks, Clock::Adding, Vec::new()),
+        ),
+        (
+            "fmi2DoStep 1 ms + fmi2GetReal of the 16 outputs, t = k·h",
+            Master::new(callbacks, Clock::Multiplying, sixteen),
+        ),
+        (
+            "fmi2DoStep 1 ms + fmi2GetReal of all 20 outputs, t = k·h",
+            Master::new(callbacks, Clock::Multiplying, output_value_references()),
+        ),
+        (
+            "fmi2DoStep 1 ms (road samples computed by chunk, 35.65 m/s), t = k·h",
+            Master::at(
+                callbacks,
+                Clock::Multiplying,
+                Vec::new(),
+                Some(OFF_GRID_SPEED),
+            ),
+        ),
+    ]
+}
+
+fn bench(c: &mut Criterion) {
+    let callbacks = callbacks();
+    let mut masters = masters(&callbacks);
+    for (name, master) in &mut masters {
+        c.bench_function(name, |b| b.iter(|| master.step()));
+    }
+    // The two ratios the issue asks for, in one line: each master's best of a few runs,
+    // the runs of the four taken in turn so that a change of load touches all of them
+    // (criterion's lines above give the spread).
+    let mut best = [f64::INFINITY; 5];
+    for _ in 0..5 {
+        for ((_, master), best) in masters.iter_mut().zip(&mut best) {
+            let start = Instant::now();
+            for _ in 0..STEPS {
+                master.step();
+            }
+            *best = best.min(start.elapsed().as_secs_f64() / STEPS as f64);
+        }
+    }
+    let [multiplying, adding, _, all, chunked] = best.map(|t| t * 1e9);
+    println!(
+        "fmi2DoStep 1 ms, best of 5 x {STEPS} steps: t = k·h {multiplying:.1} ns, t += h \
+         {adding:.1} ns ({:.2} x); with fmi2GetReal of all 20 outputs {all:.1} ns ({:.2} x the \
+         step alone); road by chunks {chunked:.1} ns ({:.2} x)",
+        adding / multiplying,
+        all / multiplying,
+        chunked / multiplying
+    );
+}
+
 /// Instruction counts instead of times: with `HALFCAR_COUNT=scenario:n` the binary runs n
-/// iterations of one scenario and exits, for `valgrind --tool=callgrind`, whose counts do
-/// not depend on the load of the machine. Two runs with different n give the cost of one
-/// iteration without the setup.
+/// iterations of one scenario (`step`: the t = k·h master; `get`: the same reading all 20
+/// outputs) and exits, for `valgrind --tool=callgrind`, whose counts do not depend on the
+/// load of the machine. Two runs with different n give the cost of one iteration without
+/// the setup.
 fn count(spec: &str) {
     let (scenario, n) = spec.split_once(':').expect("HALFCAR_COUNT=scenario:n");
     let n: u64 = n.parse().expect("a count of iterations");
-    let callbacks = callbacks();
-    let h = 1e-3;
-    let outputs = output_value_references();
-    let mut values = vec![0.0; outputs.len()];
-    unsafe {
-        let c = instance(&callbacks);
-        for step in 0..n {
-            let status = fmu::fmi2DoStep(c, step as f64 * h, h, 1);
-            if scenario == "get" {
-                fmu::fmi2GetReal(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr());
-            }
-            black_box((status, &values));
-        }
-        fmu::fmi2FreeInstance(c);
+    let reads = match scenario {
+        "step" => Vec::new(),
+        "get" => output_value_references(),
+        other => panic!("unknown scenario {other}: step or get"),
+    };
+    let mut master = Master::new(&callbacks(), Clock::Multiplying, reads);
+    for _ in 0..n {
+        master.step();
     }
 }
 
