@@ -62,7 +62,7 @@ fn instance(callbacks: &fmi2CallbackFunctions, speed: Option<f64>) -> fmi2Compon
             fmi2Status::fmi2OK
         );
         if let Some(speed) = speed {
-            let vr = parameter("road.speed");
+            let vr = fmu::variables::parameter_reference("road.speed").expect("a parameter");
             assert_eq!(
                 fmu::fmi2SetReal(instance, &raw const vr, 1, &raw const speed),
                 fmi2Status::fmi2OK
@@ -99,15 +99,6 @@ fn output_value_references() -> Vec<u32> {
                 .expect("an output")
         })
         .collect()
-}
-
-/// The value reference of the parameter `key`.
-fn parameter(key: &str) -> u32 {
-    let index = fmu::variables::fmu_parameters()
-        .iter()
-        .position(|p| p.key == key)
-        .expect("a parameter of the FMU");
-    fmu::variables::FIRST_PARAMETER + u32::try_from(index).expect("few parameters")
 }
 
 /// A speed at which the default 100 m road is not a whole number of 1 ms samples (100 m at

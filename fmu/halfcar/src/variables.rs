@@ -289,6 +289,13 @@ pub struct FmuParameter {
 /// references after the last one, so that every earlier parameter keeps its own.
 const APPENDED: [&str; 1] = ["road.nuMin"];
 
+/// The value reference of the parameter `key` (as the controller FMU's
+/// `parameter_reference`).
+pub fn parameter_reference(key: &str) -> Option<u32> {
+    let i = fmu_parameters().iter().position(|p| p.key == key)?;
+    Some(FIRST_PARAMETER + u32::try_from(i).ok()?)
+}
+
 /// Every parameter of the FMU: the core's vocabulary except the text parameter
 /// `road.profileFile` (an FMU reads no files), with `road.sampleInterval` after the road
 /// parameters (so that the value references of the first FMU stay where they were) and the

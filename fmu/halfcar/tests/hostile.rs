@@ -10,7 +10,7 @@ use common::Fmu;
 use fmi2_export::types::fmi2Status;
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
 use halfcar_fmu as fmu;
-use halfcar_fmu::variables::{FIRST_PARAMETER, fmu_parameters};
+use halfcar_fmu::variables::parameter_reference;
 
 impl Fmu {
     fn set_real(&mut self, key: &str, value: f64) -> fmi2Status {
@@ -49,8 +49,7 @@ impl Fmu {
 }
 
 fn parameter(key: &str) -> u32 {
-    FIRST_PARAMETER
-        + u32::try_from(fmu_parameters().iter().position(|p| p.key == key).unwrap()).unwrap()
+    parameter_reference(key).expect("a parameter of the FMU")
 }
 
 /// Runs `f`, which must finish within `limit`.

@@ -9,7 +9,7 @@ use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::{ControlLaw, Signal};
 use halfcar_fmu::HalfCar;
-use halfcar_fmu::variables::{FIRST_PARAMETER, Variable, fmu_parameters, output_signals};
+use halfcar_fmu::variables::{Variable, output_signals, parameter_reference};
 
 fn outputs(m: &HalfCar) -> Vec<f64> {
     output_signals()
@@ -27,7 +27,7 @@ fn expected_outputs(values: &[f64; halfcar_core::model::SIGNALS]) -> Vec<f64> {
 }
 
 fn parameter(key: &str) -> u32 {
-    FIRST_PARAMETER + fmu_parameters().iter().position(|p| p.key == key).unwrap() as u32
+    parameter_reference(key).expect("a parameter of the FMU")
 }
 
 #[test]
