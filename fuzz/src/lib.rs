@@ -9,8 +9,9 @@
 //! - [`fmi`]: random FMI 2.0 call sequences through the exported C functions of an FMU,
 //!   judged by the standard's allowed-call tables written out here independently of the
 //!   FMU's own state machine, and FMU state deserialisation fed mutated bytes.
-//! - [`isolate`]: the FMU targets' long runs in child processes, so that a segfault or an
-//!   abort is a finding with its case, not the end of the run.
+//! - [`isolate`]: the FMU targets' long runs in child processes, so that a segfault, an
+//!   abort or a child that stops answering (killed at the parent's deadline) is a finding
+//!   with its case, not the end of the run.
 //! - [`engine`]: the deterministic random source, the mutations (byte flips, splices,
 //!   numeric extremes, huge lengths), the corpus reader, and the runner that bounds every
 //!   case in time and counts cases, calls, crashes, hangs and wrong answers.

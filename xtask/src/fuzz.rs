@@ -8,7 +8,8 @@
 //! counts (cases, calls, crashes, hangs, wrong answers) and fails on any finding, with the
 //! case number that reproduces it. The FMU targets' tests run their cases in child
 //! processes here (`HALFCAR_FUZZ_ISOLATE=1`, read by `halfcar_fuzz::isolate`), so that a
-//! segfault or an abort in an FMU is reported with its case and the run goes on.
+//! segfault or an abort in an FMU is reported with its case and the run goes on, and a
+//! child that stops answering is killed and its case reported as a hang.
 //! Orchestration only: no fuzzing logic lives here.
 
 use std::process::Command;
