@@ -44,7 +44,8 @@ pub const CHILD_RANGE: &str = "HALFCAR_FUZZ_CHILD_RANGE";
 
 /// Cases of the first child. A child costs tens of milliseconds to start (the state
 /// targets run their corpus scripts first), so later batches are sized to take about
-/// [`CHILD_SECONDS`]; a crash costs two children per halving to bisect.
+/// [`CHILD_SECONDS`]; a crash costs two children per halving to bisect, and a hang as
+/// many, one of which runs to its deadline.
 pub const BATCH: u64 = 200;
 
 /// What a child's batch should take, once the first one has shown the target's speed.
@@ -186,8 +187,8 @@ struct Pace {
 
 /// How long the parent waits for a child of `cases` cases that has `left` seconds of the
 /// run to use (None: no time limit): twice the time expected at `pace` (a smaller child is
-/// expected to take as long as the measured one, whose time is mostly its start), plus one
-/// case limit, since the child's own watchdog reports a case only once it has run that
+/// allowed what the measured one took, since its start does not shrink with its cases),
+/// plus one case limit, since the child's own watchdog reports a case only once it has run that
 /// long, plus the margin. A child with a time limit starts no case after it, so it never
 /// needs more than that limit plus the same two.
 fn deadline(
