@@ -718,6 +718,11 @@ mod tests {
     fn a_stuck_child_is_killed(how: Block, test: &'static str, folder: &str) {
         const CASE: u64 = 6;
         let seed = 9;
+        let owner = if is_child() {
+            std::os::unix::process::parent_id()
+        } else {
+            std::process::id()
+        };
         let budget = Budget {
             first: 0,
             cases: 8,
@@ -725,7 +730,9 @@ mod tests {
             seed,
             only: None,
             case_limit: Duration::from_millis(200),
-            findings_dir: std::env::temp_dir().join(folder),
+            // One folder per parent, shared with its children (whose watchdog may write the
+            // same reproducer), so that runs of this test at the same time do not meet.
+            findings_dir: std::env::temp_dir().join(format!("{folder}-{owner}")),
         };
         // A child here takes tens of milliseconds: this margin keeps a busy machine from
         // passing for a hang, and the test short (three children are killed: the one of
@@ -744,12 +751,12 @@ mod tests {
             run_with(target, &budget, &isolation, true);
             return;
         }
-        // A reproducer left by an earlier run must not pass for this one's.
+        // A reproducer left by an earlier process of the same id must not pass for this one's.
         let _ = std::fs::remove_dir_all(&budget.findings_dir);
         // On a thread, so that a parent that waits for ever fails the test instead.
         let started = Instant::now();
         let (done, finished) = std::sync::mpsc::channel();
-        let parent = {
+        let runner = {
             let target = Arc::clone(&target);
             let budget = budget.clone();
             std::thread::spawn(move || {
@@ -759,7 +766,7 @@ mod tests {
         let report = finished
             .recv_timeout(Duration::from_secs(30))
             .expect("the parent ends within 30 s");
-        parent.join().unwrap();
+        runner.join().unwrap();
         println!("{}", report.summary());
         assert!(
             started.elapsed() < Duration::from_secs(20),
@@ -793,6 +800,7 @@ mod tests {
             )),
             "{summary}"
         );
+        let _ = std::fs::remove_dir_all(&budget.findings_dir);
     }
 
     /// A child stopped by a signal (its watchdog stopped with it) is killed at the
