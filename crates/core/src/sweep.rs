@@ -316,11 +316,33 @@ impl Sweep {
     /// design before it is done. `done` counts finished designs (for progress). Once
     /// `cancel` is set no design starts; the results handed over are then the first ones
     /// of the range, without a gap.
+    ///
+    /// A panic while a design is analysed reaches the caller as that panic, with its own
+    /// payload (after the designs in flight finished), so that the caller can say why.
     pub fn run(
         &self,
         range: Range<usize>,
         profiles: &Profiles,
         options: &SweepOptions,
+        cancel: &AtomicBool,
+        done: &AtomicUsize,
+        emit: impl FnMut(DesignResult),
+    ) -> Completion {
+        self.run_with(
+            range,
+            |index| self.evaluate(index, profiles, options),
+            cancel,
+            done,
+            emit,
+        )
+    }
+
+    /// [`Sweep::run`] with each design's result made by `evaluate` (the tests' analysis
+    /// that panics).
+    fn run_with(
+        &self,
+        range: Range<usize>,
+        evaluate: impl Fn(usize) -> DesignResult + Sync,
         cancel: &AtomicBool,
         done: &AtomicUsize,
         mut emit: impl FnMut(DesignResult),
@@ -332,8 +354,8 @@ impl Sweep {
         let (send, receive) = mpsc::channel::<DesignResult>();
         let mut expected = range.start;
         std::thread::scope(|scope| {
-            let (next, range) = (&next, range.clone());
-            scope.spawn(move || {
+            let (next, range, evaluate) = (&next, range.clone(), &evaluate);
+            let workers = scope.spawn(move || {
                 rayon::scope(|workers| {
                     for _ in 0..rayon::current_num_threads() {
                         let send = send.clone();
@@ -344,7 +366,7 @@ impl Sweep {
                                 if index >= range.end {
                                     break;
                                 }
-                                let result = self.evaluate(index, profiles, options);
+                                let result = evaluate(index);
                                 done.fetch_add(1, Ordering::Relaxed);
                                 if send.send(result).is_err() {
                                     break;
@@ -362,6 +384,11 @@ impl Sweep {
                     emit(result);
                     expected += 1;
                 }
+            }
+            // rayon hands a worker's panic to this thread; joined here, it goes on with its
+            // payload, where the scope would replace it by "a scoped thread panicked".
+            if let Err(panic) = workers.join() {
+                std::panic::resume_unwind(panic);
             }
         });
         if expected == range.end {
@@ -581,6 +608,32 @@ mod tests {
         );
         assert_eq!(completion, Completion::Cancelled { handed: 0 });
         assert_eq!(done.load(Ordering::Relaxed), 0);
+    }
+
+    #[test]
+    fn a_panic_in_a_design_reaches_the_caller_with_its_message() {
+        let s = sweep(&["front.damping=300:1500:50"]);
+        let mut handed = Vec::new();
+        let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            s.run_with(
+                0..s.len(),
+                |index| {
+                    assert!(index != 7, "design {index} panicked");
+                    s.evaluate(index, &Profiles::new(), &SweepOptions::default())
+                },
+                &AtomicBool::new(false),
+                &AtomicUsize::new(0),
+                |r| handed.push(r.index),
+            )
+        }));
+        let panic = run.expect_err("the panic reaches the caller");
+        assert_eq!(
+            panic.downcast_ref::<String>().map(String::as_str),
+            Some("design 7 panicked")
+        );
+        // What was handed over is a prefix that stops before the design that panicked.
+        assert!(handed.len() <= 7, "{handed:?}");
+        assert_eq!(handed, (0..handed.len()).collect::<Vec<_>>());
     }
 
     #[test]

@@ -19,7 +19,7 @@ use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 use ratatui::layout::Rect;
 
 use super::keys::{self, Decoder};
-use super::{Ansi16Backend, App, Effect, Msg, Results};
+use super::{Ansi16Backend, App, Effect, Msg, Results, study};
 use crate::load;
 
 /// Time between animation frames, and between two looks at a running study's results.
@@ -92,9 +92,15 @@ type Screen = Terminal<Ansi16Backend<io::Stdout>>;
 fn init() -> io::Result<Screen> {
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        // A panic of the analysis is caught by its thread and reported on the status line;
-        // the UI goes on, so the terminal must stay as it is.
-        if std::thread::current().name() == Some(ANALYSIS_THREAD) {
+        // A panic of the analysis or of the study is caught by its thread and reported on
+        // the status line or the Study screen; the UI goes on, so the terminal must stay as
+        // it is. A study's designs run on rayon's threads (nothing else in the UI does),
+        // whose panics reach the study's thread.
+        if matches!(
+            std::thread::current().name(),
+            Some(ANALYSIS_THREAD | study::STUDY_THREAD)
+        ) || rayon::current_thread_index().is_some()
+        {
             return;
         }
         ratatui::restore();
@@ -186,16 +192,12 @@ fn analyse_caught(request: Box<super::Analyse>, panic_mass: Option<f64>) -> Msg 
         let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
         Msg::Analysed { request, result }
     });
-    analysis.unwrap_or_else(|panic| {
-        let why = panic
-            .downcast_ref::<&str>()
-            .map(|s| (*s).to_string())
-            .or_else(|| panic.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "a panic without a message".into());
-        Msg::Analysed {
-            request: asked,
-            result: Err(format!("the analysis failed: {why}")),
-        }
+    analysis.unwrap_or_else(|panic| Msg::Analysed {
+        request: asked,
+        result: Err(format!(
+            "the analysis failed: {}",
+            study::panic_message(panic.as_ref())
+        )),
     })
 }
 

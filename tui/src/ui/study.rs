@@ -25,7 +25,7 @@ mod tests;
 use halfcar_core::Parameters;
 use halfcar_core::metrics::RideMetrics;
 use halfcar_core::params::{RoadSource, Value};
-use halfcar_core::sweep::{Completion, DesignResult, Level, Profiles, Sweep, SweepOptions};
+use halfcar_core::sweep::{DesignResult, Level, Profiles, Sweep, SweepOptions};
 use halfcar_core::vocabulary::RideRow;
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, MouseButton, MouseEvent, MouseEventKind};
@@ -33,7 +33,7 @@ use ratatui::layout::Rect;
 
 pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, numeric_keys};
 pub use heatmap::HeatMap;
-pub use worker::Worker;
+pub use worker::{Ended, STUDY_THREAD, Worker, panic_message};
 
 use super::bindings::{self, Action, Binding, Hint, Key, TYPING, hint};
 use super::screen::footer;
@@ -79,11 +79,11 @@ pub struct StudyView {
     options: SweepOptions,
     /// Its results so far, in design order (a prefix of the study).
     results: Vec<DesignResult>,
-    /// The run, while it goes on and after it ended (for its completion).
+    /// The run, while it goes on and after it ended (for how it ended).
     worker: Option<Worker>,
-    /// Progress and completion of the run as last seen: what a clone shows.
+    /// Progress and end of the run as last seen: what a clone shows.
     last_progress: Option<(usize, usize)>,
-    last_completion: Option<Completion>,
+    last_ended: Option<Ended>,
     /// Profile roads by file name, for a base that drives one.
     profiles: Profiles,
     /// Designs put in force before each adoption, the latest last.
@@ -106,7 +106,7 @@ impl StudyView {
             results: Vec::new(),
             worker: None,
             last_progress: None,
-            last_completion: None,
+            last_ended: None,
             profiles: Profiles::new(),
             undo: Vec::new(),
             status: None,
@@ -122,6 +122,16 @@ impl StudyView {
     /// Starts the form's study around `params`, cancelling a running one. Returns false
     /// (with the reason in [`StudyView::status`]) when the form is not valid.
     pub fn start(&mut self, params: &Parameters) -> bool {
+        self.launch(params, Worker::start)
+    }
+
+    /// As [`StudyView::start`], with the run's worker made by `spawn` (a test's worker
+    /// that panics, [`Worker::start_panicking_at`]).
+    fn launch(
+        &mut self,
+        params: &Parameters,
+        spawn: impl FnOnce(Sweep, Profiles, SweepOptions) -> Worker,
+    ) -> bool {
         self.form.validate();
         if let Some(reason) = self.form.error() {
             self.status = Some(reason.to_string());
@@ -156,8 +166,8 @@ impl StudyView {
         ));
         self.results.clear();
         self.last_progress = None;
-        self.last_completion = None;
-        self.worker = Some(Worker::start(
+        self.last_ended = None;
+        self.worker = Some(spawn(
             sweep.clone(),
             self.profiles.clone(),
             self.options.clone(),
@@ -178,7 +188,7 @@ impl StudyView {
         let changed = !new.is_empty() || (was_running && worker.ended().is_some());
         self.results.extend(new);
         self.last_progress = self.progress();
-        self.last_completion = self.completion();
+        self.last_ended = self.ended();
         changed
     }
 
@@ -189,7 +199,7 @@ impl StudyView {
             self.results.extend(rest);
         }
         self.last_progress = self.progress();
-        self.last_completion = self.completion();
+        self.last_ended = self.ended();
     }
 
     /// Whether a study is running: the host keeps its tick going while it is.
@@ -211,12 +221,13 @@ impl StudyView {
             .or(self.last_progress)
     }
 
-    /// How the last run ended, once it has.
-    pub fn completion(&self) -> Option<Completion> {
+    /// How the last run ended (completed, cancelled or failed), once it has.
+    pub fn ended(&self) -> Option<Ended> {
         self.worker
             .as_ref()
             .and_then(Worker::ended)
-            .or(self.last_completion)
+            .cloned()
+            .or_else(|| self.last_ended.clone())
     }
 
     /// The study of the results held.
@@ -462,7 +473,7 @@ impl Clone for StudyView {
             results: self.results.clone(),
             worker: None,
             last_progress: self.progress(),
-            last_completion: self.completion(),
+            last_ended: self.ended(),
             profiles: self.profiles.clone(),
             undo: self.undo.clone(),
             status: self.status.clone(),

@@ -1626,8 +1626,10 @@ fn esc_cancels_a_running_study_and_q_quits_while_it_runs() {
     // Esc went to the study: the status line stays.
     assert!(app.status.is_some());
     tick_until_the_study_ends(&mut app);
-    let Some(halfcar_core::sweep::Completion::Cancelled { handed }) = app.study.completion() else {
-        panic!("{:?}", app.study.completion());
+    let Some(study::Ended::Completed(halfcar_core::sweep::Completion::Cancelled { handed })) =
+        app.study.ended()
+    else {
+        panic!("{:?}", app.study.ended());
     };
     assert!(handed < 160_000);
     assert!(screen(&app, 80, 24).contains("cancelled"));

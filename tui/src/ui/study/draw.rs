@@ -4,7 +4,7 @@
 
 use halfcar_core::Parameters;
 use halfcar_core::params::{Value, spec};
-use halfcar_core::sweep::{DesignResult, Sweep, non_dominated};
+use halfcar_core::sweep::{Completion, DesignResult, Sweep, non_dominated};
 use halfcar_core::vocabulary::{RIDE_ROWS, RideRow, si_symbol};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -15,7 +15,7 @@ use super::super::plot::{Axis, Mark, Plot, PlotWidget, Series, finite_range};
 use super::super::{Options, Theme};
 use super::form::{Field, metric_index};
 use super::heatmap::{self, HeatMap, short};
-use super::{StudyView, View, current_cell, level_counts, level_value, metrics, shown};
+use super::{Ended, StudyView, View, current_cell, level_counts, level_value, metrics, shown};
 
 /// The metrics of the Pareto chart: comfort against road holding.
 const PARETO_X: &str = "weighted_acceleration_rms_m_s2";
@@ -275,15 +275,8 @@ fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
         lines.push(Line::styled("no design under the cursor yet", theme.dim()));
     }
     lines.push(Line::from(""));
-    if let Some((done, total)) = view.progress() {
-        let state = match view.completion() {
-            None => format!("running: {done} of {total} designs"),
-            Some(halfcar_core::sweep::Completion::Complete) => format!("{total} designs done"),
-            Some(halfcar_core::sweep::Completion::Cancelled { handed }) => {
-                format!("cancelled: {handed} of {total} designs")
-            }
-        };
-        lines.push(Line::styled(state, theme.text()));
+    if let Some(line) = progress_line(view, theme) {
+        lines.push(line);
     }
     if view.undo_depth() > 0 {
         lines.push(Line::styled(
@@ -303,6 +296,27 @@ fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
             .wrap(ratatui::widgets::Wrap { trim: true }),
         area,
     );
+}
+
+/// How far the run got, or how it ended: running, done, cancelled or failed (with the
+/// panic's message, in the error style: the map is partial and nobody stopped it).
+fn progress_line(view: &StudyView, theme: Theme) -> Option<Line<'static>> {
+    let (done, total) = view.progress()?;
+    let (state, style) = match view.ended() {
+        None => (format!("running: {done} of {total} designs"), theme.text()),
+        Some(Ended::Completed(Completion::Complete)) => {
+            (format!("{total} designs done"), theme.text())
+        }
+        Some(Ended::Completed(Completion::Cancelled { handed })) => (
+            format!("cancelled: {handed} of {total} designs"),
+            theme.text(),
+        ),
+        Some(Ended::Failed { handed, message }) => (
+            format!("study failed after {handed} of {total} designs: {message}"),
+            theme.error(),
+        ),
+    };
+    Some(Line::styled(state, style))
 }
 
 /// A row's value of a design with its unit, as the vocabulary formats it.

@@ -6,6 +6,7 @@ use std::sync::atomic::AtomicBool;
 
 use clap::Parser as _;
 use halfcar_core::Parameters;
+use halfcar_core::sweep::Completion;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -216,15 +217,15 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
     assert!(view.cancel());
     view.wait();
     assert!(!view.is_running());
-    let Some(Completion::Cancelled { handed }) = view.completion() else {
-        panic!("{:?}", view.completion());
+    let Some(Ended::Completed(Completion::Cancelled { handed })) = view.ended() else {
+        panic!("{:?}", view.ended());
     };
     assert_eq!(view.results().len(), handed);
     assert!(handed < 160_000);
     // A clone is a snapshot: what arrived, and how the run ended, without the run.
     let snapshot = view.clone();
     assert!(!snapshot.is_running());
-    assert_eq!(snapshot.completion(), view.completion());
+    assert_eq!(snapshot.ended(), view.ended());
     assert_eq!(snapshot.results().len(), handed);
     assert_eq!(
         screen(&snapshot, &params, plain(), (80, 24)),
@@ -235,8 +236,39 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
     view.form.second.as_mut().unwrap().text = "500:2500:2".into();
     assert!(view.start(&params));
     view.wait();
-    assert_eq!(view.completion(), Some(Completion::Complete));
+    assert_eq!(view.ended(), Some(Ended::Completed(Completion::Complete)));
     assert_eq!(view.results().len(), 4);
+}
+
+/// A study whose run panics says that it failed, with the panic's message, where a
+/// cancelled one says "cancelled": the user did not stop it, and the map is partial. The
+/// designs that arrived before the panic stay shown.
+#[test]
+fn a_study_whose_run_panics_says_it_failed_and_keeps_what_arrived() {
+    let params = Parameters::default();
+    let mut view = StudyView::new(&params);
+    view.form.first.text = "500:2500:5".into();
+    view.form.second.as_mut().unwrap().text = "500:2500:5".into();
+    assert!(view.launch(&params, |sweep, profiles, options| {
+        Worker::start_panicking_at(sweep, profiles, options, 12)
+    }));
+    view.wait();
+    assert!(!view.is_running());
+    assert_eq!(
+        view.ended(),
+        Some(Ended::Failed {
+            handed: 12,
+            message: worker::TEST_PANIC_MESSAGE.into(),
+        })
+    );
+    assert_eq!(view.results().len(), 12);
+    let text = screen(&view, &params, plain(), (80, 24));
+    assert!(!text.contains("cancelled"), "{text}");
+    insta::with_settings!({ snapshot_path => "../snapshots" }, {
+        insta::assert_snapshot!("study_failed_80x24", text);
+    });
+    // A clone (what a snapshot of the app holds) says the same.
+    assert_eq!(view.clone().ended(), view.ended());
 }
 
 /// The CSV `halfcar sweep --csv` writes, through the CLI's own parsing and run.

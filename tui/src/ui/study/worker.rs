@@ -3,18 +3,46 @@
 //! UI drains it with [`Worker::poll`] on each tick. Cancelling sets the run's flag: no
 //! design starts after it, the ones in flight finish and are still handed over.
 //!
+//! A panic of the run is caught on the worker's thread and ends it as [`Ended::Failed`]
+//! with the panic's message, so that the screen says the study failed (not that it was
+//! cancelled) while the designs that arrived stay shown.
+//!
 //! The worker never touches the terminal and holds no UI state.
 
+use std::any::Any;
+use std::panic::AssertUnwindSafe;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc::{self, Receiver, TryRecvError};
 
 use halfcar_core::sweep::{Completion, DesignResult, Profiles, Sweep, SweepOptions};
 
+/// The name of the worker's thread (the terminal's panic hook leaves a panic there alone:
+/// the worker catches it and the UI goes on).
+pub const STUDY_THREAD: &str = "study";
+
+/// The panic message of the test hook of [`Worker::start_panicking_at`].
+pub const TEST_PANIC_MESSAGE: &str = "the study's test hook panicked";
+
+/// How a run ended, as the UI tells it. The core's [`Completion`] knows nothing of threads;
+/// a panic is the worker's to report.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Ended {
+    /// The sweep returned: every design, or the prefix before a cancel.
+    Completed(Completion),
+    /// The run panicked after the first `handed` designs had been handed over.
+    Failed {
+        /// How many results arrived before the panic.
+        handed: usize,
+        /// The panic's message.
+        message: String,
+    },
+}
+
 /// What the worker thread sends.
 enum Message {
     Design(Box<DesignResult>),
-    Ended(Completion),
+    Ended(Ended),
 }
 
 /// A running (or ended) study.
@@ -23,39 +51,86 @@ pub struct Worker {
     done: Arc<AtomicUsize>,
     total: usize,
     receive: Receiver<Message>,
-    ended: Option<Completion>,
+    /// Results received so far (what a failure reports as handed over).
+    received: usize,
+    ended: Option<Ended>,
 }
 
 impl Worker {
     /// Starts analysing every design of `sweep`.
     pub fn start(sweep: Sweep, profiles: Profiles, options: SweepOptions) -> Self {
+        Self::spawn(sweep, profiles, options, None)
+    }
+
+    /// As [`Worker::start`], but the hand-over of design `index` panics with
+    /// [`TEST_PANIC_MESSAGE`]: no input is known that makes a design's analysis panic, and
+    /// without this the failure path could not be exercised.
+    #[cfg(test)]
+    pub fn start_panicking_at(
+        sweep: Sweep,
+        profiles: Profiles,
+        options: SweepOptions,
+        index: usize,
+    ) -> Self {
+        Self::spawn(sweep, profiles, options, Some(index))
+    }
+
+    /// Starts the thread; `panic_at` is the test hook (None outside tests).
+    fn spawn(
+        sweep: Sweep,
+        profiles: Profiles,
+        options: SweepOptions,
+        panic_at: Option<usize>,
+    ) -> Self {
         let cancel = Arc::new(AtomicBool::new(false));
         let done = Arc::new(AtomicUsize::new(0));
         let (send, receive) = mpsc::channel();
         let total = sweep.len();
         let (thread_cancel, thread_done) = (Arc::clone(&cancel), Arc::clone(&done));
-        std::thread::spawn(move || {
-            let completion = sweep.run(
-                0..sweep.len(),
-                &profiles,
-                &options,
-                &thread_cancel,
-                &thread_done,
-                |result| {
-                    // Nobody listens any more (the view started another study): stop.
-                    if send.send(Message::Design(Box::new(result))).is_err() {
-                        thread_cancel.store(true, Ordering::Relaxed);
-                    }
-                },
-            );
-            let _ = send.send(Message::Ended(completion));
+        let started = std::thread::Builder::new()
+            .name(STUDY_THREAD.into())
+            .spawn(move || {
+                let mut handed = 0;
+                // The closure's state (a counter, a sender, the sweep) is not used again
+                // after a panic except to report it, so no broken invariant can be seen.
+                let run = std::panic::catch_unwind(AssertUnwindSafe(|| {
+                    sweep.run(
+                        0..sweep.len(),
+                        &profiles,
+                        &options,
+                        &thread_cancel,
+                        &thread_done,
+                        |result| {
+                            assert!(panic_at != Some(result.index), "{TEST_PANIC_MESSAGE}");
+                            handed += 1;
+                            // Nobody listens any more (the view started another study):
+                            // stop.
+                            if send.send(Message::Design(Box::new(result))).is_err() {
+                                thread_cancel.store(true, Ordering::Relaxed);
+                            }
+                        },
+                    )
+                }));
+                let ended = match run {
+                    Ok(completion) => Ended::Completed(completion),
+                    Err(panic) => Ended::Failed {
+                        handed,
+                        message: panic_message(panic.as_ref()),
+                    },
+                };
+                let _ = send.send(Message::Ended(ended));
+            });
+        let ended = started.err().map(|e| Ended::Failed {
+            handed: 0,
+            message: format!("cannot start the study's thread: {e}"),
         });
         Self {
             cancel,
             done,
             total,
             receive,
-            ended: None,
+            received: 0,
+            ended,
         }
     }
 
@@ -67,18 +142,11 @@ impl Worker {
     /// The results that arrived since the last call, in design order.
     pub fn poll(&mut self) -> Vec<DesignResult> {
         let mut results = Vec::new();
-        loop {
+        while self.ended.is_none() {
             match self.receive.try_recv() {
-                Ok(Message::Design(r)) => results.push(*r),
-                Ok(Message::Ended(c)) => self.ended = Some(c),
+                Ok(message) => self.take(message, &mut results),
                 Err(TryRecvError::Empty) => break,
-                Err(TryRecvError::Disconnected) => {
-                    // The thread ended without its last word: it panicked. What arrived
-                    // stands; the run counts as cancelled there.
-                    self.ended
-                        .get_or_insert(Completion::Cancelled { handed: 0 });
-                    break;
-                }
+                Err(TryRecvError::Disconnected) => self.lost(),
             }
         }
         results
@@ -89,14 +157,31 @@ impl Worker {
         let mut results = Vec::new();
         while self.ended.is_none() {
             match self.receive.recv() {
-                Ok(Message::Design(r)) => results.push(*r),
-                Ok(Message::Ended(c)) => self.ended = Some(c),
-                Err(_) => {
-                    self.ended = Some(Completion::Cancelled { handed: 0 });
-                }
+                Ok(message) => self.take(message, &mut results),
+                Err(_) => self.lost(),
             }
         }
         results
+    }
+
+    /// Files one message of the thread.
+    fn take(&mut self, message: Message, results: &mut Vec<DesignResult>) {
+        match message {
+            Message::Design(r) => {
+                self.received += 1;
+                results.push(*r);
+            }
+            Message::Ended(ended) => self.ended = Some(ended),
+        }
+    }
+
+    /// The thread ended without its last word, which only a panic past the catch (one in
+    /// dropping the panic's payload) can do: a failure all the same, never a cancel.
+    fn lost(&mut self) {
+        self.ended = Some(Ended::Failed {
+            handed: self.received,
+            message: "the study's thread ended without a word".into(),
+        });
     }
 
     /// Designs finished so far (some may still be on their way through the channel).
@@ -110,9 +195,18 @@ impl Worker {
     }
 
     /// How the run ended, once it has.
-    pub fn ended(&self) -> Option<Completion> {
-        self.ended
+    pub fn ended(&self) -> Option<&Ended> {
+        self.ended.as_ref()
     }
+}
+
+/// The text of a panic's payload (a `&str` or a `String` for `panic!` with a message).
+pub fn panic_message(panic: &(dyn Any + Send)) -> String {
+    panic
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic without a message".into())
 }
 
 impl std::fmt::Debug for Worker {
@@ -144,7 +238,10 @@ mod tests {
         let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default());
         let mut results = worker.poll();
         results.extend(worker.wait());
-        assert_eq!(worker.ended(), Some(Completion::Complete));
+        assert_eq!(
+            worker.ended(),
+            Some(&Ended::Completed(Completion::Complete))
+        );
         let indices: Vec<usize> = results.iter().map(|r| r.index).collect();
         assert_eq!(indices, (0..7).collect::<Vec<_>>());
         assert_eq!(worker.done(), 7);
@@ -156,11 +253,44 @@ mod tests {
         let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default());
         worker.cancel();
         let results = worker.wait();
-        let Some(Completion::Cancelled { handed }) = worker.ended() else {
+        let Some(Ended::Completed(Completion::Cancelled { handed })) = worker.ended() else {
             panic!("{:?}", worker.ended());
         };
-        assert_eq!(handed, results.len());
-        assert!(handed < 5000);
+        assert_eq!(*handed, results.len());
+        assert!(*handed < 5000);
         assert!(results.iter().enumerate().all(|(i, r)| r.index == i));
+    }
+
+    /// A panic on the worker's thread is a failure with its message, not a cancel, and
+    /// the designs before it still arrive.
+    #[test]
+    fn a_panicking_run_fails_with_the_panics_message_after_its_prefix() {
+        let sweep = Sweep::parse(Parameters::default(), &["front.damping=500:2000:9"]).unwrap();
+        let mut worker =
+            Worker::start_panicking_at(sweep, Profiles::new(), SweepOptions::default(), 4);
+        let mut results = worker.poll();
+        results.extend(worker.wait());
+        assert_eq!(
+            worker.ended(),
+            Some(&Ended::Failed {
+                handed: 4,
+                message: TEST_PANIC_MESSAGE.into(),
+            })
+        );
+        let indices: Vec<usize> = results.iter().map(|r| r.index).collect();
+        assert_eq!(indices, [0, 1, 2, 3]);
+        // Polling after the end changes nothing.
+        assert!(worker.poll().is_empty());
+        assert!(matches!(worker.ended(), Some(Ended::Failed { .. })));
+    }
+
+    #[test]
+    fn a_panics_message_is_its_text_whatever_its_payload() {
+        let text = std::panic::catch_unwind(|| panic!("plain")).unwrap_err();
+        assert_eq!(panic_message(text.as_ref()), "plain");
+        let formatted = std::panic::catch_unwind(|| panic!("{} {}", "made", 2)).unwrap_err();
+        assert_eq!(panic_message(formatted.as_ref()), "made 2");
+        let other = std::panic::catch_unwind(|| std::panic::panic_any(7_u8)).unwrap_err();
+        assert_eq!(panic_message(other.as_ref()), "a panic without a message");
     }
 }
