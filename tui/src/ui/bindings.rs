@@ -379,17 +379,21 @@ pub const GLOBAL: &[Binding] = &[
         what: "clear the status line, stop a study",
         hint: None,
     },
-    Binding {
-        keys: &[(Key::Char('?'), Action::OpenHelp)],
-        what: "this help",
-        hint: Some(hint(&[Key::Char('?')], "", "help")),
-    },
+    OPEN_HELP,
     Binding {
         keys: &[(Key::Char('q'), Action::Quit)],
         what: "quit",
         hint: Some(hint(&[Key::Char('q')], "", "quit")),
     },
 ];
+
+/// `?`: the help of what is open, on every screen and in a screen's dialog (the Study
+/// form), so that the README lists it once.
+pub const OPEN_HELP: Binding = Binding {
+    keys: &[(Key::Char('?'), Action::OpenHelp)],
+    what: "this help",
+    hint: Some(hint(&[Key::Char('?')], "", "help")),
+};
 
 /// The global actions the footer always ends with, after the screen's own hints.
 pub const FOOTER_END: [Action; 3] = [Action::Export, Action::OpenHelp, Action::Quit];

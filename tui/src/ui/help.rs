@@ -1,5 +1,8 @@
 //! The `?` overlay, written from the key declaration (`bindings`): the current screen's
-//! own keys, the keys of every screen, and the keys while typing.
+//! own keys, the keys of every screen, and the keys while typing; over a screen's open
+//! dialog (the Study form, which takes every key), that dialog's keys instead, which are
+//! the only ones that work there. Each view then fits the 19 rows an 80×24 terminal gives
+//! it, where all of them together would not.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -12,8 +15,15 @@ use super::bindings::{ANYWHERE, Binding, GLOBAL, TYPING};
 /// Width of the keys column.
 const KEYS_WIDTH: usize = 16;
 
-/// The overlay's sections for `app`'s screen: a title and its bindings each.
+/// The overlay's sections for `app`'s screen, or for its dialog while that is open: a
+/// title and its bindings each.
 pub fn sections(app: &App) -> Vec<(&'static str, Vec<Binding>)> {
+    let view = app.screen.view();
+    if let Some((name, dialog)) = view.dialog()
+        && view.dialog_open(app)
+    {
+        return vec![(name, dialog.to_vec()), ("Anywhere", ANYWHERE.to_vec())];
+    }
     let everywhere: Vec<Binding> = GLOBAL.iter().chain(ANYWHERE).copied().collect();
     vec![
         (app.screen.title(), app.screen.view().bindings().to_vec()),

@@ -92,8 +92,9 @@ pub trait View: Sync {
     }
 
     /// The name and keys of a dialog the screen can open (the Study form), which while
-    /// open takes every key but Ctrl-C, as the field editor does. Declared whether or not it
-    /// is open, for the README's key table.
+    /// open takes every key but Ctrl-C, as the field editor does (a dialog that declares
+    /// [`bindings::OPEN_HELP`] opens the help, which then lists the dialog's keys). Declared
+    /// whether or not it is open, for the README's key table and the help.
     fn dialog(&self) -> Option<(&'static str, &'static [Binding])> {
         None
     }

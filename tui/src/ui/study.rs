@@ -590,7 +590,8 @@ pub const BINDINGS: &[Binding] = &[
 ];
 
 /// The keys while the study's form is open: it takes every key but Ctrl-C, as the field
-/// editor does, so that a `q` or a `1` is typed into a range.
+/// editor does, so that a `q` or a `1` is typed into a range, and `?`, which no range or
+/// limit holds: the help then shows these keys.
 pub const FORM_BINDINGS: &[Binding] = &[
     Binding {
         keys: &[(Key::Up, Action::Up), (Key::Down, Action::Down)],
@@ -605,6 +606,8 @@ pub const FORM_BINDINGS: &[Binding] = &[
         what: "choose a key or a metric",
         hint: Some(hint(&[Key::Left, Key::Right], "", "choose")),
     },
+    // Before the typing, which would take the `?` as text.
+    bindings::OPEN_HELP,
     // Typing as in any field: one binding, so that the README lists it once.
     TYPING[2],
     Binding {
@@ -644,7 +647,15 @@ impl ScreenView for Study {
     fn hints(&self, app: &App) -> Vec<Hint> {
         let study = &app.study;
         if study.is_editing() {
-            return bindings::hints(FORM_BINDINGS);
+            // `?` is declared before the typing that would take it, and offered last, as
+            // on every screen.
+            let mut own: Vec<Hint> = FORM_BINDINGS
+                .iter()
+                .filter(|b| **b != bindings::OPEN_HELP)
+                .filter_map(|b| b.hint)
+                .collect();
+            own.extend(bindings::OPEN_HELP.hint);
+            return own;
         }
         let mut own = Vec::new();
         for binding in BINDINGS {
@@ -688,6 +699,12 @@ impl ScreenView for Study {
     }
 
     fn dialog_update(&self, app: &mut App, action: Action, key: KeyEvent) -> Outcome {
+        // The help is the App's; over the open form it shows the form's keys
+        // (`help::sections`), and closing it returns to the form.
+        if action == Action::OpenHelp {
+            app.help = true;
+            return Outcome::DONE;
+        }
         let typed = match key.code {
             KeyCode::Char(c) => Some(c),
             _ => None,

@@ -1075,37 +1075,79 @@ fn the_number_keys_follow_the_tab_list() {
     assert_eq!(app.screen, *Screen::ALL.last().unwrap(), "no such screen");
 }
 
-/// What a new screen must keep: its help and footer fit the smallest terminal.
+/// What a new screen must keep: its help and footer fit the smallest terminal, with its
+/// dialog closed and open (the help then shows the dialog's keys).
 #[test]
 fn help_and_footer_fit_80x24_on_every_screen() {
     for &screen in Screen::ALL {
         let mut app = app();
         app.screen = screen;
-        let footer = app
-            .hints()
-            .iter()
-            .map(|h| h.label().chars().count() + h.word.chars().count() + 3)
-            .sum::<usize>()
-            // The last hint's two spaces of separation are not needed.
-            - 2;
-        assert!(
-            footer <= 80,
-            "{}: footer of {footer} columns",
-            screen.title()
-        );
-        let rows: usize = help::sections(&app)
-            .iter()
-            .filter(|(_, b)| !b.is_empty())
-            .map(|(_, b)| 1 + b.len())
-            .sum();
-        // 24 rows less tabs, status, footer and the overlay's border.
-        assert!(rows <= 19, "{}: help of {rows} rows", screen.title());
-        keys(&mut app, "?");
-        let text = screen_text(&app, 80, 24);
-        for (_, bindings) in help::sections(&app) {
-            for binding in bindings {
-                assert!(text.contains(binding.what), "{}\n{text}", binding.what);
-            }
+        help_and_footer_fit_80x24(&mut app, screen.title());
+        if let Some((name, _)) = screen.view().dialog() {
+            // The Study form is the one dialog of a screen; it opens with f.
+            let mut app = self::app();
+            app.screen = screen;
+            keys(&mut app, "f");
+            assert!(screen.view().dialog_open(&app), "{name}");
+            help_and_footer_fit_80x24(&mut app, name);
+        }
+    }
+}
+
+/// The footer of `app` as it is and its help (opened with `?`) fit 80×24, and the help
+/// shows every binding of its sections.
+fn help_and_footer_fit_80x24(app: &mut App, name: &str) {
+    let footer = app
+        .hints()
+        .iter()
+        .map(|h| h.label().chars().count() + h.word.chars().count() + 3)
+        .sum::<usize>()
+        // The last hint's two spaces of separation are not needed.
+        - 2;
+    assert!(footer <= 80, "{name}: footer of {footer} columns");
+    let rows: usize = help::sections(app)
+        .iter()
+        .filter(|(_, b)| !b.is_empty())
+        .map(|(_, b)| 1 + b.len())
+        .sum();
+    // 24 rows less tabs, status, footer and the overlay's border.
+    assert!(rows <= 19, "{name}: help of {rows} rows");
+    keys(app, "?");
+    assert!(app.help, "{name}: ? opens the help");
+    let text = screen_text(app, 80, 24);
+    for (_, bindings) in help::sections(app) {
+        for binding in bindings {
+            assert!(text.contains(binding.what), "{}\n{text}", binding.what);
+        }
+    }
+}
+
+/// Every declared binding but the help's own (which its footer shows) is in the help of
+/// some screen, with its dialog closed or open: none was left out to make a view fit.
+#[test]
+fn every_declared_binding_is_in_some_help() {
+    let mut shown: Vec<bindings::Binding> = Vec::new();
+    for &screen in Screen::ALL {
+        let mut app = app();
+        app.screen = screen;
+        shown.extend(help::sections(&app).into_iter().flat_map(|(_, b)| b));
+        if screen.view().dialog().is_some() {
+            keys(&mut app, "f");
+            assert!(screen.view().dialog_open(&app), "{}", screen.title());
+            shown.extend(help::sections(&app).into_iter().flat_map(|(_, b)| b));
+        }
+    }
+    for context in bindings::contexts() {
+        if context == bindings::Context::Help {
+            continue;
+        }
+        for binding in context.bindings() {
+            assert!(
+                shown.contains(binding),
+                "{} ({}) is in no help",
+                binding.what,
+                context.name()
+            );
         }
     }
 }
@@ -1522,6 +1564,15 @@ fn the_study_screen_with_two_keys_one_key_and_the_pareto_chart() {
     // The form open: its own keys in the footer, the field being edited marked.
     keys(&mut app, "<Esc>f<Down>");
     insta::assert_snapshot!("study_form_80x24", screen(&app, 80, 24));
+    // `?` in the form is its help, not typed: the form's keys, which the screen's help
+    // above has no room for. Closing it returns to the form, the field still edited.
+    let range = app.study.form.first.text.clone();
+    keys(&mut app, "?");
+    assert!(app.help && app.study.is_editing());
+    assert_eq!(app.study.form.first.text, range);
+    insta::assert_snapshot!("study_form_help_80x24", screen(&app, 80, 24));
+    keys(&mut app, "<Esc>");
+    assert!(!app.help && app.study.is_editing());
     keys(&mut app, "<Esc>");
     assert!(!app.study.is_editing() && !app.help);
     app.study.form.first.text = "500:2500:25".into();
