@@ -2,8 +2,8 @@
 //! read back through a vt100 parser: switch screens, edit a value, read the results, quit;
 //! `halfcar sweep`'s progress bar on a terminal's stderr; Esc answered at once after a long
 //! paste; the terminal given back after a panic, and a panic of the analysis reported while
-//! the UI goes on; a Study screen sweep cancelled with Esc,
-//! and `q` answered while one runs.
+//! the UI goes on; a Study screen sweep cancelled with Esc, `q` answered while one runs,
+//! and a study's panic reported as a failure with the terminal kept.
 
 use std::io::{Read, Write};
 use std::sync::mpsc;
@@ -551,6 +551,53 @@ fn a_panic_of_the_analysis_is_reported_and_the_ui_goes_on() {
         mass_row(&applied).contains("sprung mass 1600 kg"),
         "{applied}"
     );
+    press(b"q");
+    assert!(exit_status(&mut child, wait).success());
+}
+
+/// A panic of a study (the test mass of HALFCAR_TEST_PANIC_MASS, here one level of the
+/// sprung mass) is reported on the Study screen as a failure with its message, not as a
+/// cancel; the terminal stays the UI's (the panic hook leaves the study's thread alone:
+/// no leaving of the alternate screen, no message printed over the UI), and keys are
+/// still answered.
+#[test]
+fn a_panic_of_a_study_is_reported_as_a_failure_and_the_ui_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.env("HALFCAR_TEST_PANIC_MASS", "1234");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(30);
+    let mut press = |bytes: &[u8]| {
+        keys.write_all(bytes).unwrap();
+        keys.flush().unwrap();
+    };
+    screen.wait_for("sprung mass", wait);
+    press(b"7");
+    screen.wait_for("Press g to run", wait);
+    // The first key from front.damping back to body.mass (the first of the parameters).
+    press(b"f");
+    press(&b"\x1b[D".repeat(10));
+    screen.wait_for("x body.mass", wait);
+    let before = screen.raw.len();
+    // 1000 and 1234 kg, each with the 25 rear dampings: the 26th design panics.
+    press(b"\x1b[B\x151000:1234:2\r");
+    let failed = screen.wait_for("study failed after 25 of 50", wait);
+    assert!(failed.contains("HALFCAR_TEST_PANIC_MASS:"), "{failed}");
+    assert!(!failed.contains("cancelled"), "{failed}");
+    let written = String::from_utf8_lossy(&screen.raw[before..]).into_owned();
+    assert!(
+        !written.contains("\x1b[?1049l"),
+        "the alternate screen was left"
+    );
+    assert!(
+        !written.contains("panicked at"),
+        "a panic message was printed"
+    );
+    press(b"1");
+    screen.wait_for("sprung mass", wait);
     press(b"q");
     assert!(exit_status(&mut child, wait).success());
 }

@@ -37,10 +37,12 @@ pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 /// The environment variable of the test of the analysis thread's panic path
 /// (`tui/tests/pty.rs`): when it holds a sprung mass in kg, the analysis of a set with
 /// exactly that body mass panics, so that the test can see the panic reported on the status
-/// line and the UI go on. No input is known that makes the analysis panic, so without it
-/// the path could not be exercised. It is read once, when the analysis thread starts, and
-/// it takes an exact number in an environment variable nobody sets in use: it cannot be
-/// triggered by accident, and costs one comparison per analysis otherwise.
+/// line and the UI go on; so does the hand-over of a study's design of that mass, which
+/// the Study screen then reports as failed. No input is known that makes the analysis or a
+/// study panic, so without it the paths could not be exercised. It is read once, when the
+/// UI starts, and it takes an exact number in an environment variable nobody sets in use:
+/// it cannot be triggered by accident, and costs one comparison per analysis or design
+/// otherwise.
 pub const TEST_PANIC_MASS: &str = "HALFCAR_TEST_PANIC_MASS";
 
 /// The panic message of the [`TEST_PANIC_MASS`] hook.
@@ -124,6 +126,7 @@ pub fn run(app: &mut App) -> io::Result<()> {
             return Err(e);
         }
     };
+    app.study.set_test_panic_mass(test_panic_mass());
     let mouse = app.options.mouse;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture)?;

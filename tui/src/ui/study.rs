@@ -90,6 +90,8 @@ pub struct StudyView {
     undo: Vec<Parameters>,
     /// A one-line note: why a run did not start, what `u` did.
     pub status: Option<String>,
+    /// The test hook of a run's panic (`panic_mass` of [`Worker::start`]); None in use.
+    test_panic_mass: Option<f64>,
 }
 
 impl StudyView {
@@ -110,7 +112,15 @@ impl StudyView {
             profiles: Profiles::new(),
             undo: Vec::new(),
             status: None,
+            test_panic_mass: None,
         }
+    }
+
+    /// Sets the test hook of a run's panic: the hand-over of a design with exactly this
+    /// sprung mass panics (`HALFCAR_TEST_PANIC_MASS`, which `ui::io` reads; nobody sets it
+    /// in use).
+    pub fn set_test_panic_mass(&mut self, mass: Option<f64>) {
+        self.test_panic_mass = mass;
     }
 
     /// The samples of profile roads the base may drive, by `road.profileFile` value (the
@@ -122,16 +132,6 @@ impl StudyView {
     /// Starts the form's study around `params`, cancelling a running one. Returns false
     /// (with the reason in [`StudyView::status`]) when the form is not valid.
     pub fn start(&mut self, params: &Parameters) -> bool {
-        self.launch(params, Worker::start)
-    }
-
-    /// As [`StudyView::start`], with the run's worker made by `spawn` (a test's worker
-    /// that panics, [`Worker::start_panicking_at`]).
-    fn launch(
-        &mut self,
-        params: &Parameters,
-        spawn: impl FnOnce(Sweep, Profiles, SweepOptions) -> Worker,
-    ) -> bool {
         self.form.validate();
         if let Some(reason) = self.form.error() {
             self.status = Some(reason.to_string());
@@ -167,10 +167,11 @@ impl StudyView {
         self.results.clear();
         self.last_progress = None;
         self.last_ended = None;
-        self.worker = Some(spawn(
+        self.worker = Some(Worker::start(
             sweep.clone(),
             self.profiles.clone(),
             self.options.clone(),
+            self.test_panic_mass,
         ));
         self.sweep = Some(sweep);
         self.status = None;
@@ -477,6 +478,7 @@ impl Clone for StudyView {
             profiles: self.profiles.clone(),
             undo: self.undo.clone(),
             status: self.status.clone(),
+            test_panic_mass: self.test_panic_mass,
         }
     }
 }

@@ -247,21 +247,22 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
 fn a_study_whose_run_panics_says_it_failed_and_keeps_what_arrived() {
     let params = Parameters::default();
     let mut view = StudyView::new(&params);
-    view.form.first.text = "500:2500:5".into();
+    view.set_test_panic_mass(Some(1234.0));
+    // Five rear dampings at each of 1000 and 1234 kg: the sixth design panics.
+    view.form.first = KeyRange::new("body.mass", &params);
+    view.form.first.text = "1000:1234:2".into();
     view.form.second.as_mut().unwrap().text = "500:2500:5".into();
-    assert!(view.launch(&params, |sweep, profiles, options| {
-        Worker::start_panicking_at(sweep, profiles, options, 12)
-    }));
+    assert!(view.start(&params), "{:?}", view.status);
     view.wait();
     assert!(!view.is_running());
     assert_eq!(
         view.ended(),
         Some(Ended::Failed {
-            handed: 12,
+            handed: 5,
             message: worker::TEST_PANIC_MESSAGE.into(),
         })
     );
-    assert_eq!(view.results().len(), 12);
+    assert_eq!(view.results().len(), 5);
     let text = screen(&view, &params, plain(), (80, 24));
     assert!(!text.contains("cancelled"), "{text}");
     insta::with_settings!({ snapshot_path => "../snapshots" }, {

@@ -21,8 +21,8 @@ use halfcar_core::sweep::{Completion, DesignResult, Profiles, Sweep, SweepOption
 /// the worker catches it and the UI goes on).
 pub const STUDY_THREAD: &str = "study";
 
-/// The panic message of the test hook of [`Worker::start_panicking_at`].
-pub const TEST_PANIC_MESSAGE: &str = "the study's test hook panicked";
+/// The panic message of the test hook (`panic_mass` of [`Worker::start`]).
+pub const TEST_PANIC_MESSAGE: &str = "HALFCAR_TEST_PANIC_MASS: test panic of a study design";
 
 /// How a run ended, as the UI tells it. The core's [`Completion`] knows nothing of threads;
 /// a panic is the worker's to report.
@@ -57,30 +57,16 @@ pub struct Worker {
 }
 
 impl Worker {
-    /// Starts analysing every design of `sweep`.
-    pub fn start(sweep: Sweep, profiles: Profiles, options: SweepOptions) -> Self {
-        Self::spawn(sweep, profiles, options, None)
-    }
-
-    /// As [`Worker::start`], but the hand-over of design `index` panics with
-    /// [`TEST_PANIC_MESSAGE`]: no input is known that makes a design's analysis panic, and
-    /// without this the failure path could not be exercised.
-    #[cfg(test)]
-    pub fn start_panicking_at(
+    /// Starts analysing every design of `sweep`. `panic_mass` is the test hook of the
+    /// failure path (the `HALFCAR_TEST_PANIC_MASS` of `ui::io`, None in use): the hand-over
+    /// of a design analysed with exactly that sprung mass panics with
+    /// [`TEST_PANIC_MESSAGE`]. No input is known that makes a design panic, and without it
+    /// the path could not be exercised; otherwise it costs one comparison per design.
+    pub fn start(
         sweep: Sweep,
         profiles: Profiles,
         options: SweepOptions,
-        index: usize,
-    ) -> Self {
-        Self::spawn(sweep, profiles, options, Some(index))
-    }
-
-    /// Starts the thread; `panic_at` is the test hook (None outside tests).
-    fn spawn(
-        sweep: Sweep,
-        profiles: Profiles,
-        options: SweepOptions,
-        panic_at: Option<usize>,
+        panic_mass: Option<f64>,
     ) -> Self {
         let cancel = Arc::new(AtomicBool::new(false));
         let done = Arc::new(AtomicUsize::new(0));
@@ -101,7 +87,15 @@ impl Worker {
                         &thread_cancel,
                         &thread_done,
                         |result| {
-                            assert!(panic_at != Some(result.index), "{TEST_PANIC_MESSAGE}");
+                            let mass = result
+                                .ride
+                                .as_ref()
+                                .ok()
+                                .map(|r| r.parameters.vehicle.body_mass);
+                            assert!(
+                                panic_mass.is_none() || mass != panic_mass,
+                                "{TEST_PANIC_MESSAGE}"
+                            );
                             handed += 1;
                             // Nobody listens any more (the view started another study):
                             // stop.
@@ -235,7 +229,7 @@ mod tests {
     #[test]
     fn every_design_arrives_in_order_and_the_run_ends_complete() {
         let sweep = Sweep::parse(Parameters::default(), &["front.damping=500:2000:7"]).unwrap();
-        let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default());
+        let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default(), None);
         let mut results = worker.poll();
         results.extend(worker.wait());
         assert_eq!(
@@ -250,7 +244,7 @@ mod tests {
     #[test]
     fn a_cancelled_run_ends_early_with_a_prefix() {
         let sweep = Sweep::parse(Parameters::default(), &["front.damping=500:2000:5000"]).unwrap();
-        let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default());
+        let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default(), None);
         worker.cancel();
         let results = worker.wait();
         let Some(Ended::Completed(Completion::Cancelled { handed })) = worker.ended() else {
@@ -265,20 +259,26 @@ mod tests {
     /// the designs before it still arrive.
     #[test]
     fn a_panicking_run_fails_with_the_panics_message_after_its_prefix() {
-        let sweep = Sweep::parse(Parameters::default(), &["front.damping=500:2000:9"]).unwrap();
-        let mut worker =
-            Worker::start_panicking_at(sweep, Profiles::new(), SweepOptions::default(), 4);
+        let varied = ["body.mass=1000:1234:2", "front.damping=500:2000:3"];
+        let sweep = Sweep::parse(Parameters::default(), &varied).unwrap();
+        // The designs of 1234 kg are the last three.
+        let mut worker = Worker::start(
+            sweep,
+            Profiles::new(),
+            SweepOptions::default(),
+            Some(1234.0),
+        );
         let mut results = worker.poll();
         results.extend(worker.wait());
         assert_eq!(
             worker.ended(),
             Some(&Ended::Failed {
-                handed: 4,
+                handed: 3,
                 message: TEST_PANIC_MESSAGE.into(),
             })
         );
         let indices: Vec<usize> = results.iter().map(|r| r.index).collect();
-        assert_eq!(indices, [0, 1, 2, 3]);
+        assert_eq!(indices, [0, 1, 2]);
         // Polling after the end changes nothing.
         assert!(worker.poll().is_empty());
         assert!(matches!(worker.ended(), Some(Ended::Failed { .. })));
