@@ -19,7 +19,7 @@ use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 use ratatui::layout::Rect;
 
 use super::keys::{self, Decoder};
-use super::{Ansi16Backend, App, Effect, Msg, Results};
+use super::{Ansi16Backend, App, Effect, Msg, Results, study};
 use crate::load;
 
 /// Time between animation frames, and between two looks at a running study's results.
@@ -37,10 +37,12 @@ pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 /// The environment variable of the test of the analysis thread's panic path
 /// (`tui/tests/pty.rs`): when it holds a sprung mass in kg, the analysis of a set with
 /// exactly that body mass panics, so that the test can see the panic reported on the status
-/// line and the UI go on. No input is known that makes the analysis panic, so without it
-/// the path could not be exercised. It is read once, when the analysis thread starts, and
-/// it takes an exact number in an environment variable nobody sets in use: it cannot be
-/// triggered by accident, and costs one comparison per analysis otherwise.
+/// line and the UI go on; so does the hand-over of a study's design of that mass, which
+/// the Study screen then reports as failed. No input is known that makes the analysis or a
+/// study panic, so without it the paths could not be exercised. It is read once, when the
+/// UI starts, and it takes an exact number in an environment variable nobody sets in use:
+/// it cannot be triggered by accident, and costs one comparison per analysis or design
+/// otherwise.
 pub const TEST_PANIC_MASS: &str = "HALFCAR_TEST_PANIC_MASS";
 
 /// The panic message of the [`TEST_PANIC_MASS`] hook.
@@ -92,9 +94,15 @@ type Screen = Terminal<Ansi16Backend<io::Stdout>>;
 fn init() -> io::Result<Screen> {
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        // A panic of the analysis is caught by its thread and reported on the status line;
-        // the UI goes on, so the terminal must stay as it is.
-        if std::thread::current().name() == Some(ANALYSIS_THREAD) {
+        // A panic of the analysis or of the study is caught by its thread and reported on
+        // the status line or the Study screen; the UI goes on, so the terminal must stay as
+        // it is. A study's designs run on rayon's threads (nothing else in the UI does),
+        // whose panics reach the study's thread.
+        if matches!(
+            std::thread::current().name(),
+            Some(ANALYSIS_THREAD | study::STUDY_THREAD)
+        ) || rayon::current_thread_index().is_some()
+        {
             return;
         }
         ratatui::restore();
@@ -118,6 +126,7 @@ pub fn run(app: &mut App) -> io::Result<()> {
             return Err(e);
         }
     };
+    app.study.set_test_panic_mass(test_panic_mass());
     let mouse = app.options.mouse;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture)?;
@@ -186,16 +195,12 @@ fn analyse_caught(request: Box<super::Analyse>, panic_mass: Option<f64>) -> Msg 
         let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
         Msg::Analysed { request, result }
     });
-    analysis.unwrap_or_else(|panic| {
-        let why = panic
-            .downcast_ref::<&str>()
-            .map(|s| (*s).to_string())
-            .or_else(|| panic.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "a panic without a message".into());
-        Msg::Analysed {
-            request: asked,
-            result: Err(format!("the analysis failed: {why}")),
-        }
+    analysis.unwrap_or_else(|panic| Msg::Analysed {
+        request: asked,
+        result: Err(format!(
+            "the analysis failed: {}",
+            study::panic_message(panic.as_ref())
+        )),
     })
 }
 

@@ -25,7 +25,7 @@ mod tests;
 use halfcar_core::Parameters;
 use halfcar_core::metrics::RideMetrics;
 use halfcar_core::params::{RoadSource, Value};
-use halfcar_core::sweep::{Completion, DesignResult, Level, Profiles, Sweep, SweepOptions};
+use halfcar_core::sweep::{DesignResult, Level, Profiles, Sweep, SweepOptions};
 use halfcar_core::vocabulary::RideRow;
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, MouseButton, MouseEvent, MouseEventKind};
@@ -33,7 +33,7 @@ use ratatui::layout::Rect;
 
 pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, numeric_keys};
 pub use heatmap::HeatMap;
-pub use worker::Worker;
+pub use worker::{Ended, STUDY_THREAD, Worker, panic_message};
 
 use super::bindings::{self, Action, Binding, Hint, Key, TYPING, hint};
 use super::screen::footer;
@@ -79,17 +79,19 @@ pub struct StudyView {
     options: SweepOptions,
     /// Its results so far, in design order (a prefix of the study).
     results: Vec<DesignResult>,
-    /// The run, while it goes on and after it ended (for its completion).
+    /// The run, while it goes on and after it ended (for how it ended).
     worker: Option<Worker>,
-    /// Progress and completion of the run as last seen: what a clone shows.
+    /// Progress and end of the run as last seen: what a clone shows.
     last_progress: Option<(usize, usize)>,
-    last_completion: Option<Completion>,
+    last_ended: Option<Ended>,
     /// Profile roads by file name, for a base that drives one.
     profiles: Profiles,
     /// Designs put in force before each adoption, the latest last.
     undo: Vec<Parameters>,
     /// A one-line note: why a run did not start, what `u` did.
     pub status: Option<String>,
+    /// The test hook of a run's panic (`panic_mass` of [`Worker::start`]); None in use.
+    test_panic_mass: Option<f64>,
 }
 
 impl StudyView {
@@ -106,11 +108,19 @@ impl StudyView {
             results: Vec::new(),
             worker: None,
             last_progress: None,
-            last_completion: None,
+            last_ended: None,
             profiles: Profiles::new(),
             undo: Vec::new(),
             status: None,
+            test_panic_mass: None,
         }
+    }
+
+    /// Sets the test hook of a run's panic: the hand-over of a design with exactly this
+    /// sprung mass panics (`HALFCAR_TEST_PANIC_MASS`, which `ui::io` reads; nobody sets it
+    /// in use).
+    pub fn set_test_panic_mass(&mut self, mass: Option<f64>) {
+        self.test_panic_mass = mass;
     }
 
     /// The samples of profile roads the base may drive, by `road.profileFile` value (the
@@ -156,11 +166,12 @@ impl StudyView {
         ));
         self.results.clear();
         self.last_progress = None;
-        self.last_completion = None;
+        self.last_ended = None;
         self.worker = Some(Worker::start(
             sweep.clone(),
             self.profiles.clone(),
             self.options.clone(),
+            self.test_panic_mass,
         ));
         self.sweep = Some(sweep);
         self.status = None;
@@ -178,7 +189,7 @@ impl StudyView {
         let changed = !new.is_empty() || (was_running && worker.ended().is_some());
         self.results.extend(new);
         self.last_progress = self.progress();
-        self.last_completion = self.completion();
+        self.last_ended = self.ended();
         changed
     }
 
@@ -189,7 +200,7 @@ impl StudyView {
             self.results.extend(rest);
         }
         self.last_progress = self.progress();
-        self.last_completion = self.completion();
+        self.last_ended = self.ended();
     }
 
     /// Whether a study is running: the host keeps its tick going while it is.
@@ -211,12 +222,13 @@ impl StudyView {
             .or(self.last_progress)
     }
 
-    /// How the last run ended, once it has.
-    pub fn completion(&self) -> Option<Completion> {
+    /// How the last run ended (completed, cancelled or failed), once it has.
+    pub fn ended(&self) -> Option<Ended> {
         self.worker
             .as_ref()
             .and_then(Worker::ended)
-            .or(self.last_completion)
+            .cloned()
+            .or_else(|| self.last_ended.clone())
     }
 
     /// The study of the results held.
@@ -462,10 +474,11 @@ impl Clone for StudyView {
             results: self.results.clone(),
             worker: None,
             last_progress: self.progress(),
-            last_completion: self.completion(),
+            last_ended: self.ended(),
             profiles: self.profiles.clone(),
             undo: self.undo.clone(),
             status: self.status.clone(),
+            test_panic_mass: self.test_panic_mass,
         }
     }
 }
@@ -579,7 +592,8 @@ pub const BINDINGS: &[Binding] = &[
 ];
 
 /// The keys while the study's form is open: it takes every key but Ctrl-C, as the field
-/// editor does, so that a `q` or a `1` is typed into a range.
+/// editor does, so that a `q` or a `1` is typed into a range, and `?`, which no range or
+/// limit holds: the help then shows these keys.
 pub const FORM_BINDINGS: &[Binding] = &[
     Binding {
         keys: &[(Key::Up, Action::Up), (Key::Down, Action::Down)],
@@ -594,6 +608,8 @@ pub const FORM_BINDINGS: &[Binding] = &[
         what: "choose a key or a metric",
         hint: Some(hint(&[Key::Left, Key::Right], "", "choose")),
     },
+    // Before the typing, which would take the `?` as text.
+    bindings::OPEN_HELP,
     // Typing as in any field: one binding, so that the README lists it once.
     TYPING[2],
     Binding {
@@ -633,7 +649,15 @@ impl ScreenView for Study {
     fn hints(&self, app: &App) -> Vec<Hint> {
         let study = &app.study;
         if study.is_editing() {
-            return bindings::hints(FORM_BINDINGS);
+            // `?` is declared before the typing that would take it, and offered last, as
+            // on every screen.
+            let mut own: Vec<Hint> = FORM_BINDINGS
+                .iter()
+                .filter(|b| **b != bindings::OPEN_HELP)
+                .filter_map(|b| b.hint)
+                .collect();
+            own.extend(bindings::OPEN_HELP.hint);
+            return own;
         }
         let mut own = Vec::new();
         for binding in BINDINGS {
@@ -677,6 +701,12 @@ impl ScreenView for Study {
     }
 
     fn dialog_update(&self, app: &mut App, action: Action, key: KeyEvent) -> Outcome {
+        // The help is the App's; over the open form it shows the form's keys
+        // (`help::sections`), and closing it returns to the form.
+        if action == Action::OpenHelp {
+            app.help = true;
+            return Outcome::DONE;
+        }
         let typed = match key.code {
             KeyCode::Char(c) => Some(c),
             _ => None,
