@@ -63,6 +63,12 @@ type Child = Box<dyn portable_pty::Child + Send + Sync>;
 
 /// Starts `halfcar` (no arguments) in an 80×24 pseudo-terminal.
 fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Write + Send>) {
+    spawn(halfcar(no_color, folder))
+}
+
+/// `halfcar` run in `folder` on an xterm, without colour when `no_color`; a test adds its
+/// arguments and environment.
+fn halfcar(no_color: bool, folder: &std::path::Path) -> CommandBuilder {
     let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
     command.env("TERM", "xterm");
     if no_color {
@@ -71,7 +77,13 @@ fn start(no_color: bool, folder: &std::path::Path) -> (Child, Screen, Box<dyn Wr
         command.env_remove("NO_COLOR");
     }
     command.cwd(folder);
-    spawn(command)
+    command
+}
+
+/// Types `bytes` on the terminal, at once.
+fn press(keys: &mut Box<dyn Write + Send>, bytes: &[u8]) {
+    keys.write_all(bytes).unwrap();
+    keys.flush().unwrap();
 }
 
 /// Starts `command` in an 80×24 pseudo-terminal.
@@ -149,10 +161,6 @@ fn the_ui_runs_in_a_real_terminal() {
     let dir = tempfile::tempdir().unwrap();
     let (mut child, mut screen, mut keys) = start(true, dir.path());
     let wait = Duration::from_secs(20);
-    let mut press = |text: &str| {
-        keys.write_all(text.as_bytes()).unwrap();
-        keys.flush().unwrap();
-    };
     screen.wait_for("1 Vehicle", wait);
     screen.wait_for("sprung mass", wait);
     // NO_COLOR: not one cell has a colour.
@@ -163,14 +171,14 @@ fn the_ui_runs_in_a_real_terminal() {
             assert_eq!(cell.bgcolor(), vt100::Color::Default, "({row}, {col})");
         }
     }
-    press("3");
+    press(&mut keys, b"3");
     screen.wait_for("Time response (mm)", wait);
-    press("4");
+    press(&mut keys, b"4");
     screen.wait_for("Magnitude", wait);
     // Back to the Vehicle form: body mass (first row) becomes 1600 kg.
-    press("1");
+    press(&mut keys, b"1");
     screen.wait_for("sprung mass", wait);
-    press("\r\x151600\r");
+    press(&mut keys, b"\r\x151600\r");
     // The applied value, in the form and on the status line (at 80×24 the whole form,
     // vehicle and Control group, takes the screen and the sketch is left out).
     screen.wait_for("applied body.mass = 1600 kg", wait);
@@ -178,20 +186,20 @@ fn the_ui_runs_in_a_real_terminal() {
     params.vehicle.body_mass = 1600.0;
     let analysis = Analysis::run(&params, None, &AnalysisOptions::default()).unwrap();
     let bounce = format!("{:.3}", analysis.modes().unwrap()[0].frequency_hz);
-    press("5");
+    press(&mut keys, b"5");
     let modes = screen.wait_for("Static deflection", wait);
     assert!(
         modes.contains(&bounce),
         "bounce {bounce} Hz not on\n{modes}"
     );
     // A bad value is refused in place.
-    press("1\r\x15-3");
+    press(&mut keys, b"1\r\x15-3");
     screen.wait_for("must be a finite number greater than 0", wait);
-    press("\x1b");
+    press(&mut keys, b"\x1b");
     // Esc has been handled (the form's own keys are back) before q is sent, so that the
     // two bytes cannot be read as one Alt-q.
     screen.wait_for("jk move", wait);
-    press("q");
+    press(&mut keys, b"q");
     let status = exit_status(&mut child, wait);
     assert!(status.success(), "exit status {status:?}");
 }
@@ -291,17 +299,13 @@ fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
     let dir = tempfile::tempdir().unwrap();
     let (mut child, mut screen, mut keys) = start(true, dir.path());
     let wait = Duration::from_secs(20);
-    let mut press = |bytes: &[u8]| {
-        keys.write_all(bytes).unwrap();
-        keys.flush().unwrap();
-    };
     screen.wait_for("sprung mass", wait);
-    press(b"\r\x15");
+    press(&mut keys, b"\r\x15");
     screen.wait_for("Enter apply", wait);
     // 3,000 characters and Esc in one write, as a paste arrives; nothing after it.
     let mut paste = vec![b'9'; 3000];
     paste.push(0x1b);
-    press(&paste);
+    press(&mut keys, &paste);
     let contents = screen.wait_for("jk move", Duration::from_secs(10));
     assert!(
         contents.contains(&format!(
@@ -311,22 +315,22 @@ fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
         "{contents}"
     );
     // Esc and F6 in one write on the Road screen: F6 is a key of its own, not `1`.
-    press(b"2");
+    press(&mut keys, b"2");
     screen.wait_for("RMS elevation", wait);
-    press(b"\x1b\x1b[17~");
+    press(&mut keys, b"\x1b\x1b[17~");
     let contents = screen.settle(Duration::from_millis(500));
     assert!(
         contents.contains("RMS elevation") && !contents.contains("sprung mass"),
         "{contents}"
     );
     // Enter in the open-file prompt after a long paste: the file is tried at once.
-    press(b"o\x15");
+    press(&mut keys, b"o\x15");
     screen.wait_for("open parameters from", wait);
     let mut paste = vec![b'x'; 3000];
     paste.push(b'\r');
-    press(&paste);
+    press(&mut keys, &paste);
     screen.wait_for("cannot read parameter file", Duration::from_secs(10));
-    press(b"q");
+    press(&mut keys, b"q");
     assert!(exit_status(&mut child, wait).success());
 }
 
@@ -393,11 +397,8 @@ fn q_is_answered_while_a_slow_analysis_runs() {
         analysis > Duration::from_millis(400),
         "the analysis takes only {analysis:?} here: too fast to tell a busy UI from an idle one"
     );
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    let mut command = halfcar(true, dir.path());
     command.args(["--params", "slow.toml"]);
-    command.env("TERM", "xterm");
-    command.env("NO_COLOR", "1");
-    command.cwd(dir.path());
     let (mut child, mut screen, mut keys) = spawn(command);
     let wait = Duration::from_secs(60);
     screen.wait_for("sprung mass", wait);
@@ -425,26 +426,19 @@ fn an_edit_during_an_analysis_waits_for_it() {
         "[road]\nlength = 2000.0\nspeed = 2.0\nharmonics = 500\n[control]\nlaw = \"skyhook\"\nsemiActive = true\n",
     )
     .unwrap();
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
+    let mut command = halfcar(true, dir.path());
     command.args(["--params", "slow.toml"]);
-    command.env("TERM", "xterm");
-    command.env("NO_COLOR", "1");
-    command.cwd(dir.path());
     let (mut child, mut screen, mut keys) = spawn(command);
     let wait = Duration::from_secs(60);
-    let mut press = |bytes: &[u8]| {
-        keys.write_all(bytes).unwrap();
-        keys.flush().unwrap();
-    };
     screen.wait_for("sprung mass", wait);
-    press(b"\r\x151600\r");
+    press(&mut keys, b"\r\x151600\r");
     screen.wait_for("analysing", wait);
-    press(b"j\r\x152500\r");
+    press(&mut keys, b"j\r\x152500\r");
     screen.wait_for("still analysing the last change", wait);
     screen.wait_for("applied body.mass = 1600 kg", wait);
-    press(b"\r");
+    press(&mut keys, b"\r");
     screen.wait_for("applied body.pitchInertia = 2500", wait);
-    press(b"q");
+    press(&mut keys, b"q");
     assert!(exit_status(&mut child, wait).success());
 }
 
@@ -477,15 +471,14 @@ fn esc_cancels_a_running_study_and_q_is_answered_while_one_runs() {
     let dir = tempfile::tempdir().unwrap();
     let (mut child, mut screen, mut keys) = start(true, dir.path());
     let wait = Duration::from_secs(30);
-    let mut press = |bytes: &[u8]| {
-        keys.write_all(bytes).unwrap();
-        keys.flush().unwrap();
-    };
     screen.wait_for("sprung mass", wait);
-    press(b"7");
+    press(&mut keys, b"7");
     screen.wait_for("Press g to run", wait);
     // The form: both ranges typed anew (Ctrl-U clears a field), then Enter runs.
-    press(b"f\x1b[B\x15500:2500:400\x1b[B\x1b[B\x15500:2500:400\r");
+    press(
+        &mut keys,
+        b"f\x1b[B\x15500:2500:400\x1b[B\x1b[B\x15500:2500:400\r",
+    );
     screen.wait_for("running:", wait);
     let first = screen.settle(Duration::from_millis(300));
     let later = screen.settle(Duration::from_millis(600));
@@ -494,14 +487,14 @@ fn esc_cancels_a_running_study_and_q_is_answered_while_one_runs() {
         "the progress moves on while nothing is pressed"
     );
     let pressed = Instant::now();
-    press(b"\x1b");
+    press(&mut keys, b"\x1b");
     screen.wait_for("cancelled:", wait);
     let cancelled = pressed.elapsed();
     assert!(cancelled < Duration::from_secs(2), "Esc took {cancelled:?}");
-    press(b"g");
+    press(&mut keys, b"g");
     screen.wait_for("running:", wait);
     let pressed = Instant::now();
-    press(b"q");
+    press(&mut keys, b"q");
     assert!(exit_status(&mut child, wait).success());
     let answered = pressed.elapsed();
     assert!(answered < Duration::from_secs(2), "q took {answered:?}");
@@ -514,17 +507,10 @@ fn esc_cancels_a_running_study_and_q_is_answered_while_one_runs() {
 #[test]
 fn a_panic_of_the_analysis_is_reported_and_the_ui_goes_on() {
     let dir = tempfile::tempdir().unwrap();
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
-    command.env("TERM", "xterm");
-    command.env("NO_COLOR", "1");
+    let mut command = halfcar(true, dir.path());
     command.env("HALFCAR_TEST_PANIC_MASS", "1234");
-    command.cwd(dir.path());
     let (mut child, mut screen, mut keys) = spawn(command);
     let wait = Duration::from_secs(30);
-    let mut press = |bytes: &[u8]| {
-        keys.write_all(bytes).unwrap();
-        keys.flush().unwrap();
-    };
     let mass_row = |contents: &str| {
         let row = contents
             .lines()
@@ -534,24 +520,24 @@ fn a_panic_of_the_analysis_is_reported_and_the_ui_goes_on() {
     };
     let before = mass_row(&screen.wait_for("sprung mass", wait));
     assert!(before.contains("sprung mass 1500 kg"), "{before}");
-    press(b"\r\x151234\r");
+    press(&mut keys, b"\r\x151234\r");
     let failed = screen.wait_for(
         "not applied: the analysis failed: HALFCAR_TEST_PANIC_MASS: test panic",
         wait,
     );
     // The set in force is still the last good one: the row shows 1500 kg once the field is
     // left (Esc closes an editor that kept the refused text).
-    press(b"\x1b");
+    press(&mut keys, b"\x1b");
     let after = mass_row(&screen.settle(Duration::from_millis(500)));
     assert!(after.contains("sprung mass 1500 kg"), "{after}\n{failed}");
     // The UI answers keys, and the analysis thread answers the next edit.
-    press(b"\r\x151600\r");
+    press(&mut keys, b"\r\x151600\r");
     let applied = screen.wait_for("applied body.mass = 1600 kg", wait);
     assert!(
         mass_row(&applied).contains("sprung mass 1600 kg"),
         "{applied}"
     );
-    press(b"q");
+    press(&mut keys, b"q");
     assert!(exit_status(&mut child, wait).success());
 }
 
@@ -563,27 +549,20 @@ fn a_panic_of_the_analysis_is_reported_and_the_ui_goes_on() {
 #[test]
 fn a_panic_of_a_study_is_reported_as_a_failure_and_the_ui_goes_on() {
     let dir = tempfile::tempdir().unwrap();
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_halfcar"));
-    command.env("TERM", "xterm");
-    command.env("NO_COLOR", "1");
+    let mut command = halfcar(true, dir.path());
     command.env("HALFCAR_TEST_PANIC_MASS", "1234");
-    command.cwd(dir.path());
     let (mut child, mut screen, mut keys) = spawn(command);
     let wait = Duration::from_secs(30);
-    let mut press = |bytes: &[u8]| {
-        keys.write_all(bytes).unwrap();
-        keys.flush().unwrap();
-    };
     screen.wait_for("sprung mass", wait);
-    press(b"7");
+    press(&mut keys, b"7");
     screen.wait_for("Press g to run", wait);
     // The first key from front.damping back to body.mass (the first of the parameters).
-    press(b"f");
-    press(&b"\x1b[D".repeat(10));
+    press(&mut keys, b"f");
+    press(&mut keys, &b"\x1b[D".repeat(10));
     screen.wait_for("x body.mass", wait);
     let before = screen.raw.len();
     // 1000 and 1234 kg, each with the 25 rear dampings: the 26th design panics.
-    press(b"\x1b[B\x151000:1234:2\r");
+    press(&mut keys, b"\x1b[B\x151000:1234:2\r");
     let failed = screen.wait_for("study failed after 25 of 50", wait);
     assert!(failed.contains("HALFCAR_TEST_PANIC_MASS:"), "{failed}");
     assert!(!failed.contains("cancelled"), "{failed}");
@@ -596,8 +575,8 @@ fn a_panic_of_a_study_is_reported_as_a_failure_and_the_ui_goes_on() {
         !written.contains("panicked at"),
         "a panic message was printed"
     );
-    press(b"1");
+    press(&mut keys, b"1");
     screen.wait_for("sprung mass", wait);
-    press(b"q");
+    press(&mut keys, b"q");
     assert!(exit_status(&mut child, wait).success());
 }
