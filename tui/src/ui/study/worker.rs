@@ -39,10 +39,12 @@ pub enum Ended {
     },
 }
 
-/// What the worker thread sends.
+/// What the worker thread sends: the designs in order, then how the sweep ended or why it
+/// panicked (every design handed over before the panic has arrived by then).
 enum Message {
     Design(Box<DesignResult>),
-    Ended(Ended),
+    Completed(Completion),
+    Panicked(String),
 }
 
 /// A running (or ended) study.
@@ -51,7 +53,7 @@ pub struct Worker {
     done: Arc<AtomicUsize>,
     total: usize,
     receive: Receiver<Message>,
-    /// Results received so far (what a failure reports as handed over).
+    /// Results received so far: those a failure reports as handed over.
     received: usize,
     ended: Option<Ended>,
 }
@@ -76,9 +78,8 @@ impl Worker {
         let started = std::thread::Builder::new()
             .name(STUDY_THREAD.into())
             .spawn(move || {
-                let mut handed = 0;
-                // The closure's state (a counter, a sender, the sweep) is not used again
-                // after a panic except to report it, so no broken invariant can be seen.
+                // The closure's state (a sender, the sweep) is not used again after a
+                // panic except to report it, so no broken invariant can be seen.
                 let run = std::panic::catch_unwind(AssertUnwindSafe(|| {
                     sweep.run(
                         0..sweep.len(),
@@ -96,7 +97,6 @@ impl Worker {
                                 panic_mass.is_none() || mass != panic_mass,
                                 "{TEST_PANIC_MESSAGE}"
                             );
-                            handed += 1;
                             // Nobody listens any more (the view started another study):
                             // stop.
                             if send.send(Message::Design(Box::new(result))).is_err() {
@@ -105,14 +105,10 @@ impl Worker {
                         },
                     )
                 }));
-                let ended = match run {
-                    Ok(completion) => Ended::Completed(completion),
-                    Err(panic) => Ended::Failed {
-                        handed,
-                        message: panic_message(panic.as_ref()),
-                    },
-                };
-                let _ = send.send(Message::Ended(ended));
+                let _ = send.send(match run {
+                    Ok(completion) => Message::Completed(completion),
+                    Err(panic) => Message::Panicked(panic_message(panic.as_ref())),
+                });
             });
         let ended = started.err().map(|e| Ended::Failed {
             handed: 0,
@@ -165,7 +161,13 @@ impl Worker {
                 self.received += 1;
                 results.push(*r);
             }
-            Message::Ended(ended) => self.ended = Some(ended),
+            Message::Completed(completion) => self.ended = Some(Ended::Completed(completion)),
+            Message::Panicked(message) => {
+                self.ended = Some(Ended::Failed {
+                    handed: self.received,
+                    message,
+                });
+            }
         }
     }
 
