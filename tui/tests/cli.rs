@@ -421,6 +421,17 @@ fn bad_values_name_the_key_the_value_and_the_rule() {
     assert!(err.contains("KEY=VALUE"), "{err}");
     let err = failure(&["simulate", "--dt", "0"]);
     assert!(err.contains("step"), "{err}");
+    // The value given is named beside the rule, for the step and the duration alike.
+    let err = failure(&["simulate", "--dt=-1"]);
+    assert!(
+        err.contains("time step must be") && err.ends_with("greater than 0, not -1\n"),
+        "{err}"
+    );
+    let err = failure(&["metrics", "--duration=-2.5"]);
+    assert!(
+        err.contains("duration must be") && err.contains("not -2.5"),
+        "{err}"
+    );
     let err = failure(&["frf", "--fmin", "5", "--fmax", "1"]);
     assert!(
         err.contains("highest frequency 1 Hz") && err.contains("greater than the lowest, 5 Hz"),

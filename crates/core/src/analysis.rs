@@ -50,14 +50,25 @@ impl Default for AnalysisOptions {
 impl AnalysisOptions {
     /// Checks the step and the duration (the frequency grid checks itself).
     pub fn validate(&self) -> Result<(), AnalysisError> {
-        let bad = |what: &str| Err(AnalysisError::Options(what.to_string()));
+        let bad = |rule: &str, value: f64| {
+            Err(AnalysisError::Options(format!(
+                "{rule}, not {}",
+                short_number(value)
+            )))
+        };
         if !(self.time_step.is_finite() && self.time_step > 0.0) {
-            return bad("the time step must be a finite number of seconds greater than 0");
+            return bad(
+                "the time step must be a finite number of seconds greater than 0",
+                self.time_step,
+            );
         }
         if let Some(d) = self.duration
             && !(d.is_finite() && d >= 0.0)
         {
-            return bad("the duration must be a finite number of seconds, 0 or more");
+            return bad(
+                "the duration must be a finite number of seconds, 0 or more",
+                d,
+            );
         }
         Ok(())
     }
