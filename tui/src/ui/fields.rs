@@ -362,17 +362,8 @@ pub fn render_form(
     let block = form_block(theme, title, bad.as_deref(), area.width);
     let inner = block.inner(area);
     frame.render_widget(block, area);
-    let wide = inner.width >= 100;
     let road = fields.first().is_some_and(|f| f.key.starts_with("road."));
-    // The vehicle form's symbols (c_sky) and keys (control.groundhookDamping) are the
-    // longest: its unit column is narrower than the road form's (m/cycle).
-    // The road form's symbols run to six characters (nu_min), its names to thirteen
-    // (eventPosition); a wider value (‹ gillespie ›) takes its room from the name.
-    let (name_width, value_width, unit_width) = match (road, wide) {
-        (true, _) => (13, 12, 8),
-        (false, true) => (51, 14, 6),
-        (false, false) => (28, 10, 6),
-    };
+    let (name_width, value_width, unit_width) = column_widths(fields, road, inner.width);
     let mut lines = Vec::new();
     let mut rules = Vec::new();
     for (i, field) in fields.iter().enumerate() {
@@ -451,6 +442,33 @@ pub fn render_form(
     join_to_border(frame, area, inner, &rules, border);
 }
 
+/// The widths of a form's name, value and unit columns in a row `width` wide.
+fn column_widths(fields: &[Field], road: bool, width: u16) -> (usize, usize, usize) {
+    // The road form's symbols run to six characters (nu_min), its names to thirteen
+    // (eventPosition); a wider value (‹ gillespie ›) takes its room from the name.
+    if road {
+        return (13, 12, 8);
+    }
+    // The vehicle form's row is symbol, name, value, unit and key (its symbols, c_sky, and
+    // keys, control.groundhookDamping, are the longest, so its unit column is narrower than
+    // the road form's m/cycle): the name takes the room the row leaves, from 28 characters
+    // (an 80-column terminal) up to its longest, so that no name is cut while the row has
+    // room for it.
+    let value_width = if width >= 100 { 14 } else { 10 };
+    let unit_width = 6;
+    let longest = |measure: fn(&Field) -> usize| fields.iter().map(measure).max().unwrap_or(0);
+    let key_width = longest(|f| f.key.chars().count());
+    let name_longest = longest(|f| short_name(f.spec().description).chars().count());
+    let symbol_width = 7; // " c_sky ", as the row writes it
+    let row = symbol_width + value_width + 1 + unit_width + 1 + key_width;
+    let room = usize::from(width).saturating_sub(row);
+    (
+        room.clamp(28, name_longest.max(28)),
+        value_width,
+        unit_width,
+    )
+}
+
 /// The form's border: its title on top and, when the edited text is bad, the reason at the
 /// bottom (cut with an ellipsis, not silently, when longer than the border).
 fn form_block(theme: super::Theme, title: &str, bad: Option<&str>, width: u16) -> Block<'static> {
@@ -496,7 +514,7 @@ fn join_to_border(
 }
 
 /// A description up to its first colon or parenthesis: the name a form row has room for.
-fn short_name(description: &str) -> &str {
+pub(super) fn short_name(description: &str) -> &str {
     let end = [description.find(':'), description.find(" (")]
         .into_iter()
         .flatten()

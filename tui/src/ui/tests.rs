@@ -97,6 +97,40 @@ fn screen_text(app: &App, w: u16, h: u16) -> String {
     screen(app, w, h)
 }
 
+/// The Vehicle form's names take the room their rows leave: at every width a name is whole,
+/// or cut only when the longest row (symbol, name, value, unit, key) already meets the
+/// border; from 110 columns on, none is cut.
+#[test]
+fn vehicle_names_are_cut_only_when_the_rows_are_full() {
+    let mut app = app();
+    app.screen = Screen::named("vehicle").expect("the Vehicle screen");
+    let form = fields::vehicle_screen_fields();
+    let longest_key = form.iter().map(|f| f.key).max_by_key(|k| k.len()).unwrap();
+    for width in 80..=140u16 {
+        let text = screen(&app, width, 30);
+        let row_of = |key: &str| {
+            text.lines()
+                .find(|l| l.contains(&format!(" {key} ")) || l.ends_with(&format!(" {key}│")))
+                .unwrap_or_else(|| panic!("{width} columns: no row for {key}\n{text}"))
+        };
+        let cut: Vec<&str> = form
+            .iter()
+            .map(|f| (f.key, fields::short_name(f.spec().description)))
+            .filter(|(key, name)| !row_of(key).contains(name))
+            .map(|(key, _)| key)
+            .collect();
+        let full = row_of(longest_key).ends_with(&format!("{longest_key}│"));
+        assert!(
+            cut.is_empty() || full,
+            "{width} columns: {cut:?} cut with room left\n{text}"
+        );
+        assert!(
+            width < 110 || cut.is_empty(),
+            "{width} columns: {cut:?} cut"
+        );
+    }
+}
+
 #[test]
 fn ascii_charts_and_help_and_small_terminal() {
     let mut app = App::new(
