@@ -170,6 +170,7 @@ pub fn mode_json(m: &Mode) -> Json {
 /// `halfcar static`
 pub fn static_command(ctx: &Context, format: Format) -> String {
     let s = StaticEquilibrium::new(&ctx.params.vehicle);
+    print_warnings(&statics_warning(ctx, &s));
     let fields = [
         ("front_axle_load_n", s.front_axle_load),
         ("rear_axle_load_n", s.rear_axle_load),
@@ -338,6 +339,14 @@ fn road_warnings(ctx: &Context, road: &Road) -> Result<Vec<String>, String> {
     Ok(out_of_reach.iter().map(ToString::to_string).collect())
 }
 
+/// A car at rest beyond the range of the linear model (the core's
+/// [`halfcar_core::statics::BeyondLinearRange`]): its parameters each pass their rules,
+/// the combination describes no car.
+fn statics_warning(ctx: &Context, statics: &StaticEquilibrium) -> Vec<String> {
+    let beyond = statics.beyond_linear_range(&ctx.params.vehicle);
+    beyond.iter().map(ToString::to_string).collect()
+}
+
 /// Options of `halfcar simulate`.
 pub struct SimulateOptions {
     /// Time step, s.
@@ -367,7 +376,7 @@ fn warnings(ctx: &Context, road: &Road, dt: f64, run: Run<'_>) -> Vec<String> {
         Run::Simulate(inputs) => inputs,
         Run::Analysis => None,
     };
-    let mut out = Vec::new();
+    let mut out = statics_warning(ctx, &StaticEquilibrium::new(&ctx.params.vehicle));
     if ctx.params.road.source == RoadSource::External {
         let given = |kind: InputKind| inputs.is_some_and(|s| s.columns.iter().any(|c| c.0 == kind));
         let (front, rear) = (InputKind::FrontRoad, InputKind::RearRoad);

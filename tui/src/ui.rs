@@ -199,6 +199,9 @@ pub enum StatusKind {
     Ok,
     /// Something failed; nothing changed.
     Error,
+    /// Something was done, and its result needs a look (a car at rest beyond the linear
+    /// model).
+    Warning,
 }
 
 /// A path being typed for `s` (save) or `o` (open).
@@ -231,6 +234,10 @@ pub fn sweep_speeds() -> impl Iterator<Item = f64> {
 /// Most samples of a time response the UI computes on an edit (1 ms steps: 1000 s of
 /// driving, about 130 MB): beyond that an edit would freeze the UI, so it is refused.
 pub const MAX_TIME_SAMPLES: f64 = 1e6;
+
+/// What the status line adds when the car at rest is beyond the linear model (the core's
+/// `StaticEquilibrium::beyond_linear_range`; the Modes screen's statics carry the mark).
+const BEYOND_LINEAR_MODEL: &str = "! statics beyond the linear model";
 
 /// Most harmonic terms (harmonics × time steps) the UI sums on an edit: the core's budget,
 /// the one the command line keeps too.
@@ -566,9 +573,21 @@ impl App {
                 if let Some(path) = request.opened {
                     self.parameter_file = path;
                 }
-                match request.done {
-                    Some(text) => self.info(text, StatusKind::Ok),
-                    None => self.status = None,
+                // A set that passes every rule can still put the car at rest where no car
+                // is; the Modes screen's statics say so too.
+                let beyond = self
+                    .results
+                    .analysis
+                    .statics
+                    .beyond_linear_range(&self.params.vehicle)
+                    .map(|_| BEYOND_LINEAR_MODEL);
+                match (request.done, beyond) {
+                    (Some(text), Some(notice)) => {
+                        self.info(format!("{text} · {notice}"), StatusKind::Warning);
+                    }
+                    (None, Some(notice)) => self.info(notice, StatusKind::Warning),
+                    (Some(text), None) => self.info(text, StatusKind::Ok),
+                    (None, None) => self.status = None,
                 }
             }
             Err(e) => self.info(format!("not applied: {e}"), StatusKind::Error),
@@ -969,6 +988,7 @@ impl App {
                 StatusKind::Info => theme.text(),
                 StatusKind::Ok => theme.ok(),
                 StatusKind::Error => theme.error(),
+                StatusKind::Warning => theme.marker(),
             };
             Line::styled(text.clone(), style)
         } else {

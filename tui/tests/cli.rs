@@ -303,6 +303,41 @@ fn a_road_below_wheel_hop_is_warned_about_with_both_figures() {
     assert_eq!(v["warnings"], serde_json::json!([]));
 }
 
+/// Parameters that each pass their rules can still make a car at rest that no car is: a
+/// tyre of 1 mN/m sinks the front by 9,686 km, soft rear springs pitch the body 18°. Every
+/// command that reports or uses the statics warns and still answers; the default car
+/// warns about nothing.
+#[test]
+fn a_car_at_rest_beyond_the_linear_model_is_warned_about() {
+    let stderr = |args: &[&str]| {
+        let out = halfcar().args(args).assert().success().get_output().clone();
+        String::from_utf8(out.stderr).unwrap()
+    };
+    assert_eq!(stderr(&["static"]), "");
+    assert_eq!(stderr(&["summary"]), "");
+    let soft_tyre = ["--set", "front.tireStiffness=1e-3"];
+    for command in ["static", "summary", "metrics", "simulate"] {
+        let err = stderr(&with(&[command], &soft_tyre));
+        assert!(
+            err.contains("halfcar: warning: the car at rest leaves the range of the linear model")
+                && err.contains(
+                    "a front tyre deflection of 9.68565e6 m, more than the 2.84 m wheelbase"
+                ),
+            "{command}: {err}"
+        );
+    }
+    let err = stderr(&["summary", "--set", "rear.springStiffness=5000"]);
+    assert!(
+        err.contains("a pitch of 18.2 deg, past the 10 deg of the small-angle model")
+            && !err.contains("wheelbase"),
+        "{err}"
+    );
+    // The figures themselves are still given: the warning does not replace them.
+    let statics = json(&with(&["static"], &soft_tyre));
+    let deflection = statics["front_tire_deflection_m"].as_f64().unwrap();
+    assert!((deflection - 9.68565e6).abs() < 10.0, "{deflection}");
+}
+
 #[test]
 fn simulate_csv_has_time_then_every_signal() {
     let csv = stdout(&["simulate", "--csv", "--dt", "0.01", "--duration", "2"]);

@@ -198,12 +198,22 @@ fn render_statics(app: &App, frame: &mut Frame, area: Rect) {
             angle.symbol
         )),
     ];
+    // A car at rest beyond the linear model (the core's finding) is marked on the box: its
+    // figures follow the equations and describe no car.
+    let beyond = s.beyond_linear_range(&app.params.vehicle).is_some();
+    let (title, border) = if beyond {
+        (
+            Span::styled(" ! beyond the linear model ", theme.error()),
+            theme.error(),
+        )
+    } else {
+        (
+            Span::styled(" Static deflection ", theme.title()),
+            theme.dim(),
+        )
+    };
     frame.render_widget(
-        Paragraph::new(rows).block(
-            Block::bordered()
-                .border_style(theme.dim())
-                .title(Span::styled(" Static deflection ", theme.title())),
-        ),
+        Paragraph::new(rows).block(Block::bordered().border_style(border).title(title)),
         area,
     );
 }

@@ -267,6 +267,41 @@ fn a_good_value_is_applied_and_the_results_change() {
     assert!(screen(&app, 80, 24).contains(&shown));
 }
 
+/// A set that passes every rule but puts the car at rest beyond the linear model (soft
+/// rear springs pitch it about 18°) is applied with a warning on the status line, and the
+/// Modes screen marks its statics; a set back in range clears both.
+#[test]
+fn a_car_at_rest_beyond_the_linear_model_is_marked() {
+    let mut app = app();
+    keys(&mut app, "5");
+    assert!(screen(&app, 80, 24).contains("Static deflection"));
+    assert!(!screen(&app, 80, 24).contains("beyond the linear model"));
+    // Rear spring stiffness (row 10) in kN/m.
+    keys(&mut app, "1jjjjjjjjj<Enter><C-u>5<Enter>");
+    assert_eq!(app.params.vehicle.rear_spring_stiffness, 5_000.0);
+    let (status, kind) = app.status.clone().expect("applied");
+    assert_eq!(kind, StatusKind::Warning);
+    assert_eq!(
+        status,
+        format!("applied rear.springStiffness = 5 kN/m · {BEYOND_LINEAR_MODEL}")
+    );
+    keys(&mut app, "5");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("! beyond the linear model"), "{text}");
+    assert!(!text.contains("Static deflection"), "{text}");
+    keys(&mut app, "1<Enter><C-u>30<Enter>");
+    assert_eq!(app.params.vehicle.rear_spring_stiffness, 30_000.0);
+    assert_eq!(
+        app.status.clone().expect("applied"),
+        (
+            "applied rear.springStiffness = 30 kN/m".to_string(),
+            StatusKind::Ok
+        )
+    );
+    keys(&mut app, "5");
+    assert!(screen(&app, 80, 24).contains("Static deflection"));
+}
+
 #[test]
 fn display_units_round_trip_exactly() {
     let mut app = app();
