@@ -1,4 +1,8 @@
 //! The command line: subcommands, options and their help texts.
+//!
+//! Every option that takes a real number allows a negative one written apart from it
+//! (`--fmin -1`), so that the check of its value answers, naming it, rather than clap
+//! reading `-1` as an unknown flag.
 
 use std::path::PathBuf;
 
@@ -169,10 +173,10 @@ pub enum Command {
         #[command(flatten)]
         format: FormatArgs,
         /// Lowest frequency, Hz.
-        #[arg(long, default_value_t = 0.1)]
+        #[arg(long, allow_negative_numbers = true, default_value_t = 0.1)]
         fmin: f64,
         /// Highest frequency, Hz.
-        #[arg(long, default_value_t = 25.0)]
+        #[arg(long, allow_negative_numbers = true, default_value_t = 25.0)]
         fmax: f64,
         /// Number of log-spaced frequencies.
         #[arg(long, default_value_t = 400)]
@@ -194,10 +198,10 @@ pub enum Command {
         #[command(flatten)]
         format: FormatArgs,
         /// Time step, s (the road is sampled at this step and joined linearly).
-        #[arg(long, default_value_t = 0.001)]
+        #[arg(long, allow_negative_numbers = true, default_value_t = 0.001)]
         dt: f64,
         /// Simulated time, s [default: road length / speed].
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         duration: Option<f64>,
         /// Initial state [default: steady-state on a random road, rest otherwise, as the
         /// analysis and the UI start].
@@ -216,10 +220,10 @@ pub enum Command {
     /// Response PSD S_y = |H|²·S_z of every signal over a random road, and the RMS from it.
     Psd {
         /// Lowest frequency, Hz [default: the road's temporal band].
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         fmin: Option<f64>,
         /// Highest frequency, Hz [default: the road's temporal band].
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         fmax: Option<f64>,
         /// Number of log-spaced frequencies.
         #[arg(long, default_value_t = 400)]
@@ -239,10 +243,10 @@ pub enum Command {
         #[command(flatten)]
         format: FormatArgs,
         /// Time step of the simulation, s.
-        #[arg(long, default_value_t = 0.001)]
+        #[arg(long, allow_negative_numbers = true, default_value_t = 0.001)]
         dt: f64,
         /// Simulated time, s [default: one road period, L/V less one step].
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         duration: Option<f64>,
     },
     /// A design study: every combination of 1 to 3 varied keys, one row per design (its
@@ -274,10 +278,10 @@ pub struct SweepArgs {
     #[arg(long)]
     pub time: bool,
     /// Time step of the simulation with --time, s.
-    #[arg(long, default_value_t = 0.001)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.001)]
     pub dt: f64,
     /// Simulated time with --time, s [default: one road period, L/V less one step].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Mark the designs on the Pareto front of minimising two metrics, M1,M2 (names as in
     /// --metrics; time_domain.NAME for a time-domain one, with --time). The rows are then

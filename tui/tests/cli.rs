@@ -467,6 +467,17 @@ fn bad_values_name_the_key_the_value_and_the_rule() {
         err.contains("duration must be") && err.contains("not -2.5"),
         "{err}"
     );
+    // A negative number written apart from its option is the option's value, checked as
+    // such, not an unknown argument.
+    for (args, wanted) in [
+        (&["simulate", "--dt", "-1"][..], "greater than 0, not -1"),
+        (&["metrics", "--duration", "-2.5"], "0 or more, not -2.5"),
+        (&["frf", "--fmin", "-1"], "lowest frequency -1 Hz"),
+        (&["psd", "--fmax", "-3"], "-3 Hz"),
+    ] {
+        let err = failure(args);
+        assert!(err.contains(wanted), "{args:?}: {err}");
+    }
     let err = failure(&["frf", "--fmin", "5", "--fmax", "1"]);
     assert!(
         err.contains("highest frequency 1 Hz") && err.contains("greater than the lowest, 5 Hz"),
