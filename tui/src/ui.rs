@@ -15,6 +15,7 @@ mod baseline;
 mod bindings;
 mod editor;
 mod fields;
+mod fit;
 mod frequency;
 mod help;
 mod io;

@@ -480,13 +480,7 @@ fn form_block(theme: super::Theme, title: &str, bad: Option<&str>, width: u16) -
             theme.dim()
         });
     if let Some(reason) = bad {
-        let room = usize::from(width.saturating_sub(4));
-        let reason = if reason.chars().count() > room {
-            let cut: String = reason.chars().take(room.saturating_sub(1)).collect();
-            format!("{cut}…")
-        } else {
-            reason.to_string()
-        };
+        let reason = super::fit::ellipsis(reason, usize::from(width.saturating_sub(4)));
         block = block.title_bottom(Span::styled(format!(" {reason} "), theme.error()));
     }
     block

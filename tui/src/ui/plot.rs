@@ -306,9 +306,14 @@ impl Widget for PlotWidget<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let theme = self.theme;
         let plot = self.plot;
+        // The corners and a space either side of the title.
+        let room = usize::from(area.width.saturating_sub(4));
         let block = Block::bordered()
             .border_style(theme.dim())
-            .title(Span::styled(format!(" {} ", plot.title), theme.title()));
+            .title(Span::styled(
+                format!(" {} ", super::fit::title(&plot.title, room)),
+                theme.title(),
+            ));
         let inner = block.inner(area);
         block.render(area, buf);
         if inner.width < 12 || inner.height < 4 {
