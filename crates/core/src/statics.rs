@@ -119,9 +119,9 @@ pub struct BeyondLinearRange {
 impl fmt::Display for BeyondLinearRange {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         // A reading to `decimals` places while it is of a size a person reads (18.2 deg,
-        // 3.20 m), in short scientific form past that (9.68565e6 m).
+        // 3.20 m), in short form outside that (9.68565e6 m, 0.004 m).
         let reading = |x: f64, decimals: usize| {
-            if x.abs() < 1e4 {
+            if (0.1..1e4).contains(&x.abs()) {
                 format!("{x:.decimals$}")
             } else {
                 short_number(x)

@@ -7,7 +7,10 @@ pub fn ellipsis(text: &str, room: usize) -> String {
     if text.chars().count() <= room {
         return text.to_string();
     }
-    let cut: String = text.chars().take(room.saturating_sub(1)).collect();
+    if room == 0 {
+        return String::new();
+    }
+    let cut: String = text.chars().take(room - 1).collect();
     format!("{}…", cut.trim_end())
 }
 
@@ -39,7 +42,8 @@ mod tests {
         assert_eq!(ellipsis("abcdef", 5), "abcd…");
         assert_eq!(ellipsis("ab cdef", 4), "ab…");
         assert_eq!(ellipsis("θ̇ signal", 3).chars().count(), 3);
-        assert_eq!(ellipsis("abc", 0), "…");
+        assert_eq!(ellipsis("abc", 1), "…");
+        assert_eq!(ellipsis("abc", 0), "");
     }
 
     #[test]
