@@ -150,6 +150,7 @@ struct Undo {
     inputs: [Line; INPUTS],
     stepper_lines: Option<[Line; INPUTS]>,
     stepper_state: Option<State>,
+    stepper_held: Option<(i64, [f64; 2])>,
 }
 
 impl HalfCar {
@@ -406,6 +407,11 @@ impl Model for HalfCar {
                 .as_ref()
                 .map(|s| InputKind::ALL.map(|k| s.input_line(k))),
             stepper_state: self.stepper.get_mut().as_ref().map(|s| *s.state()),
+            stepper_held: self
+                .stepper
+                .get_mut()
+                .as_ref()
+                .and_then(Stepper::held_forces_now),
         };
         let result = apply(self);
         if result.is_err() {
@@ -427,7 +433,8 @@ impl Model for HalfCar {
             let stepper = self.stepper.get_mut();
             if let Some(rebuilt) = rebuilt {
                 *stepper = rebuilt;
-            } else if let Some(s) = stepper {
+            }
+            if let Some(s) = stepper {
                 if let Some(lines) = undo.stepper_lines {
                     for (kind, line) in InputKind::ALL.iter().zip(lines) {
                         s.restore_input_line(*kind, line);
@@ -437,6 +444,15 @@ impl Model for HalfCar {
                     && x != *s.state()
                 {
                     s.set_state(x);
+                }
+                // Setting a state, or rebuilding, drops the semi-active force held over the
+                // interval (a read had computed it); the state is back, so the force is
+                // too, or the failed call changed the serialized state (found by
+                // halfcar-fuzz, seed 11).
+                if let Some(held) = undo.stepper_held
+                    && s.held_forces_now() != Some(held)
+                {
+                    s.restore_held_forces(held);
                 }
             }
         }

@@ -250,6 +250,50 @@ fn a_failed_set_of_eight_values_changes_nothing() {
     assert_eq!(f.set_reals(&vrs, &values), fmi2OK);
 }
 
+/// Found by `cargo xtask fuzz --seconds 30 --seed 11` (calls-halfcar, case 35697): with a
+/// semi-active skyhook damper, a read in initialization mode computes the force held over the
+/// first interval; a set of two states and a refused value then put the states back but
+/// dropped that force, so the failed call changed the serialized state; the same after a
+/// failed set that had changed a parameter (the stepper rebuilt without the force).
+#[test]
+fn a_failed_set_of_states_keeps_the_semi_active_force_held() {
+    let mut f = Fmu::new(1, "hostile");
+    assert_eq!(
+        f.set_integer("control.law", 2),
+        fmi2OK,
+        "skyhook: {}",
+        f.last()
+    );
+    let vr = parameter("control.semiActive");
+    let on = fmi2_export::types::FMI2_TRUE;
+    assert_eq!(
+        unsafe { fmu::fmi2SetBoolean(f.c, &raw const vr, 1, &raw const on) },
+        fmi2OK
+    );
+    // value references 9 and 3, 4: body.bounceAcceleration, the two wheel displacements.
+    assert_eq!(f.real(9).0, fmi2OK, "{}", f.last());
+    let before = f.serialized_state();
+    let vrs = [4, 3, parameter("road.nuMin")];
+    assert_eq!(f.set_reals(&vrs, &[0.0, 4.23, 1e6]), fmi2Error);
+    assert!(f.last().contains("road.nuMin"), "{}", f.last());
+    assert!(
+        f.serialized_state() == before,
+        "a failed set of states changed it"
+    );
+    // A failed set that had changed a parameter first rebuilds the stepper: the force too.
+    let vrs = [parameter("road.source"), parameter("control.law")];
+    let values = [1, 0];
+    let status = unsafe { fmu::fmi2SetInteger(f.c, vrs.as_ptr(), 2, values.as_ptr()) };
+    assert_eq!(status, fmi2Error);
+    assert!(f.last().contains("control.law"), "{}", f.last());
+    assert!(
+        f.serialized_state() == before,
+        "a failed set of parameters changed it"
+    );
+    assert_eq!(f.exit_initialization(), fmi2OK, "{}", f.last());
+    assert_eq!(f.do_step(0.0, 0.01), fmi2OK, "{}", f.last());
+}
+
 /// Finding: at time 0, fmi2DoStep(c, 1e-6, 1000) was accepted (a tolerance scaled by the
 /// end of the step).
 #[test]

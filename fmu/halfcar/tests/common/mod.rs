@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use fmi2_export::types::fmi2Status::fmi2OK;
-use fmi2_export::types::{fmi2Component, fmi2Status};
+use fmi2_export::types::{fmi2Component, fmi2FMUstate, fmi2Status};
 use fmi2_host::Host;
 use halfcar_fmu as fmu;
 
@@ -47,6 +47,27 @@ impl Fmu {
         let status =
             unsafe { fmu::fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         (status, values)
+    }
+
+    /// The instance's state as fmi2SerializeFMUstate writes it.
+    pub fn serialized_state(&self) -> Vec<u8> {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        let mut size = 0;
+        // SAFETY: a live instance; the out pointers and the buffer are ours.
+        unsafe {
+            assert_eq!(fmu::fmi2GetFMUstate(self.c, &raw mut state), fmi2OK);
+            assert_eq!(
+                fmu::fmi2SerializedFMUstateSize(self.c, state, &raw mut size),
+                fmi2OK
+            );
+            let mut bytes = vec![0u8; size];
+            assert_eq!(
+                fmu::fmi2SerializeFMUstate(self.c, state, bytes.as_mut_ptr().cast(), size),
+                fmi2OK
+            );
+            assert_eq!(fmu::fmi2FreeFMUstate(self.c, &raw mut state), fmi2OK);
+            bytes
+        }
     }
 
     /// fmi2ExitInitializationMode.
