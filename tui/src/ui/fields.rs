@@ -363,7 +363,12 @@ pub fn render_form(
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let road = fields.first().is_some_and(|f| f.key.starts_with("road."));
-    let (name_width, value_width, unit_width) = column_widths(fields, road, inner.width);
+    let Columns {
+        symbol: symbol_width,
+        name: name_width,
+        value: value_width,
+        unit: unit_width,
+    } = Columns::of(fields, road, inner.width);
     let mut lines = Vec::new();
     let mut rules = Vec::new();
     for (i, field) in fields.iter().enumerate() {
@@ -404,11 +409,7 @@ pub fn render_form(
         let name_width = (name_width + value_width).saturating_sub(value_chars);
         let name: String = name.chars().take(name_width).collect();
         let symbol = if spec.symbol == "-" { "" } else { spec.symbol };
-        let symbol = if road {
-            format!(" {symbol:<6} ")
-        } else {
-            format!(" {symbol:<5} ")
-        };
+        let symbol = format!(" {symbol:<symbol_width$} ");
         let mut spans = vec![
             Span::styled(symbol, theme.title()),
             Span::raw(format!("{name:<name_width$}")),
@@ -442,31 +443,46 @@ pub fn render_form(
     join_to_border(frame, area, inner, &rules, border);
 }
 
-/// The widths of a form's name, value and unit columns in a row `width` wide.
-fn column_widths(fields: &[Field], road: bool, width: u16) -> (usize, usize, usize) {
-    // The road form's symbols run to six characters (nu_min), its names to thirteen
-    // (eventPosition); a wider value (‹ gillespie ›) takes its room from the name.
-    if road {
-        return (13, 12, 8);
+/// The widths of a form row's columns, in characters; the symbol is written with a space
+/// either side of it, the unit and the key after a space.
+struct Columns {
+    symbol: usize,
+    name: usize,
+    value: usize,
+    unit: usize,
+}
+
+impl Columns {
+    /// The columns of a form whose rows are `width` wide.
+    fn of(fields: &[Field], road: bool, width: u16) -> Self {
+        // The road form's symbols run to six characters (nu_min), its names to thirteen
+        // (eventPosition); a wider value (‹ gillespie ›) takes its room from the name.
+        if road {
+            return Columns {
+                symbol: 6,
+                name: 13,
+                value: 12,
+                unit: 8,
+            };
+        }
+        // The vehicle form's row is symbol, name, value, unit and key (its symbols, c_sky,
+        // and keys, control.groundhookDamping, are the longest, so its unit column is
+        // narrower than the road form's m/cycle): the name takes the room the row leaves,
+        // from 28 characters (an 80-column terminal) up to its longest, so that no name is
+        // cut while the row has room for it.
+        let (symbol, value, unit) = (5, if width >= 100 { 14 } else { 10 }, 6);
+        let longest = |measure: fn(&Field) -> usize| fields.iter().map(measure).max().unwrap_or(0);
+        let key = longest(|f| f.key.chars().count());
+        let name_longest = longest(|f| short_name(f.spec().description).chars().count());
+        let row = (1 + symbol + 1) + value + (1 + unit) + (1 + key);
+        let room = usize::from(width).saturating_sub(row);
+        Columns {
+            symbol,
+            name: room.clamp(28, name_longest.max(28)),
+            value,
+            unit,
+        }
     }
-    // The vehicle form's row is symbol, name, value, unit and key (its symbols, c_sky, and
-    // keys, control.groundhookDamping, are the longest, so its unit column is narrower than
-    // the road form's m/cycle): the name takes the room the row leaves, from 28 characters
-    // (an 80-column terminal) up to its longest, so that no name is cut while the row has
-    // room for it.
-    let value_width = if width >= 100 { 14 } else { 10 };
-    let unit_width = 6;
-    let longest = |measure: fn(&Field) -> usize| fields.iter().map(measure).max().unwrap_or(0);
-    let key_width = longest(|f| f.key.chars().count());
-    let name_longest = longest(|f| short_name(f.spec().description).chars().count());
-    let symbol_width = 7; // " c_sky ", as the row writes it
-    let row = symbol_width + value_width + 1 + unit_width + 1 + key_width;
-    let room = usize::from(width).saturating_sub(row);
-    (
-        room.clamp(28, name_longest.max(28)),
-        value_width,
-        unit_width,
-    )
 }
 
 /// The form's border: its title on top and, when the edited text is bad, the reason at the
