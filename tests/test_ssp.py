@@ -1,8 +1,11 @@
 """ActiveHalfCar.ssp (written by `cargo xtask fmu` once SuspensionController.fmu exists, path
 in HALFCAR_SSP): its SystemStructure.ssd against the SSP 1.0 schema that fmpy ships, what
-fmpy's reader finds in it, and the closed loop run by fmpy's master."""
+fmpy's reader finds in it, and the closed loop run by fmpy's master: called with the path
+alone, as the README shows it, and with the SSD's bindings passed by hand."""
 
+import json
 import os
+import subprocess
 import zipfile
 
 import fmpy.ssp.ssd
@@ -19,6 +22,7 @@ VELOCITIES = ["front.bodyVelocity", "rear.bodyVelocity", "front.wheelVelocity",
               "rear.wheelVelocity"]
 FORCES = ["front.actuatorForce", "rear.actuatorForce"]
 SKYHOOK_DAMPING = 2500.0  # the controller's default control.skyhookDamping, N.s/m
+CONTROLLER_FMU = "resources/SkyhookController.fmu"  # its start values are the skyhook law
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +43,7 @@ def errors(xsd, tree):
 def test_the_archive_holds_the_ssd_and_both_fmus(ssp_path):
     with zipfile.ZipFile(ssp_path) as z:
         assert sorted(z.namelist()) == ["SystemStructure.ssd", "resources/HalfCar.fmu",
-                                        "resources/SuspensionController.fmu"]
+                                        CONTROLLER_FMU]
 
 
 def test_the_ssd_is_valid_against_the_ssp_schema(ssd_tree):
@@ -64,7 +68,7 @@ def test_fmpy_reads_the_components_connections_and_bindings(ssp_path):
     components = {c.name: c for c in system.elements}
     assert list(components) == ["car", "controller"]
     assert components["car"].source == "resources/HalfCar.fmu"
-    assert components["controller"].source == "resources/SuspensionController.fmu"
+    assert components["controller"].source == CONTROLLER_FMU
     assert all(c.type == "application/x-fmu-sharedlibrary" for c in components.values())
 
     kinds = {(c.name, k.name): k.kind for c in components.values() for k in c.connectors}
@@ -152,3 +156,44 @@ def test_fmpy_runs_the_closed_loop_for_5_s_at_1_ms(ssp_path, controller_fmu_path
         assert np.max(np.abs(v)) > 0.0, "the road moves the body"
         np.testing.assert_allclose(force[1:], -SKYHOOK_DAMPING * v[:-1], rtol=1e-9,
                                    atol=1e-9 * SKYHOOK_DAMPING * np.max(np.abs(v)))
+
+
+def assert_skyhook_law(result, damping):
+    """In fmpy's master every FMU steps on the values of the previous row, so the force of a
+    row is the skyhook law F = -c_sky * v_b of the car's body velocity one row before."""
+    for axle in ["front", "rear"]:
+        v = result[f"car.{axle}.bodyVelocity"]
+        force = result[f"controller.{axle}.actuatorForce"]
+        assert np.max(np.abs(v)) > 0.0, "the road moves the body"
+        assert np.min(np.abs(force[1:])) > 0.0, f"{axle}: a row without force"
+        np.testing.assert_allclose(force[1:], -damping * v[:-1], rtol=1e-9,
+                                   atol=1e-9 * damping * np.max(np.abs(v)))
+        np.testing.assert_array_equal(result[f"car.{axle}.actuatorForce"], force)
+
+
+def test_simulate_ssp_with_the_path_alone_runs_the_skyhook_loop(ssp_path, reference_binary):
+    # As the README calls it: fmpy applies no ParameterBindings and reads no
+    # DefaultExperiment, so this is every FMU at its start values, 0 to 1 s at 10 ms.
+    result = simulate_ssp(ssp_path)
+    assert len(result) == 100 and result["time"][0] == 0.0
+    for name in result.dtype.names:
+        assert np.all(np.isfinite(result[name])), name
+    # The law of the core's defaults, read from the command line rather than the FMU.
+    parameters = json.loads(subprocess.run([reference_binary, "params", "--json"], check=True,
+                                           capture_output=True, text=True).stdout)
+    damping = next(p["value"] for p in parameters["parameters"]
+                   if p["key"] == "control.skyhookDamping")
+    assert damping == SKYHOOK_DAMPING
+    assert_skyhook_law(result, damping)
+
+
+def test_applying_the_bindings_changes_nothing(ssp_path):
+    """A master that applies the SSD's bindings (as OMSimulator does) runs the same loop as
+    one that ignores them (fmpy): the bindings are the carried controller's start values."""
+    ignored = simulate_ssp(ssp_path, stop_time=0.5, step_size=1e-3)
+    applied = simulate_ssp(ssp_path, stop_time=0.5, step_size=1e-3,
+                           parameter_set=bindings_of(read_ssd(ssp_path)))
+    assert ignored.dtype == applied.dtype
+    for name in ignored.dtype.names:
+        np.testing.assert_array_equal(applied[name], ignored[name], err_msg=name)
+    assert_skyhook_law(ignored, SKYHOOK_DAMPING)

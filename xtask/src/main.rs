@@ -168,6 +168,11 @@ const CONTROLLER: Fmu = Fmu {
     documentation: "fmu/controller/documentation/index.html",
 };
 
+/// The controller ActiveHalfCar.ssp carries: the variant whose start values are the law of the
+/// system, so that a master that applies no ParameterBindings (fmpy's) runs the same loop as
+/// one that does (`ssp.rs`).
+const SSP_CONTROLLER: &Fmu = &SKYHOOK_CONTROLLER;
+
 /// Zips `fmu`, with its release library for every platform from `target`, into
 /// `folder/<identifier>.fmu`.
 fn package(fmu: &Fmu, target: &Path, folder: &Path) -> Result<PathBuf, String> {
@@ -224,7 +229,7 @@ fn fmu() -> Result<PathBuf, String> {
         let path = package(fmu, &target, &folder)?;
         eprintln!("xtask: wrote {}", path.display());
     }
-    let controller = folder.join(format!("{}.fmu", CONTROLLER.identifier));
+    let controller = folder.join(format!("{}.fmu", SSP_CONTROLLER.identifier));
     let path = folder.join(format!("{}.fmu", HALFCAR.identifier));
     // ActiveHalfCar.ssp: the car in a closed loop with the controller.
     let ssp = folder.join("ActiveHalfCar.ssp");
@@ -397,11 +402,15 @@ mod tests {
     }
 
     /// The SSP's view of the controller (its enumeration, its connectors) is the committed
-    /// modelDescription of SuspensionController.fmu.
+    /// modelDescription of the controller FMU it carries.
     #[test]
     fn the_ssp_matches_the_controllers_model_description() {
-        let path = root().join(CONTROLLER.model_description);
-        let xml = fs::read_to_string(&path).expect("modelDescription/SuspensionController.xml");
+        assert_eq!(
+            ssp::CONTROLLER_FMU,
+            format!("resources/{}.fmu", SSP_CONTROLLER.identifier)
+        );
+        let path = root().join(SSP_CONTROLLER.model_description);
+        let xml = fs::read_to_string(&path).expect("the controller's modelDescription");
         for e in ssp::ENUMERATIONS {
             assert!(xml.contains(&format!("<SimpleType name=\"{}\"", e.name)));
             let items: Vec<(String, i32)> = xml
@@ -438,6 +447,45 @@ mod tests {
                 line.contains(&format!("causality=\"{causality}\"")),
                 "{}: {line}",
                 connector.name
+            );
+        }
+    }
+
+    /// Each value the SSP binds on the controller is the start value of the FMU it carries:
+    /// a master that ignores the bindings (fmpy 0.3.32) runs the loop that one applying them
+    /// (OMSimulator) runs.
+    #[test]
+    fn the_ssp_bindings_are_the_start_values_of_the_controller_it_carries() {
+        let path = root().join(SSP_CONTROLLER.model_description);
+        let xml = fs::read_to_string(&path).expect("the controller's modelDescription");
+        let start_of = |name: &str| -> String {
+            let variable = xml
+                .split("<ScalarVariable ")
+                .find(|v| v.starts_with(&format!("name=\"{name}\"")))
+                .unwrap_or_else(|| panic!("no variable {name}"));
+            let body = variable.split("</ScalarVariable>").next().unwrap();
+            body.split("start=\"")
+                .nth(1)
+                .and_then(|rest| rest.split('"').next())
+                .unwrap_or_else(|| panic!("{name} has no start value"))
+                .to_string()
+        };
+        let controller = ssp::COMPONENTS
+            .iter()
+            .find(|c| c.source == ssp::CONTROLLER_FMU)
+            .expect("the SSP has the controller");
+        assert!(!controller.parameters.is_empty());
+        for parameter in controller.parameters {
+            let bound = match parameter.value {
+                ssp::Value::Integer(v) => v.to_string(),
+                ssp::Value::Boolean(v) => v.to_string(),
+            };
+            assert_eq!(
+                start_of(parameter.name),
+                bound,
+                "{}: the SSP binds {bound}, {} starts elsewhere",
+                parameter.name,
+                SSP_CONTROLLER.identifier
             );
         }
     }

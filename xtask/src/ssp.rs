@@ -1,23 +1,30 @@
 //! `ActiveHalfCar.ssp`: an SSP 1.0 archive that closes the loop between HalfCar.fmu (the
-//! plant) and SuspensionController.fmu (the control law).
+//! plant) and SkyhookController.fmu (the control law).
 //!
 //! The system is the tables below ([`COMPONENTS`], [`CONNECTIONS`], [`UNITS`],
 //! [`ENUMERATIONS`]); [`ssd`] turns them into `SystemStructure.ssd` and [`archive`] zips it
 //! with both FMUs under `resources/`.
 //!
+//! The controller is SuspensionController's binary packaged as its SkyhookController variant,
+//! whose start values are the law this system runs (skyhook, fully active). Its
+//! ParameterBindings state the same values, so a master that applies the bindings and one
+//! that applies none run the same loop; SuspensionController.fmu itself starts passive, and
+//! in a master that ignores bindings it would put out no force at all.
+//!
 //! Two importers must run it, and each reads less than the standard allows, so the SSD keeps
 //! to what both read (see each element below for why it is there):
 //! - fmpy 0.3.32 (`fmpy/ssp/ssd.py`, `fmpy/ssp/simulation.py`) validates the SSD against the
 //!   SSP 1.0 XSD, so element order and required attributes follow the schema exactly. Its
-//!   master ignores ParameterBindings and DefaultExperiment: the caller passes the
-//!   parameters and the times.
+//!   master ignores ParameterBindings and DefaultExperiment: it runs the FMUs from their
+//!   start values, for the times its caller passes (0 to 1 s at 10 ms when none).
 //! - OMSimulator (its `Model.cpp`, `System.cpp`, `ComponentFMUCS.cpp`, `Connector.cpp`,
 //!   `Values.cpp`) matches elements by their prefixed names (`ssd:`, `ssc:`, `ssv:`, `oms:`),
 //!   so the prefixes are fixed; it refuses any child of a Component other than Connectors,
 //!   ElementGeometry and ParameterBindings, any root child other than System, Enumerations,
 //!   Units and DefaultExperiment, and a Connector without a type element; it takes the
-//!   system's kind (co-simulation) only from its `org.openmodelica` annotation; and its
-//!   parameter values may only be ssv:Real, ssv:Integer or ssv:Boolean.
+//!   system's kind (co-simulation) only from its `org.openmodelica` annotation; it applies
+//!   the ParameterBindings; and its parameter values may only be ssv:Real, ssv:Integer or
+//!   ssv:Boolean.
 
 use std::fmt::Write as _;
 use std::io::{Cursor, Write as _};
@@ -26,9 +33,10 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
 /// Where the FMUs live inside the archive (the usual place; OMSimulator's test systems and
-/// fmpy's examples both use `resources/`).
+/// fmpy's examples both use `resources/`; the schema asks for a relative URI inside the SSP).
 pub const HALFCAR_FMU: &str = "resources/HalfCar.fmu";
-pub const CONTROLLER_FMU: &str = "resources/SuspensionController.fmu";
+/// The controller variant whose start values are [`CONTROLLER`]'s bindings.
+pub const CONTROLLER_FMU: &str = "resources/SkyhookController.fmu";
 
 /// The SSD's `name` (OMSimulator names the model after it) and the root system's name.
 pub const SYSTEM_NAME: &str = "ActiveHalfCar";
@@ -195,6 +203,8 @@ const CAR: Component = Component {
 };
 
 /// The control law (docs/model.md §8): skyhook, fully active; the dampings keep their defaults.
+/// The bindings restate the start values of the archived variant (a test of `main.rs` holds
+/// them equal), for a reader of the SSD and for a tool that shows them.
 const CONTROLLER: Component = Component {
     name: "controller",
     source: CONTROLLER_FMU,
