@@ -74,6 +74,20 @@ struct Model {
     reference_reads_inputs: bool,
     /// The compared variables: columns of the reference run, named as the FMU names them.
     compared: &'static [&'static str],
+    /// Whether the FMU has continuous states: a plant that integrates, or a law whose outputs
+    /// are functions of its inputs at the instant (ReadMe.txt says which).
+    dynamics: Dynamics,
+}
+
+/// What an FMU does between two communication points, as ReadMe.txt tells an importer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Dynamics {
+    /// Continuous states that fmi2DoStep integrates exactly (and model exchange leaves to
+    /// the importer's integrator).
+    States,
+    /// No states: fmi2DoStep only advances the time, and each output is a function of the
+    /// inputs set at that instant.
+    Stateless,
 }
 
 impl Model {
@@ -95,6 +109,7 @@ const MODELS: [Model; 3] = [
         reference_settings: &[],
         reference_reads_inputs: false,
         compared: &CAR_OUTPUTS,
+        dynamics: Dynamics::States,
     },
     Model {
         name: "HalfCarExternalRoad",
@@ -109,6 +124,7 @@ const MODELS: [Model; 3] = [
         reference_settings: &["road.source=external"],
         reference_reads_inputs: true,
         compared: &CAR_OUTPUTS,
+        dynamics: Dynamics::States,
     },
     Model {
         name: "SkyhookController",
@@ -123,6 +139,7 @@ const MODELS: [Model; 3] = [
         reference_settings: &["control.law=skyhook"],
         reference_reads_inputs: false,
         compared: &["front.actuatorForce", "rear.actuatorForce"],
+        dynamics: Dynamics::Stateless,
     },
 ];
 
@@ -306,6 +323,36 @@ fn compared(model: &Model) -> String {
     })
 }
 
+/// What ReadMe.txt says the FMU does in `interface` ("cs" or "me") and how an importer
+/// reproduces the reference with it.
+fn interface_text(model: &Model, interface: &str) -> &'static str {
+    match (model.dynamics, interface, model.inputs.is_empty()) {
+        (Dynamics::States, "cs", true) => {
+            "co-simulation: the FMU steps itself exactly, so a master with communication step \
+             StepSize reproduces the reference to rounding"
+        }
+        (Dynamics::States, "cs", false) => {
+            "co-simulation: the FMU steps itself exactly, so a master with communication step \
+             StepSize that joins the input rows linearly reproduces the reference to rounding"
+        }
+        (Dynamics::States, _, _) => {
+            "model exchange: the reference is the exact solution; an integrator with relative \
+             tolerance RelTol reproduces it within the cross-check's band"
+        }
+        (Dynamics::Stateless, "cs", _) => {
+            "co-simulation: the FMU has no states; fmi2DoStep only advances its time, and each \
+             output is computed from the inputs set at the communication point (it does not \
+             interpolate them), so a master that sets each input row and then reads the \
+             outputs reproduces the reference to rounding"
+        }
+        (Dynamics::Stateless, _, _) => {
+            "model exchange: the FMU has no states (nx = 0), so nothing is integrated and \
+             RelTol plays no part: each output is computed from the inputs at that instant, \
+             and evaluating it at each input row reproduces the reference to rounding"
+        }
+    }
+}
+
 fn read_me(model: &Model, interface: &str, platform: &str) -> String {
     let mut command = String::new();
     for setting in model.reference_settings {
@@ -327,12 +374,18 @@ fn read_me(model: &Model, interface: &str, platform: &str) -> String {
             model.name
         )
     };
-    let kind = if interface == "cs" {
-        "co-simulation: the FMU steps itself exactly, so a master with communication step \
-         StepSize that joins the input rows linearly reproduces the reference to rounding"
+    let kind = interface_text(model, interface);
+    let rows = if model.thinning == 1 {
+        format!(
+            "every row of that run (one each {} s)",
+            model.output_interval()
+        )
     } else {
-        "model exchange: the reference is the exact solution; an integrator with relative \
-         tolerance RelTol reproduces it within the cross-check's band"
+        format!(
+            "one row in {} of that run (one each {} s)",
+            model.thinning,
+            model.output_interval()
+        )
     };
     format!(
         "{name}.fmu, FMI 2.0 {interface}, {platform}, exported by HalfCar {version}\n\
@@ -345,12 +398,89 @@ fn read_me(model: &Model, interface: &str, platform: &str) -> String {
          \n\
          Reference: {name}_ref.csv is computed by the HalfCar core, not by the FMU:\n\
          `halfcar simulate --csv --start rest --dt {step} --duration {STOP_TIME}{inputs}.\n\
-         It keeps one step in {thinning} and the variables of {name}_cmp.csv; the settings\n\
-         are in {name}_ref.opt.\n",
+         It keeps {rows}\n\
+         and the variables of {name}_cmp.csv; the settings are in {name}_ref.opt.\n",
         name = model.name,
         about = model.about,
         step = model.step,
-        thinning = model.thinning,
         version = env!("CARGO_PKG_VERSION"),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(name: &str) -> &'static Model {
+        MODELS
+            .iter()
+            .find(|m| m.name == name)
+            .unwrap_or_else(|| panic!("no model {name}"))
+    }
+
+    /// Each model's dynamics are its committed FMU's: states where the model description
+    /// lists derivatives, none where it lists none.
+    #[test]
+    fn each_models_dynamics_are_its_model_descriptions() {
+        for model in &MODELS {
+            let path = crate::root().join(format!("modelDescription/{}.xml", model.name));
+            let xml = fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+            let has_states = xml.contains("<Derivatives>");
+            assert_eq!(
+                model.dynamics == Dynamics::States,
+                has_states,
+                "{}: the model description {} derivatives",
+                model.name,
+                if has_states { "lists" } else { "lists no" }
+            );
+        }
+    }
+
+    /// A stateless FMU's ReadMe says so, and speaks of no integrator and no exact stepping
+    /// that it does not have, in either interface.
+    #[test]
+    fn the_controllers_read_me_speaks_of_no_steps_or_integrator() {
+        let controller = model("SkyhookController");
+        for interface in ["cs", "me"] {
+            let text = read_me(controller, interface, "linux64");
+            assert!(text.contains("no states"), "{interface}: {text}");
+            for stranger in [
+                "integrator",
+                "steps itself",
+                "exact solution",
+                "joins the input",
+            ] {
+                assert!(
+                    !text.contains(stranger),
+                    "{interface}: the ReadMe says \"{stranger}\":\n{text}"
+                );
+            }
+        }
+    }
+
+    /// A ReadMe speaks of input rows only where the model has `_in.csv`, and of the rows it
+    /// keeps as they are (every row, or one in N).
+    #[test]
+    fn a_read_me_speaks_of_inputs_and_rows_the_model_has() {
+        let car = read_me(model("HalfCar"), "cs", "linux64");
+        assert!(!car.contains("input rows"), "{car}");
+        assert!(
+            car.contains("one row in 10 of that run (one each 0.01 s)"),
+            "{car}"
+        );
+        let external = read_me(model("HalfCarExternalRoad"), "cs", "linux64");
+        assert!(
+            external.contains("joins the input rows linearly"),
+            "{external}"
+        );
+        assert!(
+            external.contains("every row of that run (one each 0.01 s)"),
+            "{external}"
+        );
+        let me = read_me(model("HalfCarExternalRoad"), "me", "linux64");
+        assert!(
+            me.contains("integrator with relative tolerance RelTol"),
+            "{me}"
+        );
+    }
 }
