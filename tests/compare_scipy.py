@@ -3,11 +3,12 @@
 
 Both integrate the same input the same way: the road sampled every dt and joined by straight
 lines (lsim's default interp=True is a first-order hold, and so is halfcar), so besides the
-speed ratio the script prints how far apart the two answers are (they should agree to
-rounding). Both timings are taken in this run, best of several repeats, because this machine
-is noisy.
+speed ratio the script prints how far apart the two answers are, and fails (exit 1) unless
+they agree to rounding. Both start from rest. Both timings are taken in this run, best of
+several repeats, because this machine is noisy.
 
     python3 tests/compare_scipy.py [--halfcar target/release/halfcar] [--dt 0.001]
+                                   [--duration 5] [--repeats 7]
 
 halfcar's time is its own measurement of the core simulation (`simulate --timing`), without
 process start-up or CSV formatting; lsim's is the call alone.
@@ -27,6 +28,13 @@ import numpy as np
 from scipy import signal
 
 
+# The same exact integration of the same input: anything above rounding is a defect.
+AGREEMENT = 1e-9
+
+# Force inputs that `halfcar simulate` prints no column of: 0 in a run without `--inputs`.
+UNPRINTED_FORCE_INPUTS = {"body.verticalForce", "body.pitchMoment"}
+
+
 def default_binary() -> str:
     root = Path(__file__).resolve().parent.parent
     target = Path(os.environ.get("CARGO_TARGET_DIR", root / "target"))
@@ -35,6 +43,28 @@ def default_binary() -> str:
 
 def run(binary: str, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run([binary, *args], capture_output=True, text=True, check=True)
+
+
+def input_series(inputs: list, header: list, data: np.ndarray) -> np.ndarray:
+    """The state-space model's inputs over the run, one column each, from its CSV columns.
+
+    The road inputs (`front.roadElevationInput`, …) are the road the car drove on, the
+    columns without the `Input` suffix; the force inputs are the columns of the same name
+    where the run prints them (the controller's forces), and 0 otherwise, since this run is
+    given no `--inputs`.
+    """
+    columns = []
+    for key in inputs:
+        if key.endswith("Input") and key[:-len("Input")] in header:
+            columns.append(data[:, header.index(key[:-len("Input")])])
+        elif key in header:
+            columns.append(data[:, header.index(key)])
+        elif key in UNPRINTED_FORCE_INPUTS:
+            columns.append(np.zeros(len(data)))
+        else:
+            raise ValueError(f"halfcar statespace has an input `{key}` that the simulate CSV "
+                             f"has no column for (columns: {', '.join(header)})")
+    return np.stack(columns, axis=1)
 
 
 def main() -> int:
@@ -47,19 +77,26 @@ def main() -> int:
 
     model = json.loads(run(args.halfcar, "statespace").stdout)
     system = signal.StateSpace(*(np.array(model[k]) for k in ("A", "B", "C", "D")))
-    columns = ["time"] + model["outputs"]
-    inputs = [columns.index(k) for k in model["inputs"]]
 
     ours = []
     for _ in range(args.repeats):
-        result = run(args.halfcar, "simulate", "--csv", "--dt", args.dt, "--duration", args.duration, "--timing")
+        # From rest, as lsim starts from x = 0 (halfcar's default start on a random road is
+        # its periodic steady state).
+        result = run(args.halfcar, "simulate", "--csv", "--start", "rest", "--dt", args.dt,
+                     "--duration", args.duration, "--timing")
         match = re.search(r"took ([0-9.]+) s \(([0-9.]+) ns per step\)", result.stderr)
         if not match:
             print(f"could not read halfcar's timing from: {result.stderr!r}", file=sys.stderr)
             return 1
         ours.append(float(match.group(1)))
+    header = result.stdout.split("\n", 1)[0].split(",")
     data = np.loadtxt(io.StringIO(result.stdout), delimiter=",", skiprows=1)
-    t, u, y_ours = data[:, 0], data[:, inputs], data[:, 1:]
+    try:
+        u = input_series(model["inputs"], header, data)
+    except ValueError as e:
+        print(f"compare_scipy: {e}", file=sys.stderr)
+        return 1
+    t, y_ours = data[:, 0], data[:, [header.index(k) for k in model["outputs"]]]
     steps = len(t) - 1
 
     theirs = []
@@ -77,6 +114,11 @@ def main() -> int:
     print(f"scipy.signal.lsim:   {theirs_ns:10.1f} ns/step")
     print(f"ratio lsim/halfcar:  {theirs_ns / ours_ns:10.1f}")
     print(f"largest difference:  {worst:10.2e} of each signal's peak")
+    if not worst <= AGREEMENT:
+        print(f"compare_scipy: halfcar and lsim differ by {worst:.3g} of a signal's peak, more "
+              f"than rounding ({AGREEMENT:g}): they no longer integrate the same system",
+              file=sys.stderr)
+        return 1
     return 0
 
 
