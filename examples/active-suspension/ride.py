@@ -2,6 +2,9 @@
 
     python ride.py [--fmus DIR] [--out DIR] [--duration S]
 
+--fmus defaults to the FMUs `cargo xtask fmu` writes (target/fmu/ of the workspace, or
+$CARGO_TARGET_DIR/fmu/ when that is set); --out (created when missing) to the current folder.
+
 HalfCar.fmu alone is the passive car. For the two controlled cars a small master couples
 HalfCar.fmu with SuspensionController.fmu at the road's sample interval (1 ms): at each step
 it reads the car's body and wheel velocities, passes them to the controller and feeds the
@@ -11,6 +14,7 @@ and writes each run's time series as CSV.
 
 import argparse
 import csv
+import math
 import os
 
 import numpy as np
@@ -128,13 +132,32 @@ def ride(data, p, dt):
     }
 
 
+def default_fmus():
+    """Where `cargo xtask fmu` writes the FMUs: `<target dir>/fmu` of this workspace."""
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    target = os.environ.get("CARGO_TARGET_DIR") or "target"
+    return os.path.normpath(os.path.join(root, target, "fmu"))
+
+
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmus", default=os.path.join(here, "..", "..", "target", "fmu"))
-    parser.add_argument("--out", default=".")
-    parser.add_argument("--duration", type=float, default=10.0)
+    parser.add_argument("--fmus", default=default_fmus(),
+                        help="folder of HalfCar.fmu and SuspensionController.fmu")
+    parser.add_argument("--out", default=".", help="folder for the CSV files (made if missing)")
+    parser.add_argument("--duration", type=float, default=10.0, help="simulated time, s")
     args = parser.parse_args()
+    missing = [name for name in ("HalfCar.fmu", "SuspensionController.fmu")
+               if not os.path.isfile(os.path.join(args.fmus, name))]
+    if missing:
+        parser.error(f"no {' or '.join(missing)} in {args.fmus}: build the FMUs with "
+                     f"`cargo xtask fmu`, or name their folder with --fmus")
+    if not (math.isfinite(args.duration) and args.duration > 2.0):
+        parser.error(f"--duration {args.duration:g}: must be a finite time above 2 s (the "
+                     f"first 2 s, the start from rest, are left out of the ride table)")
+    try:
+        os.makedirs(args.out, exist_ok=True)
+    except OSError as e:
+        parser.error(f"--out {args.out}: cannot create the folder: {e.strerror}")
     dt = 1e-3
     table = {}
     for name, semi_active in CASES:
