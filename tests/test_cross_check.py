@@ -5,6 +5,8 @@ core's numbers, within the cross-check's band and, for co-simulation, to roundin
 
 import glob
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -41,6 +43,16 @@ def test_the_vendor_repository_validates(bundle):
     assert layout == {("2.0", i, p) for i in ("cs", "me") for p in ("linux64", "win64")}
     models = {os.path.basename(f) for f in folders}
     assert models == {"HalfCar", "HalfCarExternalRoad", "SkyhookController"}
+
+
+def test_the_readmes_validation_command_reports_no_problem(bundle):
+    """`python -m fmpy.cross_check.validate_vendor_repo target/cross-check`, as README.md
+    gives it (the bundle's path in place of target/cross-check)."""
+    run = subprocess.run([sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo",
+                          bundle], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"0 problems found in {bundle}" in run.stdout
+    assert f"Validated {len(model_folders(bundle))} FMUs and 0 results" in run.stdout
 
 
 def test_every_folder_holds_the_files_the_rules_ask_for(bundle):
