@@ -31,139 +31,15 @@ use fmi2_export::ModelDescription;
 use fmi2_export::description::{BaseType, Causality, Initial, ScalarVariable, Variability};
 use fmi2_export::libc::size_t;
 use fmi2_export::types::{
-    fmi2Boolean, fmi2Byte, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real,
-    fmi2Status, fmi2StatusKind, fmi2String, fmi2ValueReference,
+    fmi2Boolean, fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Status, fmi2String,
 };
-use fmi2_host::{Host, Instantiate};
+use fmi2_host::Host;
 
 use crate::engine::{EXTREME_VALUES, Kind, Outcome, Problem, Rng, Target, corpus, mutate_binary};
 
-type C = fmi2Component;
-type Vr = *const fmi2ValueReference;
-
-/// The exported C functions of one FMU, as an importer loads them. Build it with
-/// [`fmi_api!`](crate::fmi_api) from the FMU crate's symbols.
-#[allow(missing_docs)]
-#[derive(Clone, Copy)]
-pub struct Api {
-    pub get_types_platform: unsafe extern "C" fn() -> fmi2String,
-    pub get_version: unsafe extern "C" fn() -> fmi2String,
-    pub set_debug_logging:
-        unsafe extern "C" fn(C, fmi2Boolean, size_t, *const fmi2String) -> fmi2Status,
-    pub instantiate: Instantiate,
-    pub free_instance: unsafe extern "C" fn(C),
-    pub setup_experiment: unsafe extern "C" fn(
-        C,
-        fmi2Boolean,
-        fmi2Real,
-        fmi2Real,
-        fmi2Boolean,
-        fmi2Real,
-    ) -> fmi2Status,
-    pub enter_initialization_mode: unsafe extern "C" fn(C) -> fmi2Status,
-    pub exit_initialization_mode: unsafe extern "C" fn(C) -> fmi2Status,
-    pub terminate: unsafe extern "C" fn(C) -> fmi2Status,
-    pub reset: unsafe extern "C" fn(C) -> fmi2Status,
-    pub get_real: unsafe extern "C" fn(C, Vr, size_t, *mut fmi2Real) -> fmi2Status,
-    pub get_integer: unsafe extern "C" fn(C, Vr, size_t, *mut fmi2Integer) -> fmi2Status,
-    pub get_boolean: unsafe extern "C" fn(C, Vr, size_t, *mut fmi2Boolean) -> fmi2Status,
-    pub get_string: unsafe extern "C" fn(C, Vr, size_t, *mut fmi2String) -> fmi2Status,
-    pub set_real: unsafe extern "C" fn(C, Vr, size_t, *const fmi2Real) -> fmi2Status,
-    pub set_integer: unsafe extern "C" fn(C, Vr, size_t, *const fmi2Integer) -> fmi2Status,
-    pub set_boolean: unsafe extern "C" fn(C, Vr, size_t, *const fmi2Boolean) -> fmi2Status,
-    pub set_string: unsafe extern "C" fn(C, Vr, size_t, *const fmi2String) -> fmi2Status,
-    pub get_fmu_state: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> fmi2Status,
-    pub set_fmu_state: unsafe extern "C" fn(C, fmi2FMUstate) -> fmi2Status,
-    pub free_fmu_state: unsafe extern "C" fn(C, *mut fmi2FMUstate) -> fmi2Status,
-    pub serialized_size: unsafe extern "C" fn(C, fmi2FMUstate, *mut size_t) -> fmi2Status,
-    pub serialize: unsafe extern "C" fn(C, fmi2FMUstate, *mut fmi2Byte, size_t) -> fmi2Status,
-    pub deserialize:
-        unsafe extern "C" fn(C, *const fmi2Byte, size_t, *mut fmi2FMUstate) -> fmi2Status,
-    pub directional_derivative: unsafe extern "C" fn(
-        C,
-        Vr,
-        size_t,
-        Vr,
-        size_t,
-        *const fmi2Real,
-        *mut fmi2Real,
-    ) -> fmi2Status,
-    pub set_input_derivatives:
-        unsafe extern "C" fn(C, Vr, size_t, *const fmi2Integer, *const fmi2Real) -> fmi2Status,
-    pub get_output_derivatives:
-        unsafe extern "C" fn(C, Vr, size_t, *const fmi2Integer, *mut fmi2Real) -> fmi2Status,
-    pub do_step: unsafe extern "C" fn(C, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
-    pub cancel_step: unsafe extern "C" fn(C) -> fmi2Status,
-    pub get_status: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
-    pub get_real_status: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Real) -> fmi2Status,
-    pub get_integer_status: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status,
-    pub get_boolean_status: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status,
-    pub get_string_status: unsafe extern "C" fn(C, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
-    pub enter_event_mode: unsafe extern "C" fn(C) -> fmi2Status,
-    pub new_discrete_states: unsafe extern "C" fn(C, *mut fmi2EventInfo) -> fmi2Status,
-    pub enter_continuous_time_mode: unsafe extern "C" fn(C) -> fmi2Status,
-    pub completed_integrator_step:
-        unsafe extern "C" fn(C, fmi2Boolean, *mut fmi2Boolean, *mut fmi2Boolean) -> fmi2Status,
-    pub set_time: unsafe extern "C" fn(C, fmi2Real) -> fmi2Status,
-    pub set_continuous_states: unsafe extern "C" fn(C, *const fmi2Real, size_t) -> fmi2Status,
-    pub get_derivatives: unsafe extern "C" fn(C, *mut fmi2Real, size_t) -> fmi2Status,
-    pub get_event_indicators: unsafe extern "C" fn(C, *mut fmi2Real, size_t) -> fmi2Status,
-    pub get_continuous_states: unsafe extern "C" fn(C, *mut fmi2Real, size_t) -> fmi2Status,
-    pub get_nominals: unsafe extern "C" fn(C, *mut fmi2Real, size_t) -> fmi2Status,
-}
-
-/// The [`Api`] of the FMU crate `$fmu` (its `#[no_mangle]` symbols).
-#[macro_export]
-macro_rules! fmi_api {
-    ($fmu:ident) => {
-        $crate::fmi::Api {
-            get_types_platform: $fmu::fmi2GetTypesPlatform,
-            get_version: $fmu::fmi2GetVersion,
-            set_debug_logging: $fmu::fmi2SetDebugLogging,
-            instantiate: $fmu::fmi2Instantiate,
-            free_instance: $fmu::fmi2FreeInstance,
-            setup_experiment: $fmu::fmi2SetupExperiment,
-            enter_initialization_mode: $fmu::fmi2EnterInitializationMode,
-            exit_initialization_mode: $fmu::fmi2ExitInitializationMode,
-            terminate: $fmu::fmi2Terminate,
-            reset: $fmu::fmi2Reset,
-            get_real: $fmu::fmi2GetReal,
-            get_integer: $fmu::fmi2GetInteger,
-            get_boolean: $fmu::fmi2GetBoolean,
-            get_string: $fmu::fmi2GetString,
-            set_real: $fmu::fmi2SetReal,
-            set_integer: $fmu::fmi2SetInteger,
-            set_boolean: $fmu::fmi2SetBoolean,
-            set_string: $fmu::fmi2SetString,
-            get_fmu_state: $fmu::fmi2GetFMUstate,
-            set_fmu_state: $fmu::fmi2SetFMUstate,
-            free_fmu_state: $fmu::fmi2FreeFMUstate,
-            serialized_size: $fmu::fmi2SerializedFMUstateSize,
-            serialize: $fmu::fmi2SerializeFMUstate,
-            deserialize: $fmu::fmi2DeSerializeFMUstate,
-            directional_derivative: $fmu::fmi2GetDirectionalDerivative,
-            set_input_derivatives: $fmu::fmi2SetRealInputDerivatives,
-            get_output_derivatives: $fmu::fmi2GetRealOutputDerivatives,
-            do_step: $fmu::fmi2DoStep,
-            cancel_step: $fmu::fmi2CancelStep,
-            get_status: $fmu::fmi2GetStatus,
-            get_real_status: $fmu::fmi2GetRealStatus,
-            get_integer_status: $fmu::fmi2GetIntegerStatus,
-            get_boolean_status: $fmu::fmi2GetBooleanStatus,
-            get_string_status: $fmu::fmi2GetStringStatus,
-            enter_event_mode: $fmu::fmi2EnterEventMode,
-            new_discrete_states: $fmu::fmi2NewDiscreteStates,
-            enter_continuous_time_mode: $fmu::fmi2EnterContinuousTimeMode,
-            completed_integrator_step: $fmu::fmi2CompletedIntegratorStep,
-            set_time: $fmu::fmi2SetTime,
-            set_continuous_states: $fmu::fmi2SetContinuousStates,
-            get_derivatives: $fmu::fmi2GetDerivatives,
-            get_event_indicators: $fmu::fmi2GetEventIndicators,
-            get_continuous_states: $fmu::fmi2GetContinuousStates,
-            get_nominals: $fmu::fmi2GetNominalsOfContinuousStates,
-        }
-    };
-}
+/// The exported C functions of one FMU, as an importer loads them: the FMU crate's
+/// `exported_functions()`, the table of its `#[no_mangle]` symbols.
+pub type Api = fmi2_export::abi::Functions;
 
 /// One FMU under test: its functions, its description and the GUID it was built with.
 #[derive(Clone)]

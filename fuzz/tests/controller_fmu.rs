@@ -7,14 +7,14 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use halfcar_fuzz::Target;
 use halfcar_fuzz::fmi::{CallsTarget, Fmu, StateTarget};
 use halfcar_fuzz::isolate;
-use halfcar_fuzz::{Target, fmi_api};
 
 fn fmu() -> Fmu {
     Fmu {
         name: "controller",
-        api: fmi_api!(suspension_controller_fmu),
+        api: suspension_controller_fmu::exported_functions(),
         description: suspension_controller_fmu::variables::model_description(),
         guid: suspension_controller_fmu::guid().to_string(),
     }

@@ -7,14 +7,14 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use halfcar_fuzz::Target;
 use halfcar_fuzz::fmi::{CallsTarget, Fmu, StateTarget};
 use halfcar_fuzz::isolate;
-use halfcar_fuzz::{Target, fmi_api};
 
 fn fmu() -> Fmu {
     Fmu {
         name: "halfcar",
-        api: fmi_api!(halfcar_fmu),
+        api: halfcar_fmu::exported_functions(),
         description: halfcar_fmu::variables::model_description(),
         guid: halfcar_fmu::guid().to_string(),
     }

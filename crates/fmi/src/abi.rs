@@ -1,10 +1,15 @@
-//! The 44 functions of the FMI 2.0 C API for a model `M`, as generic `unsafe fn`s that
-//! the `export_fmi2!` macro wraps in `#[no_mangle] extern "C"` symbols.
+//! The 44 functions of the FMI 2.0 C API for a model `M`, each written once, in the list
+//! at the end of this file: its C signature and its body. From that one list come
+//! - a generic `extern "C" fn fmi2…<M>` per function (callable from Rust for any model),
+//! - [`Functions`], the table of all 44 as C function pointers (what an importer holds
+//!   after loading the library; [`Functions::of`] fills it for a model),
+//! - the `#[no_mangle]` symbols that [`export_fmi2!`](crate::export_fmi2) puts in an FMU's
+//!   library, each a call of the generic function, and its `exported_functions()`.
 //!
 //! Each function checks its component pointer (importers keep calling with the NULL a
 //! failed fmi2Instantiate returned), turns pointers and counts into slices, runs the call
 //! under `catch_unwind` (a panic becomes fmi2Fatal and a log message, never an abort of the
-//! host) and logs every failure with the function's name.
+//! host) and logs every failure once, prefixed with the function's name.
 
 use std::ffi::CStr;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -12,7 +17,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use libc::{c_int, size_t};
 
 use crate::description::BaseType;
-use crate::instance::{Failure, Instance, Mode, allowed};
+use crate::instance::{Failure, Instance, Mode, StateVector, allowed};
 use crate::logging::{Category, Logger, log_without_instance};
 use crate::model::{Interface, Model};
 use crate::types::{
@@ -96,7 +101,7 @@ fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `call` on the instance behind `c`: NULL or foreign pointers give fmi2Error,
-/// failures are logged, a panic makes the instance fatal.
+/// failures (and warnings) are logged with their status, a panic makes the instance fatal.
 ///
 /// Inlined into each exported function so that a successful call is a few checks around
 /// the call itself; every path that formats or logs a message is a cold function of its
@@ -166,10 +171,10 @@ fn log_ok(logger: &Logger, function: &str) {
 #[cold]
 #[inline(never)]
 fn log_failure(logger: &Logger, function: &str, failure: &Failure) -> fmi2Status {
-    let category = if failure.status == fmi2Status::fmi2Fatal {
-        Category::Fatal
-    } else {
-        Category::Error
+    let category = match failure.status {
+        fmi2Status::fmi2Fatal => Category::Fatal,
+        fmi2Status::fmi2Warning => Category::Warning,
+        _ => Category::Error,
     };
     logger.log(
         failure.status,
@@ -191,514 +196,16 @@ fn log_panic(logger: &Logger, function: &str, panic: &(dyn std::any::Any + Send)
     fmi2Status::fmi2Fatal
 }
 
-/// fmi2GetTypesPlatform.
-pub fn types_platform() -> fmi2String {
-    c"default".as_ptr()
-}
-
-/// fmi2GetVersion.
-pub fn version() -> fmi2String {
-    c"2.0".as_ptr()
-}
-
-/// fmi2Instantiate.
-///
-/// # Safety
-/// Arguments as the standard defines them.
-#[allow(clippy::too_many_arguments)]
-pub unsafe fn instantiate<M: Model>(
-    instance_name: fmi2String,
-    fmu_type: c_int,
-    guid: fmi2String,
-    _resource_location: fmi2String,
-    functions: *const fmi2CallbackFunctions,
-    _visible: fmi2Boolean,
-    logging_on: fmi2Boolean,
-) -> fmi2Component {
-    let result = catch_unwind(|| {
-        if functions.is_null() {
-            return std::ptr::null_mut();
-        }
-        // SAFETY: a non-NULL pointer to the importer's callback struct.
-        let callbacks = unsafe { *functions };
-        // SAFETY: instanceName and guid are NULL or C strings.
-        let name = unsafe { text(instance_name) }.unwrap_or_default();
-        let fail = |message: &str| {
-            log_without_instance(
-                callbacks.logger,
-                callbacks.componentEnvironment,
-                &name,
-                fmi2Status::fmi2Error,
-                &format!("fmi2Instantiate: {message}"),
-            );
-            std::ptr::null_mut()
-        };
-        if callbacks.logger.is_none() {
-            return std::ptr::null_mut();
-        }
-        if callbacks.allocateMemory.is_none() || callbacks.freeMemory.is_none() {
-            return fail("the callback functions allocateMemory and freeMemory must not be NULL");
-        }
-        if name.is_empty() {
-            return fail("instanceName must be a non-empty string");
-        }
-        let expected = M::guid();
-        // SAFETY: as above.
-        let given = unsafe { text(guid) };
-        let mut variants = 0;
-        let mut chosen = None;
-        while let Some(variant_guid) = M::variant_guid(variants) {
-            if given.as_deref() == Some(variant_guid) {
-                chosen = Some(variants);
-            }
-            variants += 1;
-        }
-        let variant = match given {
-            Some(g) if g == expected => None,
-            Some(_) if chosen.is_some() => chosen,
-            Some(g) => {
-                let variants = match variants {
-                    0 => String::new(),
-                    n => format!(" (nor that of any of its {n} variants)"),
-                };
-                return fail(&format!(
-                    "the GUID \"{g}\" does not match this FMU's GUID \"{expected}\"{variants}: \
-                     the modelDescription.xml and the binary come from different builds"
-                ));
-            }
-            None => {
-                return fail(&format!(
-                    "fmuGUID is NULL; this FMU's GUID is \"{expected}\""
-                ));
-            }
-        };
-        let interface = match fmu_type {
-            0 => Interface::ModelExchange,
-            1 => Interface::CoSimulation,
-            other => {
-                return fail(&format!(
-                    "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
-                ));
-            }
-        };
-        let on = logging_on != FMI2_FALSE;
-        let logger = Logger::new(callbacks.logger, callbacks.componentEnvironment, &name, on);
-        let instance = Instance::<M>::new(interface, logger, on, variant);
-        instance.log_event(&format!("instantiated for {interface:?}"));
-        Box::into_raw(Box::new(instance)).cast()
-    });
-    result.unwrap_or(std::ptr::null_mut())
-}
-
-/// fmi2FreeInstance.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    let _ = catch_unwind(|| {
-        // SAFETY: a live instance, checked by its magic number before it is freed.
-        let instance = unsafe { &mut *c.cast::<Instance<M>>() };
-        if !instance.is_valid() {
-            return;
-        }
-        instance.free_all_states();
-        // SAFETY: allocated by `instantiate` with Box; never used again.
-        drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
-    });
-}
-
-/// fmi2SetDebugLogging.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_debug_logging<M: Model>(
-    c: fmi2Component,
-    logging_on: fmi2Boolean,
-    n: size_t,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetDebugLogging", |i| {
-            let names = slice(categories, n, "categories")?
-                .iter()
-                .map(|p| text(*p).ok_or_else(|| Failure::error("a category name is NULL")))
-                .collect::<Result<Vec<_>, _>>()?;
-            i.set_debug_logging(logging_on != FMI2_FALSE, &names)
-        })
-    }
-}
-
-/// fmi2SetupExperiment.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn setup_experiment<M: Model>(
-    c: fmi2Component,
-    _tolerance_defined: fmi2Boolean,
-    _tolerance: fmi2Real,
-    start_time: fmi2Real,
-    stop_time_defined: fmi2Boolean,
-    stop_time: fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetupExperiment", |i| {
-            let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
-            i.setup_experiment(start_time, stop)
-        })
-    }
-}
-
-/// A call with no arguments but the instance.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn simple<M: Model>(
-    c: fmi2Component,
-    function: &str,
-    call: fn(&mut Instance<M>) -> Result<(), Failure>,
-) -> fmi2Status {
-    unsafe { with_instance::<M>(c, function, call) }
-}
-
-/// fmi2GetReal.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn get_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetReal", |i| {
-            i.get_real(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
-        })
-    }
-}
-
-/// fmi2GetInteger.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn get_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetInteger", |i| {
-            i.get_integer(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
-        })
-    }
-}
-
-/// fmi2GetString, fmi2SetString: the value arrays are never touched, because the layer
-/// has no String variables; a non-empty call fails naming the first value reference.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn other<M: Model>(
-    c: fmi2Component,
-    function: &str,
-    base: BaseType,
-    set: bool,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-) -> fmi2Status {
-    let allowed = if set {
-        allowed::SET_OTHER
-    } else {
-        allowed::GET
-    };
-    unsafe {
-        with_instance::<M>(c, function, |i| {
-            i.check_other(function, base, allowed, slice(vr, n, "vr")?)
-        })
-    }
-}
-
-/// fmi2GetBoolean.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetBoolean", |i| {
-            i.get_boolean(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
-        })
-    }
-}
-
-/// fmi2SetBoolean (any non-zero value is true).
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetBoolean", |i| {
-            i.set_boolean(slice(vr, n, "vr")?, slice(value, n, "value")?)
-        })
-    }
-}
-
-/// fmi2SetReal.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetReal", |i| {
-            i.set_real(slice(vr, n, "vr")?, slice(value, n, "value")?)
-        })
-    }
-}
-
-/// fmi2SetInteger.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetInteger", |i| {
-            i.set_integer(slice(vr, n, "vr")?, slice(value, n, "value")?)
-        })
-    }
-}
-
-/// fmi2GetFMUstate.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetFMUstate", |i| {
-            let state = out(state, "FMUstate")?;
-            let handle = i.get_state((*state) as usize)?;
-            *state = handle as fmi2FMUstate;
-            Ok(())
-        })
-    }
-}
-
-/// fmi2SetFMUstate.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    unsafe { with_instance::<M>(c, "fmi2SetFMUstate", |i| i.set_state(state as usize)) }
-}
-
-/// fmi2FreeFMUstate.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2FreeFMUstate", |i| {
-            let state = out(state, "FMUstate")?;
-            i.free_state((*state) as usize)?;
-            *state = std::ptr::null_mut();
-            Ok(())
-        })
-    }
-}
-
-/// fmi2SerializedFMUstateSize.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn serialized_size<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut size_t,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SerializedFMUstateSize", |i| {
-            let size = out(size, "size")?;
-            *size = i
-                .serialized(state as usize, "fmi2SerializedFMUstateSize")?
-                .len();
-            Ok(())
-        })
-    }
-}
-
-/// fmi2SerializeFMUstate.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn serialize<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    bytes: *mut fmi2Byte,
-    size: size_t,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SerializeFMUstate", |i| {
-            let data = i.serialized(state as usize, "fmi2SerializeFMUstate")?;
-            if size != data.len() {
-                return Err(Failure::error(format!(
-                    "size {size} is not the {} bytes fmi2SerializedFMUstateSize reported",
-                    data.len()
-                )));
-            }
-            let target = slice_mut(bytes.cast::<u8>(), size, "serializedState")?;
-            target.copy_from_slice(&data);
-            Ok(())
-        })
-    }
-}
-
-/// fmi2DeSerializeFMUstate.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn deserialize<M: Model>(
-    c: fmi2Component,
-    bytes: *const fmi2Byte,
-    size: size_t,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2DeSerializeFMUstate", |i| {
-            let state = out(state, "FMUstate")?;
-            let data = slice(bytes.cast::<u8>(), size, "serializedState")?;
-            *state = i.deserialize(data)? as fmi2FMUstate;
-            Ok(())
-        })
-    }
-}
-
-/// fmi2GetDirectionalDerivative.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn directional_derivative<M: Model>(
-    c: fmi2Component,
-    unknowns: *const fmi2ValueReference,
-    n_unknown: size_t,
-    knowns: *const fmi2ValueReference,
-    n_known: size_t,
-    seed: *const fmi2Real,
-    result: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetDirectionalDerivative", |i| {
-            i.directional_derivative(
-                slice(unknowns, n_unknown, "vUnknown_ref")?,
-                slice(knowns, n_known, "vKnown_ref")?,
-                slice(seed, n_known, "dvKnown")?,
-                slice_mut(result, n_unknown, "dvUnknown")?,
-            )
-        })
-    }
-}
-
-/// fmi2SetRealInputDerivatives.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_input_derivatives<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    order: *const fmi2Integer,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetRealInputDerivatives", |i| {
-            i.set_input_derivatives(
-                slice(vr, n, "vr")?,
-                slice(order, n, "order")?,
-                slice(value, n, "value")?,
-            )
-        })
-    }
-}
-
-/// fmi2GetRealOutputDerivatives.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn output_derivatives<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: size_t,
-    order: *const fmi2Integer,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetRealOutputDerivatives", |i| {
-            i.output_derivatives(
-                slice(vr, n, "vr")?,
-                slice(order, n, "order")?,
-                slice_mut(value, n, "value")?,
-            )
-        })
-    }
-}
-
-/// fmi2DoStep.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn do_step<M: Model>(
-    c: fmi2Component,
-    current: fmi2Real,
-    step: fmi2Real,
-    _no_set_prior: fmi2Boolean,
-) -> fmi2Status {
-    unsafe { with_instance::<M>(c, "fmi2DoStep", |i| i.do_step(current, step)) }
-}
-
-/// fmi2CancelStep: steps are synchronous, so there is never one to cancel.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2CancelStep", |i| {
-            i.require_interface("fmi2CancelStep", Interface::CoSimulation)?;
-            i.require("fmi2CancelStep", allowed::NEVER)
-        })
-    }
-}
-
 /// Answers one status kind for an instance.
-pub type StatusWriter<'a, M> =
-    &'a mut dyn FnMut(&Instance<M>, fmi2StatusKind) -> Result<(), Failure>;
+type StatusWriter<'a, M> = &'a mut dyn FnMut(&Instance<M>, fmi2StatusKind) -> Result<(), Failure>;
 
-/// The fmi2Get*Status functions. fmi2DoStep never returns fmi2Pending or fmi2Discard,
-/// so only fmi2LastSuccessfulTime (Real) and fmi2Terminated (Boolean) have an answer.
+/// The fmi2Get*Status functions: co-simulation only, after a step. fmi2DoStep never
+/// returns fmi2Pending, so only fmi2LastSuccessfulTime (Real) and fmi2Terminated
+/// (Boolean) have an answer.
 ///
 /// # Safety
-/// `value` is NULL or writable for the kind's type.
-pub unsafe fn status<M: Model>(
+/// `c` is NULL or a live instance of `M`.
+unsafe fn status<M: Model>(
     c: fmi2Component,
     function: &str,
     kind: fmi2StatusKind,
@@ -713,17 +220,574 @@ pub unsafe fn status<M: Model>(
     }
 }
 
-/// fmi2GetRealStatus.
+/// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: no status of these kinds
+/// exists, because no step is ever pending.
 ///
 /// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn real_status<M: Model>(
+/// `c` is NULL or a live instance of `M`.
+unsafe fn no_status<M: Model>(
     c: fmi2Component,
+    function: &str,
     kind: fmi2StatusKind,
-    value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        status::<M>(c, "fmi2GetRealStatus", kind, &mut |i, kind| {
+        status::<M>(c, function, kind, &mut |_, kind| {
+            Err(Failure::error(format!(
+                "status kind {kind} is not available: fmi2DoStep never returns fmi2Pending, \
+                 so there is no pending or asynchronous status to report"
+            )))
+        })
+    }
+}
+
+fn unknown_status(kind: fmi2StatusKind, known: &str) -> Failure {
+    Failure::error(format!(
+        "status kind {kind} is not available from this function; it answers {known} only"
+    ))
+}
+
+/// fmi2GetString, fmi2SetString: checked against the table, which holds no String
+/// variable, so a non-empty call fails naming the first value reference; the value arrays
+/// are never touched.
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M`; a non-NULL `vr` holds `n` items.
+unsafe fn refuse_strings<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    allowed: u32,
+    vr: *const fmi2ValueReference,
+    n: size_t,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, function, |i| {
+            i.check_other(function, BaseType::String, allowed, slice(vr, n, "vr")?)
+        })
+    }
+}
+
+/// A model-exchange vector of continuous-state length.
+///
+/// # Safety
+/// `c` is NULL or a live instance of `M`; a non-NULL `x` holds `n` writable items.
+unsafe fn state_vector<M: Model>(
+    c: fmi2Component,
+    vector: StateVector,
+    x: *mut fmi2Real,
+    n: size_t,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, vector.function(), |i| {
+            i.state_vector(vector, slice_mut(x, n, "array")?)
+        })
+    }
+}
+
+/// fmi2Instantiate, once the callbacks are known to be there: a new instance, or why not.
+fn new_instance<M: Model>(
+    name: &str,
+    fmu_type: c_int,
+    guid: Option<&str>,
+    callbacks: fmi2CallbackFunctions,
+    logging_on: bool,
+) -> Result<Instance<M>, String> {
+    if callbacks.allocateMemory.is_none() || callbacks.freeMemory.is_none() {
+        return Err("the callback functions allocateMemory and freeMemory must not be NULL".into());
+    }
+    if name.is_empty() {
+        return Err("instanceName must be a non-empty string".into());
+    }
+    let expected = M::guid();
+    let mut variants = 0;
+    let mut chosen = None;
+    while let Some(variant_guid) = M::variant_guid(variants) {
+        if guid == Some(variant_guid) {
+            chosen = Some(variants);
+        }
+        variants += 1;
+    }
+    let variant = match guid {
+        Some(g) if g == expected => None,
+        Some(_) if chosen.is_some() => chosen,
+        Some(g) => {
+            let variants = match variants {
+                0 => String::new(),
+                n => format!(" (nor that of any of its {n} variants)"),
+            };
+            return Err(format!(
+                "the GUID \"{g}\" does not match this FMU's GUID \"{expected}\"{variants}: \
+                 the modelDescription.xml and the binary come from different builds"
+            ));
+        }
+        None => {
+            return Err(format!(
+                "fmuGUID is NULL; this FMU's GUID is \"{expected}\""
+            ));
+        }
+    };
+    let interface = match fmu_type {
+        0 => Interface::ModelExchange,
+        1 => Interface::CoSimulation,
+        other => {
+            return Err(format!(
+                "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            ));
+        }
+    };
+    let logger = Logger::new(
+        callbacks.logger,
+        callbacks.componentEnvironment,
+        name,
+        logging_on,
+    );
+    let instance = Instance::<M>::new(interface, logger, logging_on, variant);
+    instance.log_event(&format!("instantiated for {interface:?}"));
+    Ok(instance)
+}
+
+/// Turns the list of the 44 functions into the generic functions, [`Functions`] and the
+/// macro behind `export_fmi2!`. Each entry is a C signature and its body; the body runs
+/// inside `unsafe`, may name the model `M`, and `FUNCTION` is the function's C name. The
+/// first token is `$`, which the macro it defines needs for its own metavariables.
+macro_rules! c_functions {
+    ($d:tt $(
+        $(#[doc = $doc:literal])*
+        fn $name:ident / $field:ident ($($arg:ident : $ty:ty),* $(,)?) $(-> $ret:ty)? {
+            $($body:tt)*
+        }
+    )*) => {
+        $(
+            $(#[doc = $doc])*
+            ///
+            /// # Safety
+            /// The arguments as FMI 2.0 defines them: the component is NULL or an instance
+            /// of `M` that this library's fmi2Instantiate returned and that was not freed,
+            /// and every non-NULL array holds as many items as its count says.
+            #[allow(non_snake_case, unused_unsafe, clippy::too_many_arguments, clippy::unused_unit)]
+            pub unsafe extern "C" fn $name<M: Model>($($arg: $ty),*) $(-> $ret)? {
+                #[allow(dead_code)]
+                const FUNCTION: &str = stringify!($name);
+                unsafe { $($body)* }
+            }
+        )*
+
+        /// The 44 functions of FMI 2.0 as C function pointers: what an importer holds once
+        /// it has loaded an FMU's library.
+        #[derive(Debug, Clone, Copy)]
+        pub struct Functions {
+            $(
+                $(#[doc = $doc])*
+                pub $field: unsafe extern "C" fn($($ty),*) $(-> $ret)?,
+            )*
+        }
+
+        impl Functions {
+            /// The layer's functions for model `M`, without exported symbols (several
+            /// models may then live in one program).
+            pub fn of<M: Model>() -> Self {
+                Self { $($field: $name::<M>,)* }
+            }
+        }
+
+        /// The `#[no_mangle]` symbols of `export_fmi2!`: each a call of the generic
+        /// function for the model, and `exported_functions()`, the table of them.
+        #[doc(hidden)]
+        #[macro_export]
+        macro_rules! __fmi2_exported_functions {
+            ($d model:ty) => {
+                $(
+                    $(#[doc = $doc])*
+                    #[unsafe(no_mangle)]
+                    #[allow(clippy::too_many_arguments, clippy::unused_unit)]
+                    pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+                        unsafe { $d crate::abi::$name::<$d model>($($arg),*) }
+                    }
+                )*
+
+                /// The functions this library exports, as an importer that loaded it
+                /// finds them.
+                pub fn exported_functions() -> $d crate::abi::Functions {
+                    $d crate::abi::Functions { $($field: $name,)* }
+                }
+            };
+        }
+    };
+}
+
+c_functions! { $
+    /// fmi2GetTypesPlatform: "default".
+    fn fmi2GetTypesPlatform / get_types_platform() -> fmi2String {
+        c"default".as_ptr()
+    }
+
+    /// fmi2GetVersion: "2.0".
+    fn fmi2GetVersion / get_version() -> fmi2String {
+        c"2.0".as_ptr()
+    }
+
+    /// fmi2SetDebugLogging.
+    fn fmi2SetDebugLogging / set_debug_logging(
+        c: fmi2Component,
+        logging_on: fmi2Boolean,
+        n: size_t,
+        categories: *const fmi2String,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let names = slice(categories, n, "categories")?
+                .iter()
+                .map(|p| text(*p).ok_or_else(|| Failure::error("a category name is NULL")))
+                .collect::<Result<Vec<_>, _>>()?;
+            i.set_debug_logging(logging_on != FMI2_FALSE, &names)
+        })
+    }
+
+    /// fmi2Instantiate: NULL when the arguments are wrong, with a message to the logger
+    /// when there is one.
+    fn fmi2Instantiate / instantiate(
+        instance_name: fmi2String,
+        fmu_type: c_int,
+        guid: fmi2String,
+        _resource_location: fmi2String,
+        functions: *const fmi2CallbackFunctions,
+        _visible: fmi2Boolean,
+        logging_on: fmi2Boolean,
+    ) -> fmi2Component {
+        let result = catch_unwind(|| {
+            if functions.is_null() {
+                return std::ptr::null_mut();
+            }
+            // SAFETY: a non-NULL pointer to the importer's callback struct.
+            let callbacks = *functions;
+            if callbacks.logger.is_none() {
+                return std::ptr::null_mut();
+            }
+            // SAFETY: instanceName and guid are NULL or C strings.
+            let name = text(instance_name).unwrap_or_default();
+            let guid = text(guid);
+            let on = logging_on != FMI2_FALSE;
+            match new_instance::<M>(&name, fmu_type, guid.as_deref(), callbacks, on) {
+                Ok(instance) => Box::into_raw(Box::new(instance)).cast(),
+                Err(message) => {
+                    log_without_instance(
+                        callbacks.logger,
+                        callbacks.componentEnvironment,
+                        &name,
+                        fmi2Status::fmi2Error,
+                        &format!("{FUNCTION}: {message}"),
+                    );
+                    std::ptr::null_mut()
+                }
+            }
+        });
+        result.unwrap_or(std::ptr::null_mut())
+    }
+
+    /// fmi2FreeInstance (NULL and pointers that are not instances are ignored).
+    fn fmi2FreeInstance / free_instance(c: fmi2Component) {
+        if c.is_null() {
+            return;
+        }
+        let _ = catch_unwind(|| {
+            // SAFETY: a live instance, checked by its magic number before it is freed.
+            let instance = &mut *c.cast::<Instance<M>>();
+            if !instance.is_valid() {
+                return;
+            }
+            instance.free_all_states();
+            // SAFETY: allocated by fmi2Instantiate with Box; never used again.
+            drop(Box::from_raw(c.cast::<Instance<M>>()));
+        });
+    }
+
+    /// fmi2SetupExperiment (the tolerance is ignored).
+    fn fmi2SetupExperiment / setup_experiment(
+        c: fmi2Component,
+        _tolerance_defined: fmi2Boolean,
+        _tolerance: fmi2Real,
+        start_time: fmi2Real,
+        stop_time_defined: fmi2Boolean,
+        stop_time: fmi2Real,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
+            i.setup_experiment(start_time, stop)
+        })
+    }
+
+    /// fmi2EnterInitializationMode.
+    fn fmi2EnterInitializationMode / enter_initialization_mode(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, Instance::enter_initialization_mode)
+    }
+
+    /// fmi2ExitInitializationMode.
+    fn fmi2ExitInitializationMode / exit_initialization_mode(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, Instance::exit_initialization_mode)
+    }
+
+    /// fmi2Terminate.
+    fn fmi2Terminate / terminate(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, Instance::terminate)
+    }
+
+    /// fmi2Reset.
+    fn fmi2Reset / reset(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, Instance::reset)
+    }
+
+    /// fmi2GetReal.
+    fn fmi2GetReal / get_real(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        value: *mut fmi2Real,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.get_real(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+        })
+    }
+
+    /// fmi2GetInteger (Integer and Enumeration variables).
+    fn fmi2GetInteger / get_integer(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        value: *mut fmi2Integer,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.get_integer(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+        })
+    }
+
+    /// fmi2GetBoolean (fmi2True for true).
+    fn fmi2GetBoolean / get_boolean(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        value: *mut fmi2Boolean,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.get_boolean(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+        })
+    }
+
+    /// fmi2GetString: the layer has no String variables.
+    fn fmi2GetString / get_string(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        _value: *mut fmi2String,
+    ) -> fmi2Status {
+        refuse_strings::<M>(c, FUNCTION, allowed::GET, vr, n)
+    }
+
+    /// fmi2SetReal, all or nothing.
+    fn fmi2SetReal / set_real(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        value: *const fmi2Real,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.set_real(slice(vr, n, "vr")?, slice(value, n, "value")?)
+        })
+    }
+
+    /// fmi2SetInteger (Integer and Enumeration variables), all or nothing.
+    fn fmi2SetInteger / set_integer(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        value: *const fmi2Integer,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.set_integer(slice(vr, n, "vr")?, slice(value, n, "value")?)
+        })
+    }
+
+    /// fmi2SetBoolean (any non-zero value is true), all or nothing.
+    fn fmi2SetBoolean / set_boolean(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        value: *const fmi2Boolean,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.set_boolean(slice(vr, n, "vr")?, slice(value, n, "value")?)
+        })
+    }
+
+    /// fmi2SetString: the layer has no String variables.
+    fn fmi2SetString / set_string(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        _value: *const fmi2String,
+    ) -> fmi2Status {
+        refuse_strings::<M>(c, FUNCTION, allowed::SET_OTHER, vr, n)
+    }
+
+    /// fmi2GetFMUstate: a new saved state, or the one passed overwritten.
+    fn fmi2GetFMUstate / get_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let state = out(state, "FMUstate")?;
+            let handle = i.get_state((*state) as usize)?;
+            *state = handle as fmi2FMUstate;
+            Ok(())
+        })
+    }
+
+    /// fmi2SetFMUstate.
+    fn fmi2SetFMUstate / set_fmu_state(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| i.set_state(state as usize))
+    }
+
+    /// fmi2FreeFMUstate (the handle becomes NULL).
+    fn fmi2FreeFMUstate / free_fmu_state(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let state = out(state, "FMUstate")?;
+            i.free_state((*state) as usize)?;
+            *state = std::ptr::null_mut();
+            Ok(())
+        })
+    }
+
+    /// fmi2SerializedFMUstateSize.
+    fn fmi2SerializedFMUstateSize / serialized_size(
+        c: fmi2Component,
+        state: fmi2FMUstate,
+        size: *mut size_t,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let size = out(size, "size")?;
+            *size = i.serialized(state as usize, FUNCTION)?.len();
+            Ok(())
+        })
+    }
+
+    /// fmi2SerializeFMUstate.
+    fn fmi2SerializeFMUstate / serialize(
+        c: fmi2Component,
+        state: fmi2FMUstate,
+        bytes: *mut fmi2Byte,
+        size: size_t,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let data = i.serialized(state as usize, FUNCTION)?;
+            if size != data.len() {
+                return Err(Failure::error(format!(
+                    "size {size} is not the {} bytes fmi2SerializedFMUstateSize reported",
+                    data.len()
+                )));
+            }
+            let target = slice_mut(bytes.cast::<u8>(), size, "serializedState")?;
+            target.copy_from_slice(&data);
+            Ok(())
+        })
+    }
+
+    /// fmi2DeSerializeFMUstate.
+    fn fmi2DeSerializeFMUstate / deserialize(
+        c: fmi2Component,
+        bytes: *const fmi2Byte,
+        size: size_t,
+        state: *mut fmi2FMUstate,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            let state = out(state, "FMUstate")?;
+            let data = slice(bytes.cast::<u8>(), size, "serializedState")?;
+            *state = i.deserialize(data)? as fmi2FMUstate;
+            Ok(())
+        })
+    }
+
+    /// fmi2GetDirectionalDerivative.
+    fn fmi2GetDirectionalDerivative / directional_derivative(
+        c: fmi2Component,
+        unknowns: *const fmi2ValueReference,
+        n_unknown: size_t,
+        knowns: *const fmi2ValueReference,
+        n_known: size_t,
+        seed: *const fmi2Real,
+        result: *mut fmi2Real,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.directional_derivative(
+                slice(unknowns, n_unknown, "vUnknown_ref")?,
+                slice(knowns, n_known, "vKnown_ref")?,
+                slice(seed, n_known, "dvKnown")?,
+                slice_mut(result, n_unknown, "dvUnknown")?,
+            )
+        })
+    }
+
+    /// fmi2SetRealInputDerivatives.
+    fn fmi2SetRealInputDerivatives / set_input_derivatives(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        order: *const fmi2Integer,
+        value: *const fmi2Real,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.set_input_derivatives(
+                slice(vr, n, "vr")?,
+                slice(order, n, "order")?,
+                slice(value, n, "value")?,
+            )
+        })
+    }
+
+    /// fmi2GetRealOutputDerivatives.
+    fn fmi2GetRealOutputDerivatives / get_output_derivatives(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: size_t,
+        order: *const fmi2Integer,
+        value: *mut fmi2Real,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.output_derivatives(
+                slice(vr, n, "vr")?,
+                slice(order, n, "order")?,
+                slice_mut(value, n, "value")?,
+            )
+        })
+    }
+
+    /// fmi2DoStep.
+    fn fmi2DoStep / do_step(
+        c: fmi2Component,
+        current: fmi2Real,
+        step: fmi2Real,
+        _no_set_prior: fmi2Boolean,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| i.do_step(current, step))
+    }
+
+    /// fmi2CancelStep: steps are synchronous, so there is never one to cancel.
+    fn fmi2CancelStep / cancel_step(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.require_interface(FUNCTION, Interface::CoSimulation)?;
+            i.require(FUNCTION, allowed::NEVER)
+        })
+    }
+
+    /// fmi2GetStatus: no status of this kind.
+    fn fmi2GetStatus / get_status(
+        c: fmi2Component,
+        kind: fmi2StatusKind,
+        _value: *mut fmi2Status,
+    ) -> fmi2Status {
+        no_status::<M>(c, FUNCTION, kind)
+    }
+
+    /// fmi2GetRealStatus: fmi2LastSuccessfulTime only.
+    fn fmi2GetRealStatus / get_real_status(
+        c: fmi2Component,
+        kind: fmi2StatusKind,
+        value: *mut fmi2Real,
+    ) -> fmi2Status {
+        status::<M>(c, FUNCTION, kind, &mut |i, kind| {
             let value = out(value, "value")?;
             if kind != FMI2_LAST_SUCCESSFUL_TIME {
                 return Err(unknown_status(kind, "fmi2LastSuccessfulTime"));
@@ -732,19 +796,23 @@ pub unsafe fn real_status<M: Model>(
             Ok(())
         })
     }
-}
 
-/// fmi2GetBooleanStatus.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn boolean_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    unsafe {
-        status::<M>(c, "fmi2GetBooleanStatus", kind, &mut |i, kind| {
+    /// fmi2GetIntegerStatus: no status of this kind.
+    fn fmi2GetIntegerStatus / get_integer_status(
+        c: fmi2Component,
+        kind: fmi2StatusKind,
+        _value: *mut fmi2Integer,
+    ) -> fmi2Status {
+        no_status::<M>(c, FUNCTION, kind)
+    }
+
+    /// fmi2GetBooleanStatus: fmi2Terminated only.
+    fn fmi2GetBooleanStatus / get_boolean_status(
+        c: fmi2Component,
+        kind: fmi2StatusKind,
+        value: *mut fmi2Boolean,
+    ) -> fmi2Status {
+        status::<M>(c, FUNCTION, kind, &mut |i, kind| {
             let value = out(value, "value")?;
             if kind != FMI2_TERMINATED {
                 return Err(unknown_status(kind, "fmi2Terminated"));
@@ -757,45 +825,30 @@ pub unsafe fn boolean_status<M: Model>(
             Ok(())
         })
     }
-}
 
-/// fmi2GetStatus, fmi2GetIntegerStatus, fmi2GetStringStatus: no status of these kinds
-/// exists, because no step is ever pending.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn no_status<M: Model>(
-    c: fmi2Component,
-    function: &str,
-    kind: fmi2StatusKind,
-) -> fmi2Status {
-    unsafe {
-        status::<M>(c, function, kind, &mut |_, kind| {
-            Err(Failure::error(format!(
-                "status kind {kind} is not available: fmi2DoStep never returns fmi2Pending \
-                 or fmi2Discard, so there is no pending or asynchronous status to report"
-            )))
+    /// fmi2GetStringStatus: no status of this kind.
+    fn fmi2GetStringStatus / get_string_status(
+        c: fmi2Component,
+        kind: fmi2StatusKind,
+        _value: *mut fmi2String,
+    ) -> fmi2Status {
+        no_status::<M>(c, FUNCTION, kind)
+    }
+
+    /// fmi2EnterEventMode.
+    fn fmi2EnterEventMode / enter_event_mode(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.enter_mode(FUNCTION, allowed::EVENT_OR_CONTINUOUS, Mode::EventMode)
         })
     }
-}
 
-fn unknown_status(kind: fmi2StatusKind, known: &str) -> Failure {
-    Failure::error(format!(
-        "status kind {kind} is not available from this function; it answers {known} only"
-    ))
-}
-
-/// fmi2NewDiscreteStates: the model has no discrete states and no events.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn new_discrete_states<M: Model>(
-    c: fmi2Component,
-    info: *mut fmi2EventInfo,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2NewDiscreteStates", |i| {
-            i.model_exchange("fmi2NewDiscreteStates", allowed::EVENT)?;
+    /// fmi2NewDiscreteStates: the model has no discrete states and no events.
+    fn fmi2NewDiscreteStates / new_discrete_states(
+        c: fmi2Component,
+        info: *mut fmi2EventInfo,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.model_exchange(FUNCTION, allowed::EVENT)?;
             let info = out(info, "fmi2EventInfo")?;
             *info = fmi2EventInfo {
                 newDiscreteStatesNeeded: FMI2_FALSE,
@@ -808,82 +861,60 @@ pub unsafe fn new_discrete_states<M: Model>(
             Ok(())
         })
     }
-}
 
-/// fmi2CompletedIntegratorStep: never asks for an event or the end.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn completed_integrator_step<M: Model>(
-    c: fmi2Component,
-    _no_set_prior: fmi2Boolean,
-    enter_event_mode: *mut fmi2Boolean,
-    terminate: *mut fmi2Boolean,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2CompletedIntegratorStep", |i| {
-            i.model_exchange("fmi2CompletedIntegratorStep", allowed::CONTINUOUS)?;
+    /// fmi2EnterContinuousTimeMode.
+    fn fmi2EnterContinuousTimeMode / enter_continuous_time_mode(c: fmi2Component) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.enter_mode(FUNCTION, allowed::EVENT, Mode::ContinuousTimeMode)
+        })
+    }
+
+    /// fmi2CompletedIntegratorStep: never asks for an event or the end.
+    fn fmi2CompletedIntegratorStep / completed_integrator_step(
+        c: fmi2Component,
+        _no_set_prior: fmi2Boolean,
+        enter_event_mode: *mut fmi2Boolean,
+        terminate: *mut fmi2Boolean,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.model_exchange(FUNCTION, allowed::CONTINUOUS)?;
             *out(enter_event_mode, "enterEventMode")? = FMI2_FALSE;
             *out(terminate, "terminateSimulation")? = FMI2_FALSE;
             Ok(())
         })
     }
-}
 
-/// fmi2SetTime.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    unsafe { with_instance::<M>(c, "fmi2SetTime", |i| i.set_time(time)) }
-}
-
-/// fmi2SetContinuousStates.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn set_continuous_states<M: Model>(
-    c: fmi2Component,
-    x: *const fmi2Real,
-    n: size_t,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2SetContinuousStates", |i| {
-            i.set_continuous_states(slice(x, n, "x")?)
-        })
+    /// fmi2SetTime.
+    fn fmi2SetTime / set_time(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| i.set_time(time))
     }
-}
 
-/// fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetNominalsOfContinuousStates.
-///
-/// # Safety
-/// As the standard defines the arguments.
-pub unsafe fn state_vector<M: Model>(
-    c: fmi2Component,
-    function: &'static str,
-    allowed: u32,
-    x: *mut fmi2Real,
-    n: size_t,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, function, |i| {
-            i.state_vector(function, allowed, slice_mut(x, n, "array")?)
-        })
+    /// fmi2SetContinuousStates.
+    fn fmi2SetContinuousStates / set_continuous_states(
+        c: fmi2Component,
+        x: *const fmi2Real,
+        n: size_t,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| i.set_continuous_states(slice(x, n, "x")?))
     }
-}
 
-/// fmi2GetEventIndicators: the model has none.
-///
-/// # Safety
-/// `c` is NULL or a live instance of `M`.
-pub unsafe fn event_indicators<M: Model>(
-    c: fmi2Component,
-    _indicators: *mut fmi2Real,
-    n: size_t,
-) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, "fmi2GetEventIndicators", |i| {
-            i.model_exchange("fmi2GetEventIndicators", allowed::GET_STATES)?;
+    /// fmi2GetDerivatives.
+    fn fmi2GetDerivatives / get_derivatives(
+        c: fmi2Component,
+        dx: *mut fmi2Real,
+        n: size_t,
+    ) -> fmi2Status {
+        state_vector::<M>(c, StateVector::Derivatives, dx, n)
+    }
+
+    /// fmi2GetEventIndicators: the model has none.
+    fn fmi2GetEventIndicators / get_event_indicators(
+        c: fmi2Component,
+        _indicators: *mut fmi2Real,
+        n: size_t,
+    ) -> fmi2Status {
+        with_instance::<M>(c, FUNCTION, |i| {
+            i.model_exchange(FUNCTION, allowed::GET_STATES)?;
             if n == 0 {
                 Ok(())
             } else {
@@ -892,5 +923,23 @@ pub unsafe fn event_indicators<M: Model>(
                 )))
             }
         })
+    }
+
+    /// fmi2GetContinuousStates.
+    fn fmi2GetContinuousStates / get_continuous_states(
+        c: fmi2Component,
+        x: *mut fmi2Real,
+        n: size_t,
+    ) -> fmi2Status {
+        state_vector::<M>(c, StateVector::ContinuousStates, x, n)
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    fn fmi2GetNominalsOfContinuousStates / get_nominals(
+        c: fmi2Component,
+        x: *mut fmi2Real,
+        n: size_t,
+    ) -> fmi2Status {
+        state_vector::<M>(c, StateVector::Nominals, x, n)
     }
 }

@@ -12,7 +12,8 @@ use crate::description::{
     BaseType, Causality, Initial, ModelDescription, ScalarVariable, Variability,
 };
 use crate::logging::{Category, Logger};
-use crate::model::{Interface, Model};
+use crate::model::{Interface, Model, ModelError, ModelStatus};
+use crate::state_bytes::{Reader, Writer};
 use crate::types::{FMI2_FALSE, FMI2_TRUE, fmi2Boolean, fmi2Status};
 
 /// The states of the FMI 2.0 state machines, as bits so that a call can list where it is
@@ -105,10 +106,10 @@ pub mod allowed {
     pub const NEVER: u32 = 0;
 }
 
-/// Why a call failed: the status to return and the message to log.
+/// Why a call did not succeed plainly: the status to return and the message to log.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Failure {
-    /// fmi2Error or fmi2Fatal.
+    /// fmi2Warning, fmi2Discard, fmi2Error or fmi2Fatal.
     pub status: fmi2Status,
     /// What was wrong, naming the variable, the value and the rule.
     pub message: String,
@@ -120,6 +121,65 @@ impl Failure {
         Self {
             status: fmi2Status::fmi2Error,
             message: message.into(),
+        }
+    }
+
+    /// The answer to a model method that returns its value: a warning cannot hand one
+    /// over, so it is an error (the model is built wrongly); the other statuses stand.
+    pub fn without_value(error: ModelError) -> Self {
+        if error.carried_out() {
+            return Self::error(format!(
+                "the model warned without a value ({}); a read that warns must write its \
+                 values (the FMU is built wrongly)",
+                error.message
+            ));
+        }
+        Self::from(error)
+    }
+}
+
+/// The model's answer, with its own status.
+impl From<ModelError> for Failure {
+    fn from(error: ModelError) -> Self {
+        let status = match error.status {
+            ModelStatus::Warning => fmi2Status::fmi2Warning,
+            ModelStatus::Discard => fmi2Status::fmi2Discard,
+            ModelStatus::Error => fmi2Status::fmi2Error,
+        };
+        Self {
+            status,
+            message: error.message,
+        }
+    }
+}
+
+/// The vectors of continuous-state length that model exchange reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateVector {
+    /// fmi2GetContinuousStates.
+    ContinuousStates,
+    /// fmi2GetDerivatives.
+    Derivatives,
+    /// fmi2GetNominalsOfContinuousStates.
+    Nominals,
+}
+
+impl StateVector {
+    /// The C function that reads it.
+    pub fn function(self) -> &'static str {
+        match self {
+            StateVector::ContinuousStates => "fmi2GetContinuousStates",
+            StateVector::Derivatives => "fmi2GetDerivatives",
+            StateVector::Nominals => "fmi2GetNominalsOfContinuousStates",
+        }
+    }
+
+    /// The modes in which it may be read.
+    pub fn allowed(self) -> u32 {
+        match self {
+            StateVector::ContinuousStates => allowed::GET_STATES,
+            StateVector::Derivatives => allowed::DERIVATIVES,
+            StateVector::Nominals => allowed::NOMINALS,
         }
     }
 }
@@ -367,15 +427,15 @@ impl<M: Model> Instance<M> {
     /// the state, few fail).
     #[cold]
     #[inline(never)]
-    fn illegal_call(&self, function: &str) -> Failure {
+    fn illegal_call(&self, _function: &str) -> Failure {
         Failure::error(format!(
-            "illegal call sequence: {function} is not allowed in the {} state",
+            "illegal call sequence: not allowed in the {} state",
             self.mode.name()
         ))
     }
 
     /// Fails unless the instance was created for `interface`.
-    pub fn require_interface(&self, function: &str, interface: Interface) -> Result<(), Failure> {
+    pub fn require_interface(&self, _function: &str, interface: Interface) -> Result<(), Failure> {
         if self.interface == interface {
             return Ok(());
         }
@@ -384,7 +444,7 @@ impl<M: Model> Instance<M> {
             Interface::ModelExchange => ("model-exchange", "co-simulation"),
         };
         Err(Failure::error(format!(
-            "{function} is a {wanted} function, but this instance was created for {has}"
+            "a {wanted} function, but this instance was created for {has}"
         )))
     }
 
@@ -497,13 +557,16 @@ impl<M: Model> Instance<M> {
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
         self.require("fmi2ExitInitializationMode", allowed::INITIALIZATION)?;
-        self.model.exit_initialization().map_err(Failure::error)?;
+        let outcome = self.model.exit_initialization();
+        if outcome.as_ref().is_err_and(|e| !e.carried_out()) {
+            return outcome.map_err(Failure::from);
+        }
         self.mode = match self.interface {
             Interface::ModelExchange => Mode::EventMode,
             Interface::CoSimulation => Mode::StepComplete,
         };
         self.log_event("left initialization mode");
-        Ok(())
+        outcome.map_err(Failure::from)
     }
 
     /// fmi2Terminate.
@@ -558,9 +621,13 @@ impl<M: Model> Instance<M> {
             );
             return Ok(());
         }
-        self.model.reals(vrs, values).map_err(Failure::error)?;
+        let read = self.model.reals(vrs, values);
+        // A warning wrote its values: they are checked as any others.
+        if read.as_ref().is_err_and(|e| !e.carried_out()) {
+            return read.map_err(Failure::from);
+        }
         if all_finite(values) {
-            Ok(())
+            read.map_err(Failure::from)
         } else {
             Err(self.not_finite(vrs, values))
         }
@@ -611,7 +678,7 @@ impl<M: Model> Instance<M> {
         self.require("fmi2GetBoolean", allowed::GET)?;
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             self.lookup(BaseType::Boolean, *vr)?;
-            let b = self.model.boolean(*vr).map_err(Failure::error)?;
+            let b = self.model.boolean(*vr).map_err(Failure::without_value)?;
             *value = if b { FMI2_TRUE } else { FMI2_FALSE };
         }
         Ok(())
@@ -647,7 +714,7 @@ impl<M: Model> Instance<M> {
         base: BaseType,
         vrs: &[u32],
         values: &[T],
-        set: fn(&mut M, u32, T) -> Result<(), String>,
+        set: fn(&mut M, u32, T) -> Result<(), ModelError>,
     ) -> Result<(), Failure> {
         self.require(function, allowed)?;
         for (vr, value) in vrs.iter().zip(values) {
@@ -658,12 +725,12 @@ impl<M: Model> Instance<M> {
             ([], _) | (_, []) => Ok(()),
             ([vr], [value]) => set(&mut self.model, *vr, *value),
             _ => self.model.all_or_nothing(&mut |model| {
-                vrs.iter()
-                    .zip(values)
-                    .try_for_each(|(vr, value)| set(model, *vr, *value))
+                crate::model::apply_each(vrs.iter().zip(values), |(vr, value)| {
+                    set(model, *vr, *value)
+                })
             }),
         }
-        .map_err(Failure::error)
+        .map_err(Failure::from)
     }
 
     /// fmi2SetReal, all or nothing (see [`Model::all_or_nothing`]).
@@ -721,7 +788,7 @@ impl<M: Model> Instance<M> {
                 sum += self
                     .model
                     .partial_derivative(*unknown, *known)
-                    .map_err(Failure::error)?
+                    .map_err(Failure::without_value)?
                     * dv;
             }
             *result = sum;
@@ -752,16 +819,16 @@ impl<M: Model> Instance<M> {
         handle
     }
 
-    fn not_ours(handle: usize, function: &str) -> Failure {
+    fn not_ours(handle: usize, _function: &str) -> Failure {
         Failure::error(format!(
-            "{function}: the FMU state {handle:#x} was not created by this instance \
+            "the FMU state {handle:#x} was not created by this instance \
              (or was freed already)"
         ))
     }
 
     fn owned(&self, handle: usize, function: &str) -> Result<&SavedState<M>, Failure> {
         if handle == 0 {
-            return Err(Failure::error(format!("{function}: the FMU state is NULL")));
+            return Err(Failure::error("the FMU state is NULL"));
         }
         self.saved
             .get(&handle)
@@ -802,14 +869,13 @@ impl<M: Model> Instance<M> {
         let mut payload = Vec::new();
         state.model.serialize(&mut payload);
         let mut out = Vec::with_capacity(payload.len() + 64);
-        out.extend_from_slice(STATE_TAG);
-        out.extend_from_slice(&STATE_FORMAT.to_le_bytes());
-        let guid = self.guid().as_bytes();
-        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
-        out.extend_from_slice(guid);
-        out.push(state.mode as u8);
-        out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-        out.extend_from_slice(&payload);
+        let mut header = Writer::new(&mut out);
+        header.bytes(STATE_TAG);
+        header.u32(STATE_FORMAT);
+        header.text(self.guid());
+        header.u8(state.mode as u8);
+        header.u64(payload.len() as u64);
+        header.bytes(&payload);
         out
     }
 
@@ -831,7 +897,7 @@ impl<M: Model> Instance<M> {
         })?;
         // A state saved in a mode of the other interface would put this instance in a
         // state its state machine does not have (a co-simulation instance in event mode),
-        // from which only reset and free lead out (found by halfcar-fuzz, issue 10).
+        // from which only reset and free lead out.
         let foreign = match self.interface {
             Interface::CoSimulation => {
                 matches!(state.mode, Mode::EventMode | Mode::ContinuousTimeMode)
@@ -878,7 +944,7 @@ impl<M: Model> Instance<M> {
                 "communicationStepSize {step} from {current} overflows"
             )));
         }
-        self.model.do_step(current, step).map_err(Failure::error)?;
+        self.model.do_step(current, step).map_err(Failure::from)?;
         if self.logger.is_enabled(Category::All) {
             self.logger.log(
                 fmi2Status::fmi2OK,
@@ -908,21 +974,19 @@ impl<M: Model> Instance<M> {
             }
         }
         // All or nothing, as the other setters: a derivative the model refuses leaves the
-        // ones before it unset too (found by halfcar-fuzz, issue 10).
+        // ones before it unset too, so that a failed call changes nothing.
         let mut apply = |model: &mut M| {
-            vrs.iter()
-                .zip(orders)
-                .zip(values)
-                .try_for_each(|((vr, order), value)| {
-                    model.set_input_derivative(*vr, *order, *value)
-                })
+            crate::model::apply_each(
+                vrs.iter().zip(orders).zip(values),
+                |((vr, order), value)| model.set_input_derivative(*vr, *order, *value),
+            )
         };
         match vrs {
             [] => Ok(()),
             [_] => apply(&mut self.model),
             _ => self.model.all_or_nothing(&mut apply),
         }
-        .map_err(Failure::error)
+        .map_err(Failure::from)
     }
 
     /// fmi2GetRealOutputDerivatives.
@@ -945,9 +1009,9 @@ impl<M: Model> Instance<M> {
             *value = self
                 .model
                 .output_derivative(*vr, *order)
-                .map_err(Failure::error)?;
-            // As fmi2GetReal: an overflowed result is not a value (an input slope of 1e308
-            // gave NaN with fmi2OK, found by halfcar-fuzz, issue 10).
+                .map_err(Failure::without_value)?;
+            // As fmi2GetReal: an overflowed result is not a value (a huge input slope gives
+            // NaN), and no fmi2OK carries one.
             if !value.is_finite() {
                 return Err(Failure::error(format!(
                     "the derivative of order {order} of `{}` evaluates to {value}: the \
@@ -988,13 +1052,13 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn check_state_count(&self, function: &str, n: usize) -> Result<(), Failure> {
+    fn check_state_count(&self, n: usize) -> Result<(), Failure> {
         let states = self.description.states().len();
         if n == states {
             Ok(())
         } else {
             Err(Failure::error(format!(
-                "{function}: nx = {n}, but the model has {states} continuous states"
+                "nx = {n}, but the model has {states} continuous states"
             )))
         }
     }
@@ -1002,7 +1066,7 @@ impl<M: Model> Instance<M> {
     /// fmi2SetContinuousStates.
     pub fn set_continuous_states(&mut self, states: &[f64]) -> Result<(), Failure> {
         self.model_exchange("fmi2SetContinuousStates", allowed::CONTINUOUS)?;
-        self.check_state_count("fmi2SetContinuousStates", states.len())?;
+        self.check_state_count(states.len())?;
         if let Some((i, x)) = states.iter().enumerate().find(|(_, x)| !x.is_finite()) {
             return Err(Failure::error(format!("state {i} = {x} must be finite")));
         }
@@ -1011,25 +1075,30 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetNominalsOfContinuousStates.
-    pub fn state_vector(
-        &self,
-        function: &str,
-        allowed: u32,
-        out: &mut [f64],
-    ) -> Result<(), Failure> {
-        self.model_exchange(function, allowed)?;
-        self.check_state_count(function, out.len())?;
-        match function {
-            "fmi2GetDerivatives" => self.model.derivatives(out).map_err(Failure::error)?,
-            "fmi2GetNominalsOfContinuousStates" => self.model.nominals(out),
-            _ => self.model.continuous_states(out),
+    pub fn state_vector(&self, vector: StateVector, out: &mut [f64]) -> Result<(), Failure> {
+        self.model_exchange(vector.function(), vector.allowed())?;
+        self.check_state_count(out.len())?;
+        let read = match vector {
+            StateVector::Derivatives => self.model.derivatives(out),
+            StateVector::Nominals => {
+                self.model.nominals(out);
+                Ok(())
+            }
+            StateVector::ContinuousStates => {
+                self.model.continuous_states(out);
+                Ok(())
+            }
+        };
+        // A warning wrote its values: they are checked as any others.
+        if read.as_ref().is_err_and(|e| !e.carried_out()) {
+            return read.map_err(Failure::from);
         }
         if let Some(v) = out.iter().find(|v| !v.is_finite()) {
             return Err(Failure::error(format!(
-                "{function}: a value is {v}; the model's result is not finite"
+                "a value is {v}; the model's result is not finite"
             )));
         }
-        Ok(())
+        read.map_err(Failure::from)
     }
 
     /// The current time, s.
@@ -1044,7 +1113,7 @@ impl<M: Model> Instance<M> {
 }
 
 fn parse_state<M: Model>(bytes: &[u8], expected_guid: &str) -> Result<SavedState<M>, String> {
-    let mut reader = Reader { bytes, at: 0 };
+    let mut reader = Reader::new(bytes);
     if reader.take(8)? != STATE_TAG {
         return Err("the tag FMI2STAT is missing".into());
     }
@@ -1071,55 +1140,8 @@ fn parse_state<M: Model>(bytes: &[u8], expected_guid: &str) -> Result<SavedState
             bytes.len() - reader.at
         ));
     }
-    let model = M::deserialize(payload)?;
+    let model = M::deserialize(payload).map_err(|e| e.message)?;
     Ok(SavedState { mode, model })
-}
-
-/// Reads little-endian fields from a byte slice, refusing to read past its end.
-#[derive(Debug)]
-pub struct Reader<'a> {
-    /// The bytes.
-    pub bytes: &'a [u8],
-    /// Position of the next byte.
-    pub at: usize,
-}
-
-impl<'a> Reader<'a> {
-    /// The next `n` bytes.
-    pub fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self
-            .at
-            .checked_add(n)
-            .filter(|end| *end <= self.bytes.len())
-            .ok_or_else(|| format!("it ends after {} bytes", self.bytes.len()))?;
-        let slice = &self.bytes[self.at..end];
-        self.at = end;
-        Ok(slice)
-    }
-
-    /// A u32.
-    pub fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(
-            self.take(4)?.try_into().expect("4 bytes"),
-        ))
-    }
-
-    /// A u64.
-    pub fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(
-            self.take(8)?.try_into().expect("8 bytes"),
-        ))
-    }
-
-    /// An f64.
-    pub fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_bits(self.u64()?))
-    }
-
-    /// Whether every byte was read.
-    pub fn is_done(&self) -> bool {
-        self.at == self.bytes.len()
-    }
 }
 
 #[cfg(test)]

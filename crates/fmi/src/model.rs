@@ -28,8 +28,112 @@
 //!   rule.) A model whose clone is expensive overrides [`Model::all_or_nothing`].
 //! - A panic is a bug: the layer catches it, returns fmi2Fatal and logs it, and the
 //!   instance accepts only fmi2FreeInstance afterwards.
+//! - A refusal is a [`ModelError`], whose [`ModelStatus`] is the status the importer gets:
+//!   fmi2Discard or fmi2Error when the call was not carried out (the model is as before),
+//!   fmi2Warning when it was but the model doubts the result.
 
 use crate::description::ModelDescription;
+
+/// How a model answers a call it does not carry out as asked: the FMI 2.0 status the
+/// importer gets, short of fmi2Fatal (which only a panic gives).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelStatus {
+    /// fmi2Warning: the call was carried out (what it changes is changed, what it writes
+    /// into an `out` slice is written), but the result is doubtful. A method that returns
+    /// its value cannot hand one over with an `Err`, so the layer answers a warning from
+    /// such a method with fmi2Error.
+    Warning,
+    /// fmi2Discard: the call was not carried out and nothing changed, but the instance is
+    /// fine (co-simulation: a step the model cannot take, which the master may retry
+    /// shorter).
+    Discard,
+    /// fmi2Error: the call was refused and nothing changed; the message says which rule
+    /// the value or the call broke.
+    Error,
+}
+
+/// Why a model call did not succeed plainly: the status and the message the layer logs.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModelError {
+    /// The status the importer gets.
+    pub status: ModelStatus,
+    /// What was wrong, naming the variable, the value and the rule.
+    pub message: String,
+}
+
+impl ModelError {
+    /// An fmi2Error with `message`: the call was refused.
+    pub fn error(message: impl Into<String>) -> Self {
+        Self {
+            status: ModelStatus::Error,
+            message: message.into(),
+        }
+    }
+
+    /// An fmi2Discard with `message`: the call was not carried out.
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self {
+            status: ModelStatus::Discard,
+            message: message.into(),
+        }
+    }
+
+    /// An fmi2Warning with `message`: the call was carried out, its result is doubtful.
+    pub fn warning(message: impl Into<String>) -> Self {
+        Self {
+            status: ModelStatus::Warning,
+            message: message.into(),
+        }
+    }
+
+    /// Whether the call was carried out despite this answer (a warning).
+    pub fn carried_out(&self) -> bool {
+        self.status == ModelStatus::Warning
+    }
+}
+
+/// The model's own readers (the layer's [`crate::state_bytes::Reader`], a core type's message)
+/// give text: it refuses the call.
+impl From<String> for ModelError {
+    fn from(message: String) -> Self {
+        Self::error(message)
+    }
+}
+
+impl From<&str> for ModelError {
+    fn from(message: &str) -> Self {
+        Self::error(message)
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// Runs `apply` on each of `items` in order, as one call that sets several values: a
+/// warning does not stop the rest (the element was carried out), a discard or an error
+/// does and is returned. The result is the first warning when every element was carried
+/// out.
+pub fn apply_each<T>(
+    items: impl IntoIterator<Item = T>,
+    mut apply: impl FnMut(T) -> Result<(), ModelError>,
+) -> Result<(), ModelError> {
+    let mut warning = None;
+    for item in items {
+        match apply(item) {
+            Ok(()) => {}
+            Err(e) if e.carried_out() => {
+                warning.get_or_insert(e);
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    warning.map_or(Ok(()), Err)
+}
 
 /// The interface an instance was created for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -75,17 +179,17 @@ pub trait Model: Clone + Send + 'static {
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>);
 
     /// fmi2ExitInitializationMode: the parameters are final; prepare the simulation.
-    fn exit_initialization(&mut self) -> Result<(), String>;
+    fn exit_initialization(&mut self) -> Result<(), ModelError>;
 
     /// The value of a Real variable, or why it cannot be computed now (the layer also
     /// refuses a non-finite value: no fmi2OK ever carries inf or NaN).
-    fn real(&self, vr: u32) -> Result<f64, String>;
+    fn real(&self, vr: u32) -> Result<f64, ModelError>;
 
     /// The values of several Real variables, one per value reference (each checked by the
     /// layer), for one fmi2GetReal. The default reads them one at a time with
     /// [`Model::real`]; a model whose values come from one computation (the outputs of the
     /// current state) may do it once for all of them.
-    fn reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+    fn reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), ModelError> {
         for (vr, value) in vrs.iter().zip(out.iter_mut()) {
             *value = self.real(*vr)?;
         }
@@ -120,13 +224,13 @@ pub trait Model: Clone + Send + 'static {
 
     /// Sets a Real variable; an invalid value is refused with the rule it breaks and
     /// leaves the last good value.
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
 
     /// The value of an Integer or Enumeration variable.
     fn integer(&self, vr: u32) -> i32;
 
     /// Sets an Integer or Enumeration variable, as [`Model::set_real`].
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
 
     /// The value of a Boolean variable.
     ///
@@ -134,13 +238,13 @@ pub trait Model: Clone + Send + 'static {
     /// value reference the description declares Boolean, so reaching it means the
     /// description declares a Boolean the model forgot to implement, and fmi2GetBoolean
     /// fails with that message (never a panic or a made-up value).
-    fn boolean(&self, vr: u32) -> Result<bool, String> {
+    fn boolean(&self, vr: u32) -> Result<bool, ModelError> {
         Err(not_implemented("Boolean", "Model::boolean", vr))
     }
 
     /// Sets a Boolean variable, as [`Model::set_real`]. The default refuses, as
     /// [`Model::boolean`].
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
         let _ = value;
         Err(not_implemented("Boolean", "Model::set_boolean", vr))
     }
@@ -155,12 +259,15 @@ pub trait Model: Clone + Send + 'static {
     /// record, as long as a failure leaves no trace.
     fn all_or_nothing(
         &mut self,
-        apply: &mut dyn FnMut(&mut Self) -> Result<(), String>,
-    ) -> Result<(), String> {
+        apply: &mut dyn FnMut(&mut Self) -> Result<(), ModelError>,
+    ) -> Result<(), ModelError> {
         let mut copy = self.clone();
-        apply(&mut copy)?;
-        *self = copy;
-        Ok(())
+        let result = apply(&mut copy);
+        // A warning was carried out: the clone holds what the call did.
+        if result.as_ref().is_ok() || result.as_ref().is_err_and(ModelError::carried_out) {
+            *self = copy;
+        }
+        result
     }
 
     /// Current time, s.
@@ -176,7 +283,7 @@ pub trait Model: Clone + Send + 'static {
     fn set_continuous_states(&mut self, states: &[f64]);
 
     /// Model exchange: the state derivatives (an error when they cannot be computed).
-    fn derivatives(&self, out: &mut [f64]) -> Result<(), String>;
+    fn derivatives(&self, out: &mut [f64]) -> Result<(), ModelError>;
 
     /// Nominal magnitudes of the states.
     fn nominals(&self, out: &mut [f64]) {
@@ -186,27 +293,27 @@ pub trait Model: Clone + Send + 'static {
     /// Co-simulation: advances from `time()` to `current_time + step` (the layer has
     /// checked that `current_time` is the model's time up to rounding and that `step` is
     /// finite and positive). On error nothing changes.
-    fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), String>;
+    fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), ModelError>;
 
     /// Co-simulation: the `order`-th time derivative of a Real input over the next step.
-    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String>;
+    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), ModelError>;
 
     /// Co-simulation: the `order`-th time derivative of a Real output now.
-    fn output_derivative(&self, vr: u32, order: i32) -> Result<f64, String>;
+    fn output_derivative(&self, vr: u32, order: i32) -> Result<f64, ModelError>;
 
     /// ∂unknown/∂known at the current operating point (linear models: a matrix entry).
-    fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, String>;
+    fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, ModelError>;
 
     /// Writes every field that makes up the model's state, versioned, to `out`.
     fn serialize(&self, out: &mut Vec<u8>);
 
     /// Reads what [`Model::serialize`] wrote; refuses bytes that are not its own.
-    fn deserialize(bytes: &[u8]) -> Result<Self, String>;
+    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError>;
 }
 
-fn not_implemented(base: &str, method: &str, vr: u32) -> String {
-    format!(
+fn not_implemented(base: &str, method: &str, vr: u32) -> ModelError {
+    ModelError::error(format!(
         "the model description declares a {base} variable with value reference {vr}, but \
          the model does not implement {method} (the FMU is built wrongly)"
-    )
+    ))
 }

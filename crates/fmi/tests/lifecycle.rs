@@ -11,7 +11,7 @@ use fmi2_export::description::{
     Variability, VariableType,
 };
 use fmi2_export::types::{fmi2CallbackFunctions, fmi2Status};
-use fmi2_export::{Interface, Model};
+use fmi2_export::{Interface, Model, ModelError};
 use fmi2_host::Host;
 
 #[derive(Debug, Clone)]
@@ -135,17 +135,17 @@ impl Model for Toy {
     fn setup_experiment(&mut self, start: f64, _: Option<f64>) {
         self.time = start;
     }
-    fn exit_initialization(&mut self) -> Result<(), String> {
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
         Ok(())
     }
-    fn real(&self, vr: u32) -> Result<f64, String> {
+    fn real(&self, vr: u32) -> Result<f64, ModelError> {
         Ok(match vr {
             1 => self.x,
             2 => -self.k * self.x,
             _ => self.k,
         })
     }
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         if vr == 1 {
             self.x = value;
         } else {
@@ -156,7 +156,7 @@ impl Model for Toy {
     fn integer(&self, _: u32) -> i32 {
         unreachable!()
     }
-    fn set_integer(&mut self, _: u32, _: i32) -> Result<(), String> {
+    fn set_integer(&mut self, _: u32, _: i32) -> Result<(), ModelError> {
         unreachable!()
     }
     fn time(&self) -> f64 {
@@ -171,30 +171,30 @@ impl Model for Toy {
     fn set_continuous_states(&mut self, s: &[f64]) {
         self.x = s[0];
     }
-    fn derivatives(&self, out: &mut [f64]) -> Result<(), String> {
+    fn derivatives(&self, out: &mut [f64]) -> Result<(), ModelError> {
         out[0] = -self.k * self.x;
         Ok(())
     }
-    fn do_step(&mut self, current: f64, step: f64) -> Result<(), String> {
+    fn do_step(&mut self, current: f64, step: f64) -> Result<(), ModelError> {
         assert!(step < 100.0, "toy model refuses to step {step} s");
         self.x *= (-self.k * step).exp();
         self.time = current + step;
         Ok(())
     }
-    fn set_input_derivative(&mut self, _: u32, _: i32, _: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, _: u32, _: i32, _: f64) -> Result<(), ModelError> {
         Err("no inputs".into())
     }
-    fn output_derivative(&self, _: u32, _: i32) -> Result<f64, String> {
+    fn output_derivative(&self, _: u32, _: i32) -> Result<f64, ModelError> {
         Ok(-self.k * self.x)
     }
-    fn partial_derivative(&self, _: u32, _: u32) -> Result<f64, String> {
+    fn partial_derivative(&self, _: u32, _: u32) -> Result<f64, ModelError> {
         Ok(-self.k)
     }
     fn serialize(&self, out: &mut Vec<u8>) {
         out.extend_from_slice(&self.x.to_le_bytes());
     }
-    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let x = f64::from_le_bytes(bytes.try_into().map_err(|_| "8 bytes".to_string())?);
+    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError> {
+        let x = f64::from_le_bytes(bytes.try_into().map_err(|_| "8 bytes")?);
         Ok(Toy {
             x,
             k: 1.0,
@@ -210,7 +210,7 @@ fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
     let name = CString::new("toy").unwrap();
     let guid = CString::new("{toy}").unwrap();
     unsafe {
-        let c = abi::instantiate::<Toy>(
+        let c = abi::fmi2Instantiate::<Toy>(
             name.as_ptr(),
             1,
             guid.as_ptr(),
@@ -221,37 +221,29 @@ fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
         );
         assert!(!c.is_null());
         assert_eq!(
-            abi::setup_experiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
+            abi::fmi2SetupExperiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
             fmi2Status::fmi2OK
         );
         assert_eq!(
-            abi::simple::<Toy>(
-                c,
-                "fmi2EnterInitializationMode",
-                fmi2_export::instance::Instance::enter_initialization_mode
-            ),
+            abi::fmi2EnterInitializationMode::<Toy>(c),
             fmi2Status::fmi2OK
         );
         assert_eq!(
-            abi::simple::<Toy>(
-                c,
-                "fmi2ExitInitializationMode",
-                fmi2_export::instance::Instance::exit_initialization_mode
-            ),
+            abi::fmi2ExitInitializationMode::<Toy>(c),
             fmi2Status::fmi2OK
         );
-        assert_eq!(abi::do_step::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
+        assert_eq!(abi::fmi2DoStep::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
         let vr = [1u32];
         let mut x = [0.0];
         assert_eq!(
-            abi::get_real::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            abi::fmi2GetReal::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
             fmi2Status::fmi2OK
         );
         assert!((x[0] - (-0.5f64).exp()).abs() < 1e-15);
 
         let hook = std::panic::take_hook();
         std::panic::set_hook(Box::new(|_| {}));
-        let status = abi::do_step::<Toy>(c, 0.5, 500.0, 0);
+        let status = abi::fmi2DoStep::<Toy>(c, 0.5, 500.0, 0);
         std::panic::set_hook(hook);
         assert_eq!(status, fmi2Status::fmi2Fatal);
         let (s, category, message) = log.last().unwrap();
@@ -265,7 +257,7 @@ fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
         );
 
         assert_eq!(
-            abi::get_real::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+            abi::fmi2GetReal::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
             fmi2Status::fmi2Error
         );
         assert!(
@@ -274,11 +266,8 @@ fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
                 .2
                 .contains("only fmi2FreeInstance is allowed")
         );
-        assert_eq!(
-            abi::simple::<Toy>(c, "fmi2Reset", fmi2_export::instance::Instance::reset),
-            fmi2Status::fmi2Error
-        );
-        abi::free_instance::<Toy>(c);
+        assert_eq!(abi::fmi2Reset::<Toy>(c), fmi2Status::fmi2Error);
+        abi::fmi2FreeInstance::<Toy>(c);
     }
 }
 
@@ -330,13 +319,17 @@ fn a_model_without_booleans_refuses_them_with_a_message_not_a_panic() {
     let mut toy = Toy::new(Interface::CoSimulation);
     let error = toy.boolean(7).unwrap_err();
     assert!(
-        error.contains("declares a Boolean variable with value reference 7")
-            && error.contains("does not implement Model::boolean"),
+        error
+            .message
+            .contains("declares a Boolean variable with value reference 7")
+            && error.message.contains("does not implement Model::boolean"),
         "{error}"
     );
     let error = toy.set_boolean(7, true).unwrap_err();
     assert!(
-        error.contains("does not implement Model::set_boolean"),
+        error
+            .message
+            .contains("does not implement Model::set_boolean"),
         "{error}"
     );
 }
@@ -349,7 +342,7 @@ unsafe fn toy_instance(
     let name = CString::new("toy").unwrap();
     let guid = CString::new(guid).unwrap();
     unsafe {
-        abi::instantiate::<Toy>(
+        abi::fmi2Instantiate::<Toy>(
             name.as_ptr(),
             1,
             guid.as_ptr(),
@@ -365,26 +358,25 @@ unsafe fn toy_instance(
 unsafe fn step_half_a_second(c: fmi2_export::types::fmi2Component) -> f64 {
     unsafe {
         assert_eq!(
-            abi::setup_experiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
+            abi::fmi2SetupExperiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
             fmi2Status::fmi2OK
         );
         for (name, call) in [
             (
                 "fmi2EnterInitializationMode",
-                fmi2_export::instance::Instance::enter_initialization_mode
-                    as fn(&mut fmi2_export::instance::Instance<Toy>) -> _,
+                abi::fmi2EnterInitializationMode::<Toy> as Step,
             ),
             (
                 "fmi2ExitInitializationMode",
-                fmi2_export::instance::Instance::exit_initialization_mode,
+                abi::fmi2ExitInitializationMode::<Toy>,
             ),
         ] {
-            assert_eq!(abi::simple::<Toy>(c, name, call), fmi2Status::fmi2OK);
+            assert_eq!(call(c), fmi2Status::fmi2OK, "{name}");
         }
-        assert_eq!(abi::do_step::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
+        assert_eq!(abi::fmi2DoStep::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
         let mut x = [0.0];
         assert_eq!(
-            abi::get_real::<Toy>(c, [1u32].as_ptr(), 1, x.as_mut_ptr()),
+            abi::fmi2GetReal::<Toy>(c, [1u32].as_ptr(), 1, x.as_mut_ptr()),
             fmi2Status::fmi2OK
         );
         x[0]
@@ -405,22 +397,22 @@ fn a_variant_guid_chooses_its_start_values_through_reset_and_saved_states() {
         // A state saved by the variant is the variant's: the own model refuses it.
         let mut state: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
-            abi::get_fmu_state::<Toy>(variant, &raw mut state),
+            abi::fmi2GetFMUstate::<Toy>(variant, &raw mut state),
             fmi2Status::fmi2OK
         );
         let mut size = 0;
         assert_eq!(
-            abi::serialized_size::<Toy>(variant, state, &raw mut size),
+            abi::fmi2SerializedFMUstateSize::<Toy>(variant, state, &raw mut size),
             fmi2Status::fmi2OK
         );
         let mut bytes = vec![0; size];
         assert_eq!(
-            abi::serialize::<Toy>(variant, state, bytes.as_mut_ptr(), size),
+            abi::fmi2SerializeFMUstate::<Toy>(variant, state, bytes.as_mut_ptr(), size),
             fmi2Status::fmi2OK
         );
         let mut restored: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(
-            abi::deserialize::<Toy>(own, bytes.as_ptr(), size, &raw mut restored),
+            abi::fmi2DeSerializeFMUstate::<Toy>(own, bytes.as_ptr(), size, &raw mut restored),
             fmi2Status::fmi2Error
         );
         assert!(
@@ -432,18 +424,15 @@ fn a_variant_guid_chooses_its_start_values_through_reset_and_saved_states() {
             log.last()
         );
         assert_eq!(
-            abi::free_fmu_state::<Toy>(variant, &raw mut state),
+            abi::fmi2FreeFMUstate::<Toy>(variant, &raw mut state),
             fmi2Status::fmi2OK
         );
 
         // fmi2Reset returns to the variant's start values, not the own model's.
-        assert_eq!(
-            abi::simple::<Toy>(variant, "fmi2Reset", fmi2_export::instance::Instance::reset),
-            fmi2Status::fmi2OK
-        );
+        assert_eq!(abi::fmi2Reset::<Toy>(variant), fmi2Status::fmi2OK);
         assert_eq!(step_half_a_second(variant), (-1.0f64).exp());
-        abi::free_instance::<Toy>(own);
-        abi::free_instance::<Toy>(variant);
+        abi::fmi2FreeInstance::<Toy>(own);
+        abi::fmi2FreeInstance::<Toy>(variant);
 
         // A GUID of neither is refused, and the message counts the variants.
         assert!(toy_instance("{other}", &callbacks).is_null());
@@ -492,12 +481,11 @@ fn a_variant_may_differ_in_the_start_values_it_sets_and_nothing_else() {
     }
 }
 
-/// Found by `halfcar-fuzz` (issue 10): a state serialized by a model-exchange instance in
-/// continuous-time mode, deserialized into a co-simulation instance, put that instance in
-/// continuous-time mode, a state co-simulation does not have (and back for step complete).
-/// A call of the layer that needs only the instance.
-type Step =
-    fn(&mut fmi2_export::instance::Instance<Toy>) -> Result<(), fmi2_export::instance::Failure>;
+/// A state serialized by a model-exchange instance in continuous-time mode, deserialized
+/// into a co-simulation instance, would put that instance in continuous-time mode, a state
+/// co-simulation does not have (and back for step complete).
+/// A C function that takes only the instance.
+type Step = unsafe extern "C" fn(fmi2_export::types::fmi2Component) -> fmi2Status;
 
 #[test]
 #[allow(clippy::too_many_lines)] // three saved states, five restores
@@ -507,7 +495,7 @@ fn a_state_of_the_other_interface_is_refused() {
     let name = CString::new("toy").unwrap();
     let guid = CString::new("{toy}").unwrap();
     let instantiate = |kind| unsafe {
-        let c = abi::instantiate::<Toy>(
+        let c = abi::fmi2Instantiate::<Toy>(
             name.as_ptr(),
             kind,
             guid.as_ptr(),
@@ -523,39 +511,29 @@ fn a_state_of_the_other_interface_is_refused() {
     let saved = |kind, calls: &[(&str, Step)]| unsafe {
         let c = instantiate(kind);
         for (name, f) in calls {
-            assert_eq!(
-                abi::simple::<Toy>(c, name, *f),
-                fmi2Status::fmi2OK,
-                "{name}"
-            );
+            assert_eq!(f(c), fmi2Status::fmi2OK, "{name}");
         }
         let mut state = std::ptr::null_mut();
         assert_eq!(
-            abi::get_fmu_state::<Toy>(c, &raw mut state),
+            abi::fmi2GetFMUstate::<Toy>(c, &raw mut state),
             fmi2Status::fmi2OK
         );
         let mut size = 0;
         assert_eq!(
-            abi::serialized_size::<Toy>(c, state, &raw mut size),
+            abi::fmi2SerializedFMUstateSize::<Toy>(c, state, &raw mut size),
             fmi2Status::fmi2OK
         );
         let mut bytes = vec![0 as std::ffi::c_char; size];
         assert_eq!(
-            abi::serialize::<Toy>(c, state, bytes.as_mut_ptr(), size),
+            abi::fmi2SerializeFMUstate::<Toy>(c, state, bytes.as_mut_ptr(), size),
             fmi2Status::fmi2OK
         );
-        abi::free_instance::<Toy>(c);
+        abi::fmi2FreeInstance::<Toy>(c);
         bytes
     };
-    let enter: Step = fmi2_export::instance::Instance::enter_initialization_mode;
-    let exit: Step = fmi2_export::instance::Instance::exit_initialization_mode;
-    let continuous: Step = |i| {
-        i.enter_mode(
-            "fmi2EnterContinuousTimeMode",
-            fmi2_export::instance::allowed::EVENT,
-            fmi2_export::instance::Mode::ContinuousTimeMode,
-        )
-    };
+    let enter: Step = abi::fmi2EnterInitializationMode::<Toy>;
+    let exit: Step = abi::fmi2ExitInitializationMode::<Toy>;
+    let continuous: Step = abi::fmi2EnterContinuousTimeMode::<Toy>;
     let me_continuous = saved(
         0,
         &[
@@ -591,7 +569,8 @@ fn a_state_of_the_other_interface_is_refused() {
         unsafe {
             let c = instantiate(kind);
             let mut state = std::ptr::null_mut();
-            let status = abi::deserialize::<Toy>(c, bytes.as_ptr(), bytes.len(), &raw mut state);
+            let status =
+                abi::fmi2DeSerializeFMUstate::<Toy>(c, bytes.as_ptr(), bytes.len(), &raw mut state);
             if let Some(why) = refused {
                 assert_eq!(status, fmi2Status::fmi2Error);
                 assert!(state.is_null());
@@ -599,9 +578,9 @@ fn a_state_of_the_other_interface_is_refused() {
                 assert!(message.contains(why), "{message}");
             } else {
                 assert_eq!(status, fmi2Status::fmi2OK, "{:?}", log.last());
-                assert_eq!(abi::set_fmu_state::<Toy>(c, state), fmi2Status::fmi2OK);
+                assert_eq!(abi::fmi2SetFMUstate::<Toy>(c, state), fmi2Status::fmi2OK);
             }
-            abi::free_instance::<Toy>(c);
+            abi::fmi2FreeInstance::<Toy>(c);
         }
     }
 }

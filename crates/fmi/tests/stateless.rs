@@ -8,9 +8,9 @@ use fmi2_export::description::{
     Capabilities, Causality, DefaultExperiment, DependencyKind, ModelDescription, ScalarVariable,
     Unknown, Variability, VariableType,
 };
-use fmi2_export::instance::Reader;
+use fmi2_export::state_bytes::{Reader, Writer};
 use fmi2_export::types::{fmi2Component, fmi2EventInfo};
-use fmi2_export::{Interface, Model};
+use fmi2_export::{Interface, Model, ModelError};
 use fmi2_host::Host;
 
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
@@ -160,24 +160,24 @@ impl Model for Amplifier {
     fn setup_experiment(&mut self, start: f64, _: Option<f64>) {
         self.time = start;
     }
-    fn exit_initialization(&mut self) -> Result<(), String> {
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
         Ok(())
     }
-    fn real(&self, vr: u32) -> Result<f64, String> {
+    fn real(&self, vr: u32) -> Result<f64, ModelError> {
         Ok(match vr {
             U => self.u,
             Y => self.y(),
             _ => self.gain,
         })
     }
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         if !value.is_finite() {
-            return Err(format!("value {value} must be finite"));
+            return Err(format!("value {value} must be finite").into());
         }
         if vr == U {
             self.u = value;
         } else if value < 0.0 {
-            return Err(format!("gain {value} must not be negative"));
+            return Err(format!("gain {value} must not be negative").into());
         } else {
             self.gain = value;
         }
@@ -186,17 +186,17 @@ impl Model for Amplifier {
     fn integer(&self, _: u32) -> i32 {
         self.limit
     }
-    fn set_integer(&mut self, _: u32, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, _: u32, value: i32) -> Result<(), ModelError> {
         if value < 0 {
-            return Err(format!("limit {value} must not be negative"));
+            return Err(format!("limit {value} must not be negative").into());
         }
         self.limit = value;
         Ok(())
     }
-    fn boolean(&self, _: u32) -> Result<bool, String> {
+    fn boolean(&self, _: u32) -> Result<bool, ModelError> {
         Ok(self.saturate)
     }
-    fn set_boolean(&mut self, _: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, _: u32, value: bool) -> Result<(), ModelError> {
         self.saturate = value;
         Ok(())
     }
@@ -212,35 +212,36 @@ impl Model for Amplifier {
     fn set_continuous_states(&mut self, states: &[f64]) {
         assert!(states.is_empty(), "no states");
     }
-    fn derivatives(&self, out: &mut [f64]) -> Result<(), String> {
+    fn derivatives(&self, out: &mut [f64]) -> Result<(), ModelError> {
         assert!(out.is_empty(), "no states");
         Ok(())
     }
-    fn do_step(&mut self, current: f64, step: f64) -> Result<(), String> {
+    fn do_step(&mut self, current: f64, step: f64) -> Result<(), ModelError> {
         self.time = current + step;
         Ok(())
     }
-    fn set_input_derivative(&mut self, _: u32, _: i32, _: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, _: u32, _: i32, _: f64) -> Result<(), ModelError> {
         Err("inputs are not interpolated".into())
     }
-    fn output_derivative(&self, _: u32, _: i32) -> Result<f64, String> {
+    fn output_derivative(&self, _: u32, _: i32) -> Result<f64, ModelError> {
         Ok(0.0)
     }
-    fn partial_derivative(&self, _: u32, _: u32) -> Result<f64, String> {
+    fn partial_derivative(&self, _: u32, _: u32) -> Result<f64, ModelError> {
         Ok(self.gain)
     }
     fn serialize(&self, out: &mut Vec<u8>) {
+        let mut w = Writer::new(out);
         for v in [self.u, self.gain, self.time] {
-            out.extend_from_slice(&v.to_le_bytes());
+            w.f64(v);
         }
-        out.extend_from_slice(&self.limit.to_le_bytes());
-        out.push(u8::from(self.saturate));
+        w.i32(self.limit);
+        w.flag(self.saturate);
     }
-    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let mut r = Reader { bytes, at: 0 };
+    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError> {
+        let mut r = Reader::new(bytes);
         let (u, gain, time) = (r.f64()?, r.f64()?, r.f64()?);
-        let limit = i32::from_le_bytes(r.take(4)?.try_into().expect("4 bytes"));
-        let saturate = r.take(1)?[0] != 0;
+        let limit = r.i32()?;
+        let saturate = r.flag("saturate")?;
         if !r.is_done() {
             return Err("trailing bytes".into());
         }

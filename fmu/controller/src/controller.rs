@@ -10,8 +10,8 @@
 //! when they are consistent, else the last `Control` built (the defaults after
 //! instantiation): never a clamp with c_min > c_max.
 
-use fmi2_export::instance::Reader;
-use fmi2_export::{Interface, Model, ModelDescription};
+use fmi2_export::state_bytes::{Reader, Writer};
+use fmi2_export::{Interface, Model, ModelDescription, ModelError};
 use halfcar_core::control::{AxleVelocities, Control};
 use halfcar_core::params::{Parameters, Value};
 
@@ -40,13 +40,13 @@ pub struct SuspensionController {
 
 /// Checks the control parameters as a set with the core's rules (the same message as the
 /// command line and the TOML files give).
-fn consistent(control: Control) -> Result<(), String> {
+fn consistent(control: Control) -> Result<(), ModelError> {
     Parameters {
         control,
         ..Parameters::default()
     }
     .validate()
-    .map_err(|e| e.to_string())
+    .map_err(|e| ModelError::error(e.to_string()))
 }
 
 impl SuspensionController {
@@ -96,9 +96,11 @@ impl SuspensionController {
         (j < INPUTS).then_some(j)
     }
 
-    fn set_parameter(&mut self, vr: u32, value: &Value) -> Result<(), String> {
+    fn set_parameter(&mut self, vr: u32, value: &Value) -> Result<(), ModelError> {
         let spec = parameter(vr).expect("the layer checked the value reference");
-        self.params.set(spec.key, value).map_err(|e| e.to_string())
+        self.params
+            .set(spec.key, value)
+            .map_err(|e| ModelError::error(e.to_string()))
     }
 }
 
@@ -134,10 +136,6 @@ pub fn force_gradient(control: &Control, v: AxleVelocities) -> (f64, f64) {
     best.1
 }
 
-fn write_f64(out: &mut Vec<u8>, v: f64) {
-    out.extend_from_slice(&v.to_bits().to_le_bytes());
-}
-
 impl Model for SuspensionController {
     fn description() -> ModelDescription {
         crate::variables::model_description()
@@ -165,14 +163,14 @@ impl Model for SuspensionController {
         self.time = start_time;
     }
 
-    fn exit_initialization(&mut self) -> Result<(), String> {
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
         consistent(self.params.control)?;
         self.control = self.params.control;
         self.built = true;
         Ok(())
     }
 
-    fn real(&self, vr: u32) -> Result<f64, String> {
+    fn real(&self, vr: u32) -> Result<f64, ModelError> {
         if let Some(axle) = Self::output(vr) {
             return Ok(self.force(axle));
         }
@@ -186,13 +184,14 @@ impl Model for SuspensionController {
         }
     }
 
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         if let Some(j) = Self::input(vr) {
             if !value.is_finite() {
                 return Err(format!(
                     "invalid value {value} for `{}`: must be a finite velocity in m/s",
                     INPUT_NAMES[j]
-                ));
+                )
+                .into());
             }
             self.inputs[j] = value;
             return Ok(());
@@ -206,7 +205,7 @@ impl Model for SuspensionController {
         law_value(self.params.control.law)
     }
 
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
         let spec = parameter(vr).expect("the layer checked the value reference");
         let law = law_of(value).ok_or_else(|| {
             format!(
@@ -218,15 +217,15 @@ impl Model for SuspensionController {
         self.set_parameter(vr, &Value::Text(law.key().into()))
     }
 
-    fn boolean(&self, vr: u32) -> Result<bool, String> {
+    fn boolean(&self, vr: u32) -> Result<bool, ModelError> {
         let spec = parameter(vr).expect("the layer checked the value reference");
         match spec.get(&self.params) {
             Value::Boolean(b) => Ok(b),
-            other => Err(format!("{} is not a Boolean: {other}", spec.key)),
+            other => Err(format!("{} is not a Boolean: {other}", spec.key).into()),
         }
     }
 
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
         self.set_parameter(vr, &Value::Boolean(value))
     }
 
@@ -242,31 +241,33 @@ impl Model for SuspensionController {
 
     fn set_continuous_states(&mut self, _states: &[f64]) {}
 
-    fn derivatives(&self, _out: &mut [f64]) -> Result<(), String> {
+    fn derivatives(&self, _out: &mut [f64]) -> Result<(), ModelError> {
         Ok(())
     }
 
-    fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), String> {
+    fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), ModelError> {
         self.time = current_time + step;
         Ok(())
     }
 
-    fn set_input_derivative(&mut self, vr: u32, order: i32, _value: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, vr: u32, order: i32, _value: f64) -> Result<(), ModelError> {
         let name = Self::input(vr).map_or("?", |j| INPUT_NAMES[j]);
         Err(format!(
             "derivative of order {order} for `{name}`: canInterpolateInputs is false; the \
              forces follow the inputs as set, so input derivatives have no use"
-        ))
+        )
+        .into())
     }
 
-    fn output_derivative(&self, vr: u32, order: i32) -> Result<f64, String> {
+    fn output_derivative(&self, vr: u32, order: i32) -> Result<f64, ModelError> {
         let name = Self::output(vr).map_or("?", |i| OUTPUT_NAMES[i]);
-        Err(format!(
-            "derivative of order {order} of `{name}`: maxOutputDerivativeOrder is 0"
-        ))
+        Err(
+            format!("derivative of order {order} of `{name}`: maxOutputDerivativeOrder is 0")
+                .into(),
+        )
     }
 
-    fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, String> {
+    fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, ModelError> {
         let Some(axle) = Self::output(unknown) else {
             return Err(format!(
                 "no partial derivative of value reference {unknown}: the unknowns are the \
@@ -274,14 +275,16 @@ impl Model for SuspensionController {
                 OUTPUT_NAMES[0],
                 OUTPUT_NAMES[1],
                 FIRST_OUTPUT + 1
-            ));
+            )
+            .into());
         };
         if Self::input(known).is_none() && parameter(known).is_none() {
             return Err(format!(
                 "no partial derivative with respect to value reference {known}: the knowns \
                  are the inputs (value references {FIRST_INPUT}-{})",
                 FIRST_INPUT + INPUTS as u32 - 1
-            ));
+            )
+            .into());
         }
         let (body, wheel) = axle_inputs(axle);
         let (d_body, d_wheel) = force_gradient(&self.control(), self.velocities(axle));
@@ -297,48 +300,45 @@ impl Model for SuspensionController {
                  are the inputs",
                 OUTPUT_NAMES[axle],
                 parameter(known).map_or("?", |p| p.key)
-            ));
+            )
+            .into());
         })
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(TAG);
-        out.extend_from_slice(&FORMAT.to_le_bytes());
+        let mut w = Writer::new(out);
+        w.bytes(TAG);
+        w.u32(FORMAT);
         let c = &self.params.control;
-        out.extend_from_slice(&law_value(c.law).to_le_bytes());
-        out.push(u8::from(c.semi_active));
+        w.i32(law_value(c.law));
+        w.flag(c.semi_active);
         for v in [
             c.skyhook_damping,
             c.groundhook_damping,
             c.min_damping,
             c.max_damping,
         ] {
-            write_f64(out, v);
+            w.f64(v);
         }
-        out.push(u8::from(self.built));
-        write_f64(out, self.time);
+        w.flag(self.built);
+        w.f64(self.time);
         for v in self.inputs {
-            write_f64(out, v);
+            w.f64(v);
         }
     }
 
-    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let mut r = Reader { bytes, at: 0 };
+    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError> {
+        let mut r = Reader::new(bytes);
         if r.take(8)? != TAG {
             return Err("the SuspensionController model tag is missing".into());
         }
         let format = r.u32()?;
         if format != FORMAT {
-            return Err(format!("model format {format}, this FMU reads {FORMAT}"));
+            return Err(format!("model format {format}, this FMU reads {FORMAT}").into());
         }
-        let law_value = i32::from_le_bytes(r.take(4)?.try_into().expect("4 bytes"));
+        let law_value = r.i32()?;
         let law = law_of(law_value).ok_or_else(|| format!("unknown control law {law_value}"))?;
-        let flag = |byte: u8, what: &str| match byte {
-            0 => Ok(false),
-            1 => Ok(true),
-            other => Err(format!("{what}: {other} is not a Boolean")),
-        };
-        let semi_active = flag(r.take(1)?[0], "control.semiActive")?;
+        let semi_active = r.flag("control.semiActive")?;
         let mut params = Parameters::default();
         params
             .set("control.law", &Value::Text(law.key().into()))
@@ -350,20 +350,20 @@ impl Model for SuspensionController {
                 .set(spec.key, &Value::Real(v))
                 .map_err(|e| e.to_string())?;
         }
-        let built = flag(r.take(1)?[0], "the initialization flag")?;
+        let built = r.flag("the initialization flag")?;
         let time = r.f64()?;
         let mut inputs = [0.0; INPUTS];
         for (j, v) in inputs.iter_mut().enumerate() {
             *v = r.f64()?;
             if !v.is_finite() {
-                return Err(format!("`{}` = {v} is not finite", INPUT_NAMES[j]));
+                return Err(format!("`{}` = {v} is not finite", INPUT_NAMES[j]).into());
             }
         }
         if !r.is_done() {
             return Err("bytes follow the end of the model state".into());
         }
         if !time.is_finite() {
-            return Err(format!("time {time} is not finite"));
+            return Err(format!("time {time} is not finite").into());
         }
         let control = if built {
             consistent(params.control)?;

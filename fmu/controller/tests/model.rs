@@ -136,7 +136,7 @@ fn non_finite_inputs_are_refused_and_the_last_good_value_stays() {
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let error = m.set_real(REAR_WHEEL, bad).unwrap_err();
         assert!(
-            error.contains("rear.wheelVelocity") && error.contains("finite"),
+            error.message.contains("rear.wheelVelocity") && error.message.contains("finite"),
             "{error}"
         );
         assert_eq!(m.real(REAR_WHEEL).unwrap(), 0.25);
@@ -149,18 +149,19 @@ fn parameters_are_checked_with_the_cores_rules() {
     let mut m = SuspensionController::new(Interface::CoSimulation);
     let error = m.set_real(vr("control.skyhookDamping"), -1.0).unwrap_err();
     assert_eq!(
-        error,
+        error.message,
         "invalid value -1 for `control.skyhookDamping`: must be a finite number greater than \
          or equal to 0"
     );
     let error = m.set_real(vr("control.maxDamping"), f64::NAN).unwrap_err();
-    assert!(error.contains("control.maxDamping") && error.contains("NaN"));
+    assert!(error.message.contains("control.maxDamping") && error.message.contains("NaN"));
     assert_eq!(m.real(vr("control.skyhookDamping")).unwrap(), 2500.0);
     assert_eq!(m.real(vr("control.maxDamping")).unwrap(), 5000.0);
     for bad in [0, 5, -1] {
         let error = m.set_integer(vr("control.law"), bad).unwrap_err();
         assert!(
-            error.contains("control.law") && error.contains("1 (passive), 2 (skyhook)"),
+            error.message.contains("control.law")
+                && error.message.contains("1 (passive), 2 (skyhook)"),
             "{error}"
         );
     }
@@ -185,8 +186,8 @@ fn min_above_max_is_refused_at_the_end_of_initialization_only() {
     assert!(meanwhile.is_finite());
     let error = m.exit_initialization().unwrap_err();
     assert!(
-        error.contains("`control.minDamping` = 6000")
-            && error.contains("`control.maxDamping` = 5000"),
+        error.message.contains("`control.minDamping` = 6000")
+            && error.message.contains("`control.maxDamping` = 5000"),
         "{error}"
     );
     m.set_real(vr("control.maxDamping"), 7000.0).unwrap();
@@ -326,6 +327,7 @@ fn a_serialized_model_comes_back_bit_for_bit() {
     assert!(
         SuspensionController::deserialize(&foreign)
             .unwrap_err()
+            .message
             .contains("tag")
     );
     let mut version = bytes.clone();
@@ -333,6 +335,7 @@ fn a_serialized_model_comes_back_bit_for_bit() {
     assert!(
         SuspensionController::deserialize(&version)
             .unwrap_err()
+            .message
             .contains("format 9")
     );
 }

@@ -11,8 +11,8 @@
 
 use std::cell::RefCell;
 
-use fmi2_export::instance::Reader;
-use fmi2_export::{Interface, Model, ModelDescription};
+use fmi2_export::state_bytes::{Reader, Writer};
+use fmi2_export::{Interface, Model, ModelDescription, ModelError};
 use halfcar_core::model::{INPUTS, InputKind, STATES, State};
 use halfcar_core::params::{Parameters, Value, spec};
 use halfcar_core::road::Road;
@@ -44,14 +44,15 @@ pub struct HalfCar {
 }
 
 /// Checks a value of `road.sampleInterval`.
-fn check_sample_interval(v: f64) -> Result<f64, String> {
+fn check_sample_interval(v: f64) -> Result<f64, ModelError> {
     if v.is_finite() && v > 0.0 && v <= MAX_SAMPLE_INTERVAL {
         Ok(v)
     } else {
         Err(format!(
             "invalid value {v} for `{SAMPLE_INTERVAL}`: must be a finite number greater than 0 \
              and at most {MAX_SAMPLE_INTERVAL} s"
-        ))
+        )
+        .into())
     }
 }
 
@@ -88,7 +89,7 @@ impl HalfCar {
     }
 
     /// Runs `f` on the stepper, building it first if needed.
-    fn with_stepper<T>(&self, f: impl FnOnce(&mut Stepper) -> T) -> Result<T, String> {
+    fn with_stepper<T>(&self, f: impl FnOnce(&mut Stepper) -> T) -> Result<T, ModelError> {
         let mut slot = self.stepper.borrow_mut();
         if slot.is_none() {
             *slot = Some(self.build()?);
@@ -101,7 +102,7 @@ impl HalfCar {
         self.stepper.borrow().is_some()
     }
 
-    fn set_parameter(&mut self, i: usize, value: &Value) -> Result<(), String> {
+    fn set_parameter(&mut self, i: usize, value: &Value) -> Result<(), ModelError> {
         let p = Self::parameter(i);
         if let Some(spec) = p.spec {
             // One value alone; the combination is checked when initialization ends.
@@ -125,20 +126,6 @@ impl HalfCar {
             .as_ref()
             .map_or(self.start_time, Stepper::time)
     }
-}
-
-fn write_f64(out: &mut Vec<u8>, v: f64) {
-    out.extend_from_slice(&v.to_bits().to_le_bytes());
-}
-
-fn write_text(out: &mut Vec<u8>, text: &str) {
-    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-    out.extend_from_slice(text.as_bytes());
-}
-
-fn read_text(reader: &mut Reader<'_>) -> Result<String, String> {
-    let n = reader.u32()? as usize;
-    String::from_utf8(reader.take(n)?.to_vec()).map_err(|_| "a key is not UTF-8".to_string())
 }
 
 /// What a multi-value set may change, kept so that a failed set can be undone without
@@ -203,7 +190,7 @@ impl Model for HalfCar {
         *self.stepper.get_mut() = None;
     }
 
-    fn exit_initialization(&mut self) -> Result<(), String> {
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
         let mut stepper = self.build()?;
         let outputs = stepper.outputs();
         if let Some(i) = outputs.iter().position(|v| !v.is_finite()) {
@@ -212,13 +199,14 @@ impl Model for HalfCar {
                  is not meaningful for these values",
                 halfcar_core::Signal::ALL[i].key(),
                 outputs[i]
-            ));
+            )
+            .into());
         }
         *self.stepper.get_mut() = Some(stepper);
         Ok(())
     }
 
-    fn real(&self, vr: u32) -> Result<f64, String> {
+    fn real(&self, vr: u32) -> Result<f64, ModelError> {
         match Self::variable(vr) {
             Variable::Time => Ok(self.time_now()),
             Variable::Signal(signal) => {
@@ -265,7 +253,7 @@ impl Model for HalfCar {
     /// Reads that are not all outputs (the layer copies those from the block): the
     /// outputs of the current state are computed once for the whole call, the other
     /// variables read one at a time.
-    fn reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+    fn reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), ModelError> {
         let mut others = true;
         if let Some(stepper) = self.stepper.borrow_mut().as_mut() {
             others = false;
@@ -293,7 +281,7 @@ impl Model for HalfCar {
         Ok(())
     }
 
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         match Self::variable(vr) {
             Variable::Signal(signal) => {
                 let i = Variable::Signal(signal)
@@ -303,7 +291,8 @@ impl Model for HalfCar {
                     return Err(format!(
                         "invalid start value {value} for `{}`: must be a finite number",
                         signal.key()
-                    ));
+                    )
+                    .into());
                 }
                 self.start_state[i] = value;
                 if let Some(stepper) = self.stepper.get_mut() {
@@ -319,7 +308,8 @@ impl Model for HalfCar {
                         "invalid value {value} for `{}`: must be a finite number of {}",
                         kind.key(),
                         kind.unit()
-                    ));
+                    )
+                    .into());
                 }
                 let now = self.time_now();
                 let line = &mut self.inputs[kind.index()];
@@ -354,7 +344,7 @@ impl Model for HalfCar {
         }
     }
 
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
         let Variable::Parameter(i) = Self::variable(vr) else {
             unreachable!("the Integer variables are parameters")
         };
@@ -374,7 +364,7 @@ impl Model for HalfCar {
         }
     }
 
-    fn boolean(&self, vr: u32) -> Result<bool, String> {
+    fn boolean(&self, vr: u32) -> Result<bool, ModelError> {
         let Variable::Parameter(i) = Self::variable(vr) else {
             unreachable!("the Boolean variables are parameters")
         };
@@ -385,7 +375,7 @@ impl Model for HalfCar {
         }
     }
 
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
         let Variable::Parameter(i) = Self::variable(vr) else {
             unreachable!("the Boolean variables are parameters")
         };
@@ -394,8 +384,8 @@ impl Model for HalfCar {
 
     fn all_or_nothing(
         &mut self,
-        apply: &mut dyn FnMut(&mut Self) -> Result<(), String>,
-    ) -> Result<(), String> {
+        apply: &mut dyn FnMut(&mut Self) -> Result<(), ModelError>,
+    ) -> Result<(), ModelError> {
         let undo = Undo {
             params: self.params.clone(),
             sample_interval: self.sample_interval,
@@ -424,9 +414,8 @@ impl Model for HalfCar {
             // A stepper that existed and that the failed call changed or dropped (any
             // parameter set drops it, even to the same value) is rebuilt from the restored
             // values at once: parameters are set only before initialization ends, where
-            // the stepper stands at the start. Leaving it dropped made the saved state say
-            // "not built", so a failed call changed the serialized state (found by
-            // halfcar-fuzz, issue 10).
+            // the stepper stands at the start. Left dropped, the saved state would say
+            // "not built", and the failed call would have changed the serialized state.
             let dropped = undo.stepper_state.is_some() && self.stepper.get_mut().is_none();
             let rebuilt =
                 (changed || dropped).then(|| undo.stepper_state.and_then(|_| self.build().ok()));
@@ -447,8 +436,7 @@ impl Model for HalfCar {
                 }
                 // Setting a state, or rebuilding, drops the semi-active force held over the
                 // interval (a read had computed it); the state is back, so the force is
-                // too, or the failed call changed the serialized state (found by
-                // halfcar-fuzz, seed 11).
+                // too, or the failed call would have changed the serialized state.
                 if let Some(held) = undo.stepper_held
                     && s.held_forces_now() != Some(held)
                 {
@@ -484,7 +472,7 @@ impl Model for HalfCar {
         }
     }
 
-    fn derivatives(&self, out: &mut [f64]) -> Result<(), String> {
+    fn derivatives(&self, out: &mut [f64]) -> Result<(), ModelError> {
         let xdot = self.with_stepper(Stepper::derivatives)?;
         out.copy_from_slice(xdot.as_slice());
         Ok(())
@@ -495,12 +483,12 @@ impl Model for HalfCar {
         out.copy_from_slice(&[1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-2]);
     }
 
-    fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), String> {
+    fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), ModelError> {
         self.with_stepper(|s| s.advance_step(current_time, step))?
-            .map_err(|e| e.to_string())
+            .map_err(|e| ModelError::error(e.to_string()))
     }
 
-    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), String> {
+    fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> Result<(), ModelError> {
         let Variable::Input(kind) = Self::variable(vr) else {
             unreachable!("the layer passes only inputs")
         };
@@ -509,13 +497,15 @@ impl Model for HalfCar {
                 "order {order} for `{}`: the input is a straight line over a step, so only \
                  first derivatives (order 1) are used",
                 kind.key()
-            ));
+            )
+            .into());
         }
         if !value.is_finite() {
             return Err(format!(
                 "invalid derivative {value} for `{}`: must be a finite number",
                 kind.key()
-            ));
+            )
+            .into());
         }
         let now = self.time_now();
         let line = &mut self.inputs[kind.index()];
@@ -531,7 +521,7 @@ impl Model for HalfCar {
         Ok(())
     }
 
-    fn output_derivative(&self, vr: u32, order: i32) -> Result<f64, String> {
+    fn output_derivative(&self, vr: u32, order: i32) -> Result<f64, ModelError> {
         let Variable::Signal(signal) = Self::variable(vr) else {
             unreachable!("the layer passes only outputs")
         };
@@ -539,7 +529,8 @@ impl Model for HalfCar {
             return Err(format!(
                 "order {order} for `{}`: maxOutputDerivativeOrder is 1",
                 signal.key()
-            ));
+            )
+            .into());
         }
         let i = signal.index();
         self.with_stepper(|s| {
@@ -550,13 +541,13 @@ impl Model for HalfCar {
         })
     }
 
-    fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, String> {
+    fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, ModelError> {
         let refuse = || {
-            format!(
+            ModelError::error(format!(
                 "no partial derivative of value reference {unknown} with respect to value \
                  reference {known}: the unknowns are the outputs and der(...), the knowns the \
                  states (value references 1-8) and the inputs (17, 18, 31-34)"
-            )
+            ))
         };
         let (Some(unknown), Some(known)) = (Variable::of(unknown), Variable::of(known)) else {
             return Err(refuse());
@@ -586,104 +577,105 @@ impl Model for HalfCar {
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(TAG);
-        out.extend_from_slice(&FORMAT.to_le_bytes());
+        let mut w = Writer::new(out);
+        w.bytes(TAG);
+        w.u32(FORMAT);
         let parameters = fmu_parameters();
-        out.extend_from_slice(&(parameters.len() as u32).to_le_bytes());
+        w.u32(u32::try_from(parameters.len()).expect("few parameters"));
         for p in &parameters {
-            write_text(out, p.key);
+            w.text(p.key);
             match p.spec.map(|s| s.get(&self.params)) {
                 None => {
-                    out.push(b'R');
-                    write_f64(out, self.sample_interval);
+                    w.u8(b'R');
+                    w.f64(self.sample_interval);
                 }
                 Some(Value::Real(v)) => {
-                    out.push(b'R');
-                    write_f64(out, v);
+                    w.u8(b'R');
+                    w.f64(v);
                 }
                 Some(Value::Integer(v)) => {
-                    out.push(b'I');
-                    out.extend_from_slice(&v.to_le_bytes());
+                    w.u8(b'I');
+                    w.i64(v);
                 }
                 Some(Value::Text(t)) => {
-                    out.push(b'T');
-                    write_text(out, &t);
+                    w.u8(b'T');
+                    w.text(&t);
                 }
                 Some(Value::Boolean(b)) => {
-                    out.push(b'B');
-                    out.push(u8::from(b));
+                    w.u8(b'B');
+                    w.flag(b);
                 }
             }
         }
         let stepper = self.stepper.borrow();
         let built = stepper.as_ref();
-        out.push(u8::from(built.is_some()));
-        write_f64(out, self.start_time);
-        write_f64(out, self.time_now());
+        w.flag(built.is_some());
+        w.f64(self.start_time);
+        w.f64(self.time_now());
         let x = built.map_or(self.start_state, |s| *s.state());
         for v in self.start_state.iter().chain(x.iter()) {
-            write_f64(out, *v);
+            w.f64(*v);
         }
         for line in &self.inputs {
             for v in [line.value, line.since, line.slope] {
-                write_f64(out, v);
+                w.f64(v);
             }
         }
         // The semi-active force held over the current interval, so that a restored state
         // continues exactly as the saved one would have.
         match built.and_then(Stepper::held_forces_now) {
             Some((k, [front, rear])) => {
-                out.push(1);
-                out.extend_from_slice(&k.to_le_bytes());
-                write_f64(out, front);
-                write_f64(out, rear);
+                w.u8(1);
+                w.i64(k);
+                w.f64(front);
+                w.f64(rear);
             }
-            None => out.push(0),
+            None => w.u8(0),
         }
     }
 
-    fn deserialize(bytes: &[u8]) -> Result<Self, String> {
-        let mut r = Reader { bytes, at: 0 };
+    fn deserialize(bytes: &[u8]) -> Result<Self, ModelError> {
+        let mut r = Reader::new(bytes);
         if r.take(8)? != TAG {
             return Err("the HalfCar model tag is missing".into());
         }
         let format = r.u32()?;
         if format != FORMAT {
-            return Err(format!("model format {format}, this FMU reads {FORMAT}"));
+            return Err(format!("model format {format}, this FMU reads {FORMAT}").into());
         }
         let count = r.u32()? as usize;
         let mut params = Parameters::default();
         let mut sample_interval = DEFAULT_SAMPLE_INTERVAL;
         for _ in 0..count {
-            let key = read_text(&mut r)?;
-            let value = match r.take(1)?[0] {
+            let key = r.text("a key")?;
+            let value = match r.u8()? {
                 b'R' => Value::Real(r.f64()?),
-                b'I' => Value::Integer(r.u64()?.cast_signed()),
-                b'T' => Value::Text(read_text(&mut r)?),
-                b'B' => Value::Boolean(r.take(1)?[0] != 0),
-                other => return Err(format!("unknown value tag {other} for {key}")),
+                b'I' => Value::Integer(r.i64()?),
+                b'T' => Value::Text(r.text("a value")?),
+                b'B' => Value::Boolean(r.u8()? != 0),
+                other => return Err(format!("unknown value tag {other} for {key}").into()),
             };
             if key == SAMPLE_INTERVAL {
                 match value {
                     Value::Real(v) => sample_interval = check_sample_interval(v)?,
-                    other => return Err(format!("invalid {SAMPLE_INTERVAL} {other}")),
+                    other => return Err(format!("invalid {SAMPLE_INTERVAL} {other}").into()),
                 }
             } else {
                 spec(&key).map_err(|e| e.to_string())?;
                 params.set(&key, &value).map_err(|e| e.to_string())?;
             }
         }
-        let built = r.take(1)?[0] != 0;
+        let built = r.u8()? != 0;
         let start_time = r.f64()?;
         let time = r.f64()?;
         let mut values = [0.0; 2 * STATES + 3 * INPUTS];
         for v in &mut values {
             *v = r.f64()?;
         }
-        let held = if r.take(1)?[0] == 0 {
+        let held = if r.u8()? == 0 {
             None
         } else {
-            let k = r.u64()?.cast_signed();
+            let k = r.i64()?;
             Some((k, [r.f64()?, r.f64()?]))
         };
         if !r.is_done() {
@@ -716,14 +708,15 @@ impl Model for HalfCar {
         };
         if built {
             // The stepper counts sample intervals from the start time in f64: a saved time
-            // beyond 2^52 intervals of it cannot be stepped (a start of -4e274 s with the
-            // time at 0.01 s made fmi2DoStep loop for ever, found by halfcar-fuzz, issue 10).
+            // beyond 2^52 intervals of it cannot be stepped (with a start of -4e274 s and
+            // the time at 0.01 s, fmi2DoStep would loop for ever).
             let intervals = (time - start_time) / sample_interval;
             if !(intervals.abs() < 2f64.powi(52)) {
                 return Err(format!(
                     "the time {time:e} s is more than 2^52 sample intervals of {sample_interval} s \
                      from the start time {start_time:e} s"
-                ));
+                )
+                .into());
             }
             let mut stepper = model.build()?;
             stepper.set_time(time);

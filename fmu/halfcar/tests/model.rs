@@ -94,11 +94,17 @@ fn a_serialized_model_continues_bit_for_bit() {
     assert!(
         HalfCar::deserialize(b"HALFCAR\0\x09\0\0\0")
             .unwrap_err()
+            .message
             .contains("format 9")
     );
     let mut foreign = bytes.clone();
     foreign[0] = b'X';
-    assert!(HalfCar::deserialize(&foreign).unwrap_err().contains("tag"));
+    assert!(
+        HalfCar::deserialize(&foreign)
+            .unwrap_err()
+            .message
+            .contains("tag")
+    );
 }
 
 #[test]
@@ -107,19 +113,19 @@ fn refused_values_leave_the_last_good_one() {
     let mass = parameter("body.mass");
     let error = m.set_real(mass, -3.0).unwrap_err();
     assert!(
-        error.contains("body.mass") && error.contains("-3"),
+        error.message.contains("body.mass") && error.message.contains("-3"),
         "{error}"
     );
     assert_eq!(m.real(mass).unwrap(), 1500.0);
     let error = m.set_integer(parameter("road.source"), 0).unwrap_err();
-    assert!(error.contains("1 (Gillespie)"), "{error}");
+    assert!(error.message.contains("1 (Gillespie)"), "{error}");
     assert_eq!(m.integer(parameter("road.source")), 1);
     let error = m
         .set_real(parameter("road.sampleInterval"), 0.5)
         .unwrap_err();
-    assert!(error.contains("at most 0.1"), "{error}");
+    assert!(error.message.contains("at most 0.1"), "{error}");
     let error = m.do_step(0.0, 5.0e4).unwrap_err();
-    assert!(error.contains("road samples"), "{error}");
+    assert!(error.message.contains("road samples"), "{error}");
     assert_eq!(m.time(), 0.0);
 }
 
@@ -197,7 +203,8 @@ fn the_damping_range_is_checked_when_initialization_ends() {
     m.set_real(parameter("control.minDamping"), 6000.0).unwrap();
     let error = m.exit_initialization().unwrap_err();
     assert!(
-        error.contains("control.minDamping") && error.contains("control.maxDamping"),
+        error.message.contains("control.minDamping")
+            && error.message.contains("control.maxDamping"),
         "{error}"
     );
     m.set_real(parameter("control.maxDamping"), 7000.0).unwrap();
@@ -215,7 +222,7 @@ fn the_road_floor_is_a_parameter_checked_when_initialization_ends() {
     m.set_real(parameter("road.nuMin"), 0.6).unwrap();
     let error = m.exit_initialization().unwrap_err();
     assert!(
-        error.contains("road.nuMin") && error.contains("road.harmonics"),
+        error.message.contains("road.nuMin") && error.message.contains("road.harmonics"),
         "{error}"
     );
     // A 1 km road of 1000 lines with the floor at 0.02 cycles/m: the core's road.
@@ -257,7 +264,7 @@ fn a_failed_multi_value_set_changes_nothing() {
         m.set_real(pitch, f64::NAN)
     });
     let error = result.unwrap_err();
-    assert!(error.contains("body.pitchMoment"), "{error}");
+    assert!(error.message.contains("body.pitchMoment"), "{error}");
     assert_eq!(m.real(force).unwrap(), 0.0);
 }
 
