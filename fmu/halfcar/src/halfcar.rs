@@ -19,8 +19,8 @@ use halfcar_core::road::Road;
 use halfcar_core::stepper::{Line, Stepper};
 
 use crate::variables::{
-    DEFAULT_SAMPLE_INTERVAL, FmuParameter, Kind, MAX_SAMPLE_INTERVAL, SAMPLE_INTERVAL, Variable,
-    fmu_parameters,
+    DEFAULT_SAMPLE_INTERVAL, FmuParameter, MAX_SAMPLE_INTERVAL, ParameterType, SAMPLE_INTERVAL,
+    Variable, fmu_parameters,
 };
 
 /// Layout version of the serialized model state.
@@ -338,8 +338,10 @@ impl Model for HalfCar {
         let p = Self::parameter(i);
         let spec = p.spec.expect("integer parameters are the core's");
         match (p.kind, spec.get(&self.params)) {
-            (Kind::Integer { .. }, Value::Integer(v)) => i32::try_from(v).unwrap_or(i32::MAX),
-            (Kind::Enumeration(e), Value::Text(t)) => e.value_of(&t).unwrap_or(0),
+            (ParameterType::Integer { .. }, Value::Integer(v)) => {
+                i32::try_from(v).unwrap_or(i32::MAX)
+            }
+            (ParameterType::Enumeration(e), Value::Text(t)) => e.value_of(&t).unwrap_or(0),
             (_, other) => unreachable!("{} is not an Integer: {other}", p.key),
         }
     }
@@ -350,7 +352,7 @@ impl Model for HalfCar {
         };
         let p = Self::parameter(i);
         match p.kind {
-            Kind::Enumeration(e) => {
+            ParameterType::Enumeration(e) => {
                 let key = e.key_of(value).ok_or_else(|| {
                     format!(
                         "invalid value {value} for `{}`: must be one of {}",

@@ -32,8 +32,10 @@ pub const FIRST_FORCE_INPUT: u32 = 31;
 /// Value reference of the first parameter.
 pub const FIRST_PARAMETER: u32 = 100;
 
-/// The signals of the core that were outputs before the controller signals.
-const FIRST_SIGNALS: usize = 16;
+/// How many of the core's signals come before the controller signals in `Signal::ALL`:
+/// the outputs with value references 1–16 (the controller signals, added later, have
+/// 27–30).
+const SIGNALS_BEFORE_CONTROLLER: usize = 16;
 
 /// The signals that are outputs of the FMU, in value-reference order: every signal but the
 /// actuator forces, which are inputs here. The outputs `front.roadElevation` and
@@ -70,7 +72,7 @@ impl Variable {
             17..=18 => Some(Variable::Input(InputKind::ALL[offset(FIRST_INPUT)])),
             19..=26 => Some(Variable::Derivative(offset(FIRST_DERIVATIVE))),
             27..=30 => Some(Variable::Signal(
-                Signal::ALL[FIRST_SIGNALS + offset(FIRST_CONTROLLER_SIGNAL)],
+                Signal::ALL[SIGNALS_BEFORE_CONTROLLER + offset(FIRST_CONTROLLER_SIGNAL)],
             )),
             31..=34 => Some(Variable::Input(
                 InputKind::ALL[2 + offset(FIRST_FORCE_INPUT)],
@@ -91,8 +93,12 @@ impl Variable {
             Variable::Signal(Signal::FrontActuatorForce | Signal::RearActuatorForce) => {
                 return None;
             }
-            Variable::Signal(s) if s.index() < FIRST_SIGNALS => FIRST_SIGNAL + n(s.index()),
-            Variable::Signal(s) => FIRST_CONTROLLER_SIGNAL + n(s.index() - FIRST_SIGNALS),
+            Variable::Signal(s) if s.index() < SIGNALS_BEFORE_CONTROLLER => {
+                FIRST_SIGNAL + n(s.index())
+            }
+            Variable::Signal(s) => {
+                FIRST_CONTROLLER_SIGNAL + n(s.index() - SIGNALS_BEFORE_CONTROLLER)
+            }
             Variable::Input(i) if !i.is_force() => FIRST_INPUT + n(i.index()),
             Variable::Input(i) => FIRST_FORCE_INPUT + n(i.index() - 2),
             Variable::Derivative(i) => FIRST_DERIVATIVE + n(i),
@@ -134,7 +140,8 @@ const OUTPUT_INDEX: [u8; FIRST_FORCE_INPUT as usize] = {
     }
     let mut vr = FIRST_CONTROLLER_SIGNAL;
     while vr < FIRST_FORCE_INPUT {
-        table[vr as usize] = (FIRST_SIGNALS as u32 + vr - FIRST_CONTROLLER_SIGNAL) as u8;
+        table[vr as usize] =
+            (SIGNALS_BEFORE_CONTROLLER as u32 + vr - FIRST_CONTROLLER_SIGNAL) as u8;
         vr += 1;
     }
     table
@@ -256,9 +263,9 @@ impl Enumeration {
     }
 }
 
-/// How an FMU parameter is typed.
+/// The FMI type of an FMU parameter (with an Integer's range, an Enumeration's items).
 #[derive(Debug, Clone, Copy)]
-pub enum Kind {
+pub enum ParameterType {
     /// A Real.
     Real,
     /// An Integer in `min..=max`.
@@ -282,12 +289,12 @@ pub struct FmuParameter {
     /// The core's entry; `None` for [`SAMPLE_INTERVAL`].
     pub spec: Option<&'static ParameterSpec>,
     /// Its FMI type.
-    pub kind: Kind,
+    pub kind: ParameterType,
 }
 
 /// Parameters of the core that came after the control parameters: they take the value
 /// references after the last one, so that every earlier parameter keeps its own.
-const APPENDED: [&str; 1] = ["road.nuMin"];
+const PARAMETERS_ADDED_AFTER_CONTROL: [&str; 1] = ["road.nuMin"];
 
 /// The value reference of the parameter `key` (as the controller FMU's
 /// `parameter_reference`).
@@ -299,24 +306,24 @@ pub fn parameter_reference(key: &str) -> Option<u32> {
 /// Every parameter of the FMU: the core's vocabulary except the text parameter
 /// `road.profileFile` (an FMU reads no files), with `road.sampleInterval` after the road
 /// parameters (so that the value references of the first FMU stay where they were) and the
-/// [`APPENDED`] ones last.
+/// [`PARAMETERS_ADDED_AFTER_CONTROL`] ones last.
 pub fn fmu_parameters() -> Vec<FmuParameter> {
     let (appended, mut list): (Vec<FmuParameter>, Vec<FmuParameter>) = PARAMETERS
         .iter()
         .filter_map(|spec| {
             let kind = match spec.rule {
-                Rule::Positive | Rule::NonNegative | Rule::Finite => Kind::Real,
-                Rule::IntegerRange { min, max } => Kind::Integer {
+                Rule::Positive | Rule::NonNegative | Rule::Finite => ParameterType::Real,
+                Rule::IntegerRange { min, max } => ParameterType::Integer {
                     min: i32::try_from(min).unwrap_or(i32::MIN),
                     max: i32::try_from(max).unwrap_or(i32::MAX),
                 },
-                Rule::OneOf(_) => Kind::Enumeration(
+                Rule::OneOf(_) => ParameterType::Enumeration(
                     ENUMERATIONS
                         .iter()
                         .find(|e| e.key == spec.key)
                         .expect("every word parameter has an FMI enumeration"),
                 ),
-                Rule::Boolean => Kind::Boolean,
+                Rule::Boolean => ParameterType::Boolean,
                 Rule::AnyText => return None,
             };
             Some(FmuParameter {
@@ -325,7 +332,7 @@ pub fn fmu_parameters() -> Vec<FmuParameter> {
                 kind,
             })
         })
-        .partition(|p| APPENDED.contains(&p.key));
+        .partition(|p| PARAMETERS_ADDED_AFTER_CONTROL.contains(&p.key));
     let after_road = list
         .iter()
         .rposition(|p| p.key.starts_with("road."))
@@ -335,7 +342,7 @@ pub fn fmu_parameters() -> Vec<FmuParameter> {
         FmuParameter {
             key: SAMPLE_INTERVAL,
             spec: None,
-            kind: Kind::Real,
+            kind: ParameterType::Real,
         },
     );
     list.extend(appended);
@@ -545,7 +552,7 @@ pub fn model_description_of(
             kind: real(Some(input.unit().into()), Some(0.0), None, None),
         }
     };
-    for signal in output_signals().take(FIRST_SIGNALS) {
+    for signal in output_signals().take(SIGNALS_BEFORE_CONTROLLER) {
         variables.push(signal_variable(signal));
     }
     for input in InputKind::ALL.into_iter().filter(|i| !i.is_force()) {
@@ -576,7 +583,7 @@ pub fn model_description_of(
             },
         });
     }
-    for signal in output_signals().skip(FIRST_SIGNALS) {
+    for signal in output_signals().skip(SIGNALS_BEFORE_CONTROLLER) {
         variables.push(signal_variable(signal));
     }
     for input in InputKind::ALL.into_iter().filter(|i| i.is_force()) {
@@ -601,21 +608,25 @@ pub fn model_description_of(
                 let description = format!("{}{symbol}; rule: {}", spec.description, spec.rule);
                 let value = spec.get(defaults);
                 let kind = match (kind, value) {
-                    (Kind::Real, Value::Real(v)) => {
+                    (ParameterType::Real, Value::Real(v)) => {
                         let min =
                             matches!(spec.rule, Rule::Positive | Rule::NonNegative).then_some(0.0);
                         real(unit_of(spec.unit), Some(v), min, None)
                     }
-                    (Kind::Integer { min, max }, Value::Integer(v)) => VariableType::Integer {
-                        start: Some(i32::try_from(v).expect("defaults fit an FMI Integer")),
-                        min: Some(min),
-                        max: Some(max),
-                    },
-                    (Kind::Enumeration(e), Value::Text(t)) => VariableType::Enumeration {
+                    (ParameterType::Integer { min, max }, Value::Integer(v)) => {
+                        VariableType::Integer {
+                            start: Some(i32::try_from(v).expect("defaults fit an FMI Integer")),
+                            min: Some(min),
+                            max: Some(max),
+                        }
+                    }
+                    (ParameterType::Enumeration(e), Value::Text(t)) => VariableType::Enumeration {
                         declared_type: e.type_name.into(),
                         start: Some(e.value_of(&t).expect("the default is an item")),
                     },
-                    (Kind::Boolean, Value::Boolean(b)) => VariableType::Boolean { start: Some(b) },
+                    (ParameterType::Boolean, Value::Boolean(b)) => {
+                        VariableType::Boolean { start: Some(b) }
+                    }
                     _ => unreachable!("the kind follows the rule"),
                 };
                 (description, kind)
