@@ -11,7 +11,7 @@ use fmi2_export::description::{
 use fmi2_export::state_bytes::{Reader, Writer};
 use fmi2_export::types::{fmi2Component, fmi2EventInfo};
 use fmi2_export::{Interface, Model, ModelError};
-use fmi2_host::Host;
+use fmi2_host::{Calls, Host};
 
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
 
@@ -267,31 +267,12 @@ fn instantiate(fmu_type: i32, log: &Host) -> fmi2Component {
     c
 }
 
-unsafe fn get_real(c: fmi2Component, vr: u32) -> f64 {
-    let mut v = [f64::NAN];
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &raw const vr, 1, v.as_mut_ptr()) },
-        fmi2OK
-    );
-    v[0]
-}
-
-unsafe fn get_integer(c: fmi2Component, vr: u32) -> i32 {
-    let mut v = [-99];
-    assert_eq!(
-        unsafe { fmi2GetInteger(c, &raw const vr, 1, v.as_mut_ptr()) },
-        fmi2OK
-    );
-    v[0]
-}
-
-unsafe fn get_boolean(c: fmi2Component, vr: u32) -> i32 {
-    let mut v = [-99];
-    assert_eq!(
-        unsafe { fmi2GetBoolean(c, &raw const vr, 1, v.as_mut_ptr()) },
-        fmi2OK
-    );
-    v[0]
+/// The calls of fmi2_host on `c`, through this library's exported functions.
+///
+/// # Safety
+/// `c` is NULL or a live instance of `Amplifier`.
+unsafe fn calls(c: fmi2Component) -> Calls {
+    unsafe { Calls::new(exported_functions(), c) }
 }
 
 #[test]
@@ -327,7 +308,7 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
                 .contains("not allowed in the instantiated state")
         );
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(get_boolean(c, SATURATE), 1);
+        assert_eq!(calls(c).boolean(SATURATE), 1);
         let limit = 3;
         assert_eq!(fmi2SetInteger(c, &LIMIT, 1, &raw const limit), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
@@ -335,13 +316,13 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
         // Direct feedthrough, no states: y follows u at once, clipped while saturating.
         let u = 5.0;
         assert_eq!(fmi2SetReal(c, &U, 1, &raw const u), fmi2OK);
-        assert_eq!(get_real(c, Y), 3.0);
+        assert_eq!(calls(c).real(Y), 3.0);
         let off = 0;
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const off), fmi2OK);
-        assert_eq!(get_real(c, Y), 5.0);
+        assert_eq!(calls(c).real(Y), 5.0);
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.1, 0.1, 1), fmi2OK);
-        assert_eq!(get_real(c, Y), 5.0);
+        assert_eq!(calls(c).real(Y), 5.0);
 
         // Wrong type, unknown value reference, NULL arrays with nvr > 0.
         let unknown = 9;
@@ -393,7 +374,7 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
         let on = 1;
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const on), fmi2OK);
         assert_eq!(fmi2SetFMUstate(c, state), fmi2OK);
-        assert_eq!(get_boolean(c, SATURATE), 0);
+        assert_eq!(calls(c).boolean(SATURATE), 0);
         let mut size = 0;
         assert_eq!(fmi2SerializedFMUstateSize(c, state, &raw mut size), fmi2OK);
         let mut bytes = vec![0; size];
@@ -409,7 +390,7 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
             fmi2OK
         );
         assert_eq!(fmi2SetFMUstate(c, restored), fmi2OK);
-        assert_eq!(get_boolean(c, SATURATE), 0);
+        assert_eq!(calls(c).boolean(SATURATE), 0);
         assert!((get_real_status(c) - 0.2).abs() < 1e-15);
         assert_eq!(fmi2DoStep(c, 0.2, 0.1, 1), fmi2OK);
         assert_eq!(fmi2FreeFMUstate(c, &raw mut state), fmi2OK);
@@ -421,7 +402,7 @@ fn co_simulation_with_no_states_and_a_boolean_parameter() {
             fmi2Error
         );
         assert_eq!(fmi2Terminate(c), fmi2OK);
-        assert_eq!(get_boolean(c, SATURATE), 0);
+        assert_eq!(calls(c).boolean(SATURATE), 0);
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const on), fmi2Error);
         assert!(
             log.last_message()
@@ -473,7 +454,7 @@ fn model_exchange_with_no_states_accepts_nx_zero_and_null_arrays() {
             assert_eq!(fmi2GetNominalsOfContinuousStates(c, null, 0), fmi2OK);
             let u = 4.0 * t * 10.0;
             assert_eq!(fmi2SetReal(c, &U, 1, &raw const u), fmi2OK);
-            assert_eq!(get_real(c, Y), u.min(10.0));
+            assert_eq!(calls(c).real(Y), u.min(10.0));
             let (mut event, mut terminate) = (1, 1);
             assert_eq!(
                 fmi2CompletedIntegratorStep(c, 1, &raw mut event, &raw mut terminate),
@@ -498,10 +479,10 @@ fn model_exchange_with_no_states_accepts_nx_zero_and_null_arrays() {
             log.last_message()
                 .contains("not allowed in the continuous-time mode state")
         );
-        assert_eq!(get_boolean(c, SATURATE), 1);
+        assert_eq!(calls(c).boolean(SATURATE), 1);
         assert_eq!(fmi2EnterEventMode(c), fmi2OK);
         assert_eq!(fmi2SetBoolean(c, &SATURATE, 1, &raw const off), fmi2OK);
-        assert_eq!(get_boolean(c, SATURATE), 0);
+        assert_eq!(calls(c).boolean(SATURATE), 0);
         assert_eq!(fmi2DoStep(c, 0.3, 0.1, 1), fmi2Error);
         assert_eq!(fmi2Terminate(c), fmi2OK);
         assert_eq!(fmi2GetDerivatives(c, null, 0), fmi2OK);
@@ -521,22 +502,22 @@ fn a_set_of_several_values_is_all_or_nothing() {
         let values = [2.0, 3.0, -1.0];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
         assert!(log.last_message().contains("gain -1 must not be negative"));
-        assert_eq!((get_real(c, GAIN), get_real(c, U)), (1.0, 0.0));
+        assert_eq!((calls(c).real(GAIN), calls(c).real(U)), (1.0, 0.0));
         let vrs = [GAIN, U, 99];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
         assert!(
             log.last_message()
                 .contains("no Real variable has value reference 99")
         );
-        assert_eq!((get_real(c, GAIN), get_real(c, U)), (1.0, 0.0));
+        assert_eq!((calls(c).real(GAIN), calls(c).real(U)), (1.0, 0.0));
         let vrs = [GAIN, U, Y];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
         assert!(log.last_message().contains("it is calculated by the FMU"));
-        assert_eq!((get_real(c, GAIN), get_real(c, U)), (1.0, 0.0));
+        assert_eq!((calls(c).real(GAIN), calls(c).real(U)), (1.0, 0.0));
         let values = [2.0, 3.0, 4.0];
         let vrs = [GAIN, U, GAIN];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2OK);
-        assert_eq!((get_real(c, GAIN), get_real(c, U)), (4.0, 3.0));
+        assert_eq!((calls(c).real(GAIN), calls(c).real(U)), (4.0, 3.0));
 
         // Integer: the third value breaks the model's rule (limit ≥ 0).
         let vrs = [LIMIT; 3];
@@ -546,13 +527,13 @@ fn a_set_of_several_values_is_all_or_nothing() {
             fmi2Error
         );
         assert!(log.last_message().contains("limit -1 must not be negative"));
-        assert_eq!(get_integer(c, LIMIT), 10);
+        assert_eq!(calls(c).integer(LIMIT), 10);
         let vrs = [LIMIT, LIMIT, 7];
         assert_eq!(
             fmi2SetInteger(c, vrs.as_ptr(), 3, values.as_ptr()),
             fmi2Error
         );
-        assert_eq!(get_integer(c, LIMIT), 10);
+        assert_eq!(calls(c).integer(LIMIT), 10);
 
         // Boolean: the third names no Boolean variable.
         let vrs = [SATURATE, SATURATE, 42];
@@ -565,10 +546,10 @@ fn a_set_of_several_values_is_all_or_nothing() {
             log.last_message()
                 .contains("no Boolean variable has value reference 42")
         );
-        assert_eq!(get_boolean(c, SATURATE), 0);
+        assert_eq!(calls(c).boolean(SATURATE), 0);
         let vrs = [SATURATE; 3];
         assert_eq!(fmi2SetBoolean(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2OK);
-        assert_eq!(get_boolean(c, SATURATE), 1);
+        assert_eq!(calls(c).boolean(SATURATE), 1);
 
         // After initialization a fixed parameter third in the list stops the whole call.
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
@@ -576,7 +557,7 @@ fn a_set_of_several_values_is_all_or_nothing() {
         let values = [7.0, 8.0, 1.0];
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 3, values.as_ptr()), fmi2Error);
         assert!(log.last_message().contains("it is a fixed parameter"));
-        assert_eq!(get_real(c, U), 3.0);
+        assert_eq!(calls(c).real(U), 3.0);
         fmi2FreeInstance(c);
     }
 }
@@ -652,11 +633,11 @@ fn a_result_that_is_not_finite_is_never_fmi2ok() {
                 "{message}"
             );
         }
-        assert_eq!(get_real(c, U), 1e308);
+        assert_eq!(calls(c).real(U), 1e308);
         // Back in range, the same read is fmi2OK.
         let (u, one) = (U, 1.0);
         assert_eq!(fmi2SetReal(c, &raw const u, 1, &raw const one), fmi2OK);
-        assert_eq!(get_real(c, Y), 1e308);
+        assert_eq!(calls(c).real(Y), 1e308);
         fmi2FreeInstance(c);
     }
 }

@@ -11,7 +11,7 @@ use fmi2_export::state_bytes::{Reader, Writer};
 use fmi2_export::types::fmi2Status::{fmi2Discard, fmi2Error, fmi2OK, fmi2Warning};
 use fmi2_export::types::{FMI2_LAST_SUCCESSFUL_TIME, fmi2Component, fmi2FMUstate, fmi2Status};
 use fmi2_export::{Interface, Model, ModelError};
-use fmi2_host::Host;
+use fmi2_host::{Calls, Host};
 
 const X: u32 = 1;
 const DER_X: u32 = 2;
@@ -239,24 +239,24 @@ fn initializing(fmu_type: i32, log: &Host) -> fmi2Component {
     // SAFETY: fmi2Instantiate is the layer's; every test frees its instance before `log` goes.
     let c = unsafe { log.instantiate(fmi2Instantiate, fmu_type, "decay", "{decay}") };
     assert!(!c.is_null(), "{log:?}");
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-    }
+    unsafe { calls(c) }.start_initialization();
     c
 }
 
+/// The calls of fmi2_host on `c`, through this library's exported functions.
+///
+/// # Safety
+/// `c` is NULL or a live instance of `Decay`.
+unsafe fn calls(c: fmi2Component) -> Calls {
+    unsafe { Calls::new(exported_functions(), c) }
+}
+
 unsafe fn set(c: fmi2Component, vrs: &[u32], values: &[f64]) -> fmi2Status {
-    unsafe { fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    unsafe { calls(c) }.set_reals(vrs, values)
 }
 
 unsafe fn get(c: fmi2Component, vr: u32) -> f64 {
-    let mut v = f64::NAN;
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &raw const vr, 1, &raw mut v) },
-        fmi2OK
-    );
-    v
+    unsafe { calls(c) }.real(vr)
 }
 
 #[test]

@@ -7,8 +7,8 @@ use suspension_controller_fmu::variables::{FIRST_INPUT, FIRST_OUTPUT, parameter_
 use suspension_controller_fmu::*;
 
 use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
-use fmi2_export::types::{fmi2Component, fmi2EventInfo, fmi2Status};
-use fmi2_host::Host;
+use fmi2_export::types::{fmi2Component, fmi2EventInfo};
+use fmi2_host::{Calls, Host};
 
 const FRONT_BODY: u32 = FIRST_INPUT;
 const REAR_BODY: u32 = FIRST_INPUT + 1;
@@ -34,40 +34,21 @@ fn instantiate(fmu_type: i32, log: &Host) -> fmi2Component {
     c
 }
 
-unsafe fn get_real(c: fmi2Component, vr: u32) -> f64 {
-    let mut v = [f64::NAN];
-    assert_eq!(
-        unsafe { fmi2GetReal(c, &raw const vr, 1, v.as_mut_ptr()) },
-        fmi2OK
-    );
-    v[0]
-}
-
-unsafe fn set_real(c: fmi2Component, vr: u32, value: f64) -> fmi2Status {
-    unsafe { fmi2SetReal(c, &raw const vr, 1, &raw const value) }
+/// The calls of fmi2_host on `c`.
+///
+/// # Safety
+/// `c` is NULL or a live instance of this FMU.
+unsafe fn calls(c: fmi2Component) -> Calls {
+    unsafe { Calls::new(exported_functions(), c) }
 }
 
 unsafe fn set_law(c: fmi2Component, law: i32, semi_active: bool) {
-    let (law_vr, semi_vr) = (vr("control.law"), vr("control.semiActive"));
-    let semi = i32::from(semi_active);
-    unsafe {
-        assert_eq!(
-            fmi2SetInteger(c, &raw const law_vr, 1, &raw const law),
-            fmi2OK
-        );
-        assert_eq!(
-            fmi2SetBoolean(c, &raw const semi_vr, 1, &raw const semi),
-            fmi2OK
-        );
-    }
-}
-
-unsafe fn initialize(c: fmi2Component) {
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-    }
+    let calls = unsafe { calls(c) };
+    assert_eq!(calls.set_integer(vr("control.law"), law), fmi2OK);
+    assert_eq!(
+        calls.set_boolean(vr("control.semiActive"), semi_active),
+        fmi2OK
+    );
 }
 
 fn v(body: f64, wheel: f64) -> AxleVelocities {
@@ -98,7 +79,7 @@ fn co_simulation_forces_follow_the_inputs_and_the_law() {
     };
     unsafe {
         set_law(c, 4, true);
-        initialize(c);
+        calls(c).initialize();
         // Several inputs in one call, then the outputs in one call.
         let inputs = [FRONT_BODY, REAR_BODY, FRONT_WHEEL, REAR_WHEEL];
         let values = [0.2, -0.3, -0.5, 0.1];
@@ -114,7 +95,7 @@ fn co_simulation_forces_follow_the_inputs_and_the_law() {
         for k in 0..10 {
             assert_eq!(fmi2DoStep(c, f64::from(k) * 0.01, 0.01, 1), fmi2OK);
         }
-        assert_eq!(get_real(c, FRONT_FORCE), forces[0]);
+        assert_eq!(calls(c).real(FRONT_FORCE), forces[0]);
         // A NaN in a multi-value set: nothing of the call is applied.
         let values = [1.0, 1.0, f64::NAN, 1.0];
         assert_eq!(
@@ -126,12 +107,15 @@ fn co_simulation_forces_follow_the_inputs_and_the_law() {
             message.contains("front.wheelVelocity") && message.contains("NaN"),
             "{message}"
         );
-        assert_eq!(get_real(c, FRONT_BODY), 0.2);
-        assert_eq!(get_real(c, FRONT_FORCE), forces[0]);
+        assert_eq!(calls(c).real(FRONT_BODY), 0.2);
+        assert_eq!(calls(c).real(FRONT_FORCE), forces[0]);
         // Fixed parameters cannot change after initialization.
-        assert_eq!(set_real(c, vr("control.skyhookDamping"), 1.0), fmi2Error);
+        assert_eq!(
+            calls(c).set_real(vr("control.skyhookDamping"), 1.0),
+            fmi2Error
+        );
         assert!(log.last_message().contains("fixed parameter"));
-        assert_eq!(set_real(c, FRONT_FORCE, 1.0), fmi2Error);
+        assert_eq!(calls(c).set_real(FRONT_FORCE, 1.0), fmi2Error);
         // Directional derivatives: the law's local slopes, zero across axles.
         let unknowns = [FRONT_FORCE, REAR_FORCE];
         let knowns = [FRONT_BODY];
@@ -163,7 +147,7 @@ fn min_above_max_fails_exit_initialization_naming_both_and_can_be_corrected() {
     unsafe {
         set_law(c, 2, true);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(set_real(c, vr("control.maxDamping"), 50.0), fmi2OK);
+        assert_eq!(calls(c).set_real(vr("control.maxDamping"), 50.0), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Error);
         let message = log.last_message();
         assert!(
@@ -171,7 +155,7 @@ fn min_above_max_fails_exit_initialization_naming_both_and_can_be_corrected() {
             "{message}"
         );
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), fmi2Error);
-        assert_eq!(set_real(c, vr("control.minDamping"), 40.0), fmi2OK);
+        assert_eq!(calls(c).set_real(vr("control.minDamping"), 40.0), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), fmi2OK);
         fmi2FreeInstance(c);
@@ -184,15 +168,18 @@ fn reset_brings_back_every_start_value() {
     let c = instantiate(1, &log);
     unsafe {
         set_law(c, 2, false);
-        assert_eq!(set_real(c, vr("control.skyhookDamping"), 4000.0), fmi2OK);
-        initialize(c);
-        assert_eq!(set_real(c, FRONT_BODY, 0.1), fmi2OK);
-        assert_eq!(get_real(c, FRONT_FORCE), -400.0);
+        assert_eq!(
+            calls(c).set_real(vr("control.skyhookDamping"), 4000.0),
+            fmi2OK
+        );
+        calls(c).initialize();
+        assert_eq!(calls(c).set_real(FRONT_BODY, 0.1), fmi2OK);
+        assert_eq!(calls(c).real(FRONT_FORCE), -400.0);
         assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), fmi2OK);
         assert_eq!(fmi2Reset(c), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
-        assert_eq!(get_real(c, FRONT_BODY), 0.0);
-        assert_eq!(get_real(c, vr("control.skyhookDamping")), 2500.0);
+        assert_eq!(calls(c).real(FRONT_BODY), 0.0);
+        assert_eq!(calls(c).real(vr("control.skyhookDamping")), 2500.0);
         let mut law = [0];
         let law_vr = vr("control.law");
         assert_eq!(
@@ -201,8 +188,8 @@ fn reset_brings_back_every_start_value() {
         );
         assert_eq!(law, [1]);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
-        assert_eq!(set_real(c, FRONT_BODY, 0.1), fmi2OK);
-        assert_eq!(get_real(c, FRONT_FORCE), 0.0); // passive again
+        assert_eq!(calls(c).set_real(FRONT_BODY, 0.1), fmi2OK);
+        assert_eq!(calls(c).real(FRONT_FORCE), 0.0); // passive again
         // The time starts over (setupExperiment was not called: 0).
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), fmi2OK);
         fmi2FreeInstance(c);
@@ -215,8 +202,8 @@ fn saved_and_serialized_states_round_trip() {
     let c = instantiate(1, &log);
     unsafe {
         set_law(c, 3, false);
-        initialize(c);
-        assert_eq!(set_real(c, FRONT_WHEEL, -0.4), fmi2OK);
+        calls(c).initialize();
+        assert_eq!(calls(c).set_real(FRONT_WHEEL, -0.4), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.0, 0.3, 1), fmi2OK);
         let mut state = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &raw mut state), fmi2OK);
@@ -227,7 +214,7 @@ fn saved_and_serialized_states_round_trip() {
             fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr(), size),
             fmi2OK
         );
-        assert_eq!(set_real(c, FRONT_WHEEL, 0.9), fmi2OK);
+        assert_eq!(calls(c).set_real(FRONT_WHEEL, 0.9), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.3, 0.3, 1), fmi2OK);
         let mut restored = std::ptr::null_mut();
         assert_eq!(
@@ -235,8 +222,8 @@ fn saved_and_serialized_states_round_trip() {
             fmi2OK
         );
         assert_eq!(fmi2SetFMUstate(c, restored), fmi2OK);
-        assert_eq!(get_real(c, FRONT_WHEEL), -0.4);
-        assert_eq!(get_real(c, FRONT_FORCE), 1000.0 * -0.4);
+        assert_eq!(calls(c).real(FRONT_WHEEL), -0.4);
+        assert_eq!(calls(c).real(FRONT_FORCE), 1000.0 * -0.4);
         // The time came back too: the next step starts at 0.3.
         assert_eq!(fmi2DoStep(c, 0.3, 0.1, 1), fmi2OK);
         // A corrupted copy is refused.
@@ -277,8 +264,8 @@ fn model_exchange_with_no_states() {
             assert_eq!(fmi2SetTime(c, t), fmi2OK);
             assert_eq!(fmi2SetContinuousStates(c, std::ptr::null(), 0), fmi2OK);
             assert_eq!(fmi2GetDerivatives(c, null, 0), fmi2OK);
-            assert_eq!(set_real(c, REAR_BODY, t), fmi2OK);
-            assert_eq!(get_real(c, REAR_FORCE), -2500.0 * t);
+            assert_eq!(calls(c).set_real(REAR_BODY, t), fmi2OK);
+            assert_eq!(calls(c).real(REAR_FORCE), -2500.0 * t);
             let (mut event, mut terminate) = (1, 1);
             assert_eq!(
                 fmi2CompletedIntegratorStep(c, 1, &raw mut event, &raw mut terminate),
@@ -286,7 +273,7 @@ fn model_exchange_with_no_states() {
             );
             assert_eq!((event, terminate), (0, 0));
         }
-        assert_eq!(set_real(c, REAR_BODY, f64::INFINITY), fmi2Error);
+        assert_eq!(calls(c).set_real(REAR_BODY, f64::INFINITY), fmi2Error);
         assert!(log.last_message().contains("rear.bodyVelocity"));
         assert_eq!(fmi2DoStep(c, 0.3, 0.1, 1), fmi2Error);
         fmi2FreeInstance(c);
@@ -300,12 +287,12 @@ fn run(law: i32, body: f64, steps: u32) -> Vec<f64> {
     let mut forces = Vec::new();
     unsafe {
         set_law(c, law, false);
-        initialize(c);
+        calls(c).initialize();
         for k in 0..steps {
             let t = f64::from(k) * 1e-3;
-            assert_eq!(set_real(c, FRONT_BODY, body * t), fmi2OK);
-            assert_eq!(set_real(c, FRONT_WHEEL, -body * t), fmi2OK);
-            forces.push(get_real(c, FRONT_FORCE));
+            assert_eq!(calls(c).set_real(FRONT_BODY, body * t), fmi2OK);
+            assert_eq!(calls(c).set_real(FRONT_WHEEL, -body * t), fmi2OK);
+            forces.push(calls(c).real(FRONT_FORCE));
             assert_eq!(fmi2DoStep(c, t, 1e-3, 1), fmi2OK);
         }
         fmi2FreeInstance(c);
@@ -335,24 +322,24 @@ fn two_instances_share_nothing() {
     unsafe {
         set_law(a, 2, false);
         set_law(b, 3, false);
-        initialize(a);
-        initialize(b);
-        assert_eq!(set_real(a, FRONT_BODY, 0.1), fmi2OK);
-        assert_eq!(set_real(b, FRONT_WHEEL, 0.1), fmi2OK);
-        assert_eq!(get_real(a, FRONT_FORCE), -250.0);
-        assert_eq!(get_real(b, FRONT_FORCE), 100.0);
-        assert_eq!(get_real(a, FRONT_WHEEL), 0.0);
+        calls(a).initialize();
+        calls(b).initialize();
+        assert_eq!(calls(a).set_real(FRONT_BODY, 0.1), fmi2OK);
+        assert_eq!(calls(b).set_real(FRONT_WHEEL, 0.1), fmi2OK);
+        assert_eq!(calls(a).real(FRONT_FORCE), -250.0);
+        assert_eq!(calls(b).real(FRONT_FORCE), 100.0);
+        assert_eq!(calls(a).real(FRONT_WHEEL), 0.0);
         assert_eq!(fmi2DoStep(a, 0.0, 0.5, 1), fmi2OK);
         assert_eq!(fmi2DoStep(b, 0.0, 0.1, 1), fmi2OK);
         assert_eq!(fmi2DoStep(a, 0.5, 0.5, 1), fmi2OK);
         assert_eq!(fmi2DoStep(b, 0.1, 0.1, 1), fmi2OK);
-        assert_eq!(set_real(a, FRONT_BODY, f64::NAN), fmi2Error);
+        assert_eq!(calls(a).set_real(FRONT_BODY, f64::NAN), fmi2Error);
         assert!(
             log_b.entries().iter().all(|(s, _, _)| *s == fmi2OK),
             "{log_b:?}"
         );
         fmi2FreeInstance(a);
-        assert_eq!(get_real(b, FRONT_FORCE), 100.0);
+        assert_eq!(calls(b).real(FRONT_FORCE), 100.0);
         fmi2FreeInstance(b);
     }
 }

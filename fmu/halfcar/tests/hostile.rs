@@ -13,28 +13,21 @@ use halfcar_fmu as fmu;
 use halfcar_fmu::variables::parameter_reference;
 
 impl Fmu {
-    fn set_real(&mut self, key: &str, value: f64) -> fmi2Status {
-        self.set_reals(&[parameter(key)], &[value])
+    fn set_parameter(&self, key: &str, value: f64) -> fmi2Status {
+        self.set_real(parameter(key), value)
     }
 
-    fn set_integer(&mut self, key: &str, value: i32) -> fmi2Status {
-        let vr = parameter(key);
-        unsafe { fmu::fmi2SetInteger(self.c, &raw const vr, 1, &raw const value) }
-    }
-
-    fn real(&mut self, vr: u32) -> (fmi2Status, f64) {
-        let mut v = f64::NAN;
-        let status = unsafe { fmu::fmi2GetReal(self.c, &raw const vr, 1, &raw mut v) };
-        (status, v)
+    fn set_integer_parameter(&self, key: &str, value: i32) -> fmi2Status {
+        self.set_integer(parameter(key), value)
     }
 
     /// Every output, state and derivative read one at a time: each is fmi2OK with a finite
     /// value or fmi2Error with a message. Returns how many were refused.
-    fn check_reads(&mut self) -> usize {
+    fn check_reads(&self) -> usize {
         let mut refused = 0;
         for vr in 1..=30 {
             let before = self.log.len();
-            let (status, v) = self.real(vr);
+            let (status, v) = self.get_real(vr);
             match status {
                 fmi2OK => assert!(v.is_finite(), "value reference {vr}: fmi2OK with {v}"),
                 fmi2Error => {
@@ -65,9 +58,9 @@ fn quickly<T>(limit: Duration, what: &str, f: impl FnOnce() -> T) -> T {
 fn a_huge_tyre_stiffness_is_refused_quickly_when_initialization_ends() {
     // Beyond the model's limits: refused by the setter, with the bound named.
     for value in [1e150, 1e300, f64::MAX] {
-        let mut f = Fmu::new(1, "hostile");
+        let f = Fmu::new(1, "hostile");
         let status = quickly(Duration::from_secs(1), "the set", || {
-            f.set_real("front.tireStiffness", value)
+            f.set_parameter("front.tireStiffness", value)
         });
         assert_eq!(status, fmi2Error, "{value}");
         assert!(f.last().contains("front.tireStiffness"), "{}", f.last());
@@ -76,9 +69,9 @@ fn a_huge_tyre_stiffness_is_refused_quickly_when_initialization_ends() {
     // Within the limits one by one, but together too stiff for the road-sample interval:
     // the setters only store; initialization ends with the reason, at once.
     {
-        let mut f = Fmu::new(1, "hostile");
-        assert_eq!(f.set_real("front.unsprungMass", 1e-3), fmi2OK);
-        assert_eq!(f.set_real("front.tireStiffness", 1e10), fmi2OK);
+        let f = Fmu::new(1, "hostile");
+        assert_eq!(f.set_parameter("front.unsprungMass", 1e-3), fmi2OK);
+        assert_eq!(f.set_parameter("front.tireStiffness", 1e10), fmi2OK);
         let status = quickly(Duration::from_secs(2), "exit initialization", || {
             f.exit_initialization()
         });
@@ -89,16 +82,16 @@ fn a_huge_tyre_stiffness_is_refused_quickly_when_initialization_ends() {
             "{message}"
         );
         // A good value set afterwards is taken.
-        assert_eq!(f.set_real("front.tireStiffness", 300_000.0), fmi2OK);
+        assert_eq!(f.set_parameter("front.tireStiffness", 300_000.0), fmi2OK);
         assert_eq!(f.exit_initialization(), fmi2OK);
     }
 }
 
 #[test]
 fn a_step_that_would_run_for_minutes_is_refused_at_once() {
-    let mut f = Fmu::new(1, "hostile");
-    assert_eq!(f.set_integer("road.harmonics", 100_000), fmi2OK);
-    assert_eq!(f.set_real("road.speed", 35.65), fmi2OK);
+    let f = Fmu::new(1, "hostile");
+    assert_eq!(f.set_integer_parameter("road.harmonics", 100_000), fmi2OK);
+    assert_eq!(f.set_parameter("road.speed", 35.65), fmi2OK);
     let start = Instant::now();
     assert_eq!(f.exit_initialization(), fmi2OK, "{}", f.last());
     eprintln!("exit initialization: {:?}", start.elapsed());
@@ -132,9 +125,9 @@ fn roads_that_overflow_never_give_fmi2ok_with_a_value_that_is_not_finite() {
         ("road.nu0", 1e308),
         ("road.length", 1e300),
     ] {
-        let mut f = Fmu::new(1, "hostile");
+        let f = Fmu::new(1, "hostile");
         // Beyond the model's limits the setter refuses, naming the key and its bound.
-        if f.set_real(key, value) == fmi2Error {
+        if f.set_parameter(key, value) == fmi2Error {
             assert!(f.last().contains(key), "{key} = {value}: {}", f.last());
             continue;
         }
@@ -163,7 +156,7 @@ fn roads_that_overflow_never_give_fmi2ok_with_a_value_that_is_not_finite() {
 fn huge_states_never_give_fmi2ok_with_a_value_that_is_not_finite() {
     for value in [1e308, -1e308, 1e300] {
         // Co-simulation: start values of the states.
-        let mut f = Fmu::new(1, "hostile");
+        let f = Fmu::new(1, "hostile");
         let states: Vec<u32> = (1..=8).collect();
         assert_eq!(f.set_reals(&states, &[value; 8]), fmi2OK);
         match f.exit_initialization() {
@@ -187,7 +180,7 @@ fn huge_states_never_give_fmi2ok_with_a_value_that_is_not_finite() {
             }
         }
         // Model exchange: states set by the integrator.
-        let mut f = Fmu::new(0, "hostile");
+        let f = Fmu::new(0, "hostile");
         assert_eq!(f.exit_initialization(), fmi2OK);
         assert_eq!(unsafe { fmu::fmi2EnterContinuousTimeMode(f.c) }, fmi2OK);
         let x = [value; 8];
@@ -213,21 +206,24 @@ fn huge_states_never_give_fmi2ok_with_a_value_that_is_not_finite() {
 /// spring set while a tiny mass was still in place), and a valid value was refused.
 #[test]
 fn parameters_are_checked_together_when_initialization_ends() {
-    let mut f = Fmu::new(1, "hostile");
+    let f = Fmu::new(1, "hostile");
     // The lightest wheel the rules allow, set first ...
-    assert_eq!(f.set_real("rear.unsprungMass", 1e-3), fmi2OK);
+    assert_eq!(f.set_parameter("rear.unsprungMass", 1e-3), fmi2OK);
     // ... and a valid value set meanwhile is not refused for it.
-    assert_eq!(f.set_real("rear.springStiffness", 16989.0), fmi2OK);
-    assert_eq!(f.set_real("rear.unsprungMass", 40.0), fmi2OK);
+    assert_eq!(f.set_parameter("rear.springStiffness", 16989.0), fmi2OK);
+    assert_eq!(f.set_parameter("rear.unsprungMass", 40.0), fmi2OK);
     assert_eq!(f.exit_initialization(), fmi2OK, "{}", f.last());
-    assert_eq!(f.real(parameter("rear.springStiffness")), (fmi2OK, 16989.0));
+    assert_eq!(
+        f.get_real(parameter("rear.springStiffness")),
+        (fmi2OK, 16989.0)
+    );
 }
 
 /// Finding: a set of several values that failed on a later element left the earlier ones
 /// changed.
 #[test]
 fn a_failed_set_of_eight_values_changes_nothing() {
-    let mut f = Fmu::new(1, "hostile");
+    let f = Fmu::new(1, "hostile");
     let keys = [
         "body.mass",
         "body.pitchInertia",
@@ -239,12 +235,12 @@ fn a_failed_set_of_eight_values_changes_nothing() {
         "road.speed",
     ];
     let vrs: Vec<u32> = keys.iter().map(|k| parameter(k)).collect();
-    let before: Vec<f64> = vrs.iter().map(|vr| f.real(*vr).1).collect();
+    let before: Vec<f64> = vrs.iter().map(|vr| f.get_real(*vr).1).collect();
     let mut values: Vec<f64> = before.iter().map(|v| v * 1.1).collect();
     values[7] = -1.0;
     assert_eq!(f.set_reals(&vrs, &values), fmi2Error);
     assert!(f.last().contains("road.speed"), "{}", f.last());
-    let after: Vec<f64> = vrs.iter().map(|vr| f.real(*vr).1).collect();
+    let after: Vec<f64> = vrs.iter().map(|vr| f.get_real(*vr).1).collect();
     assert_eq!(after, before);
     values[7] = 30.0;
     assert_eq!(f.set_reals(&vrs, &values), fmi2OK);
@@ -257,9 +253,9 @@ fn a_failed_set_of_eight_values_changes_nothing() {
 /// failed set that had changed a parameter (the stepper rebuilt without the force).
 #[test]
 fn a_failed_set_of_states_keeps_the_semi_active_force_held() {
-    let mut f = Fmu::new(1, "hostile");
+    let f = Fmu::new(1, "hostile");
     assert_eq!(
-        f.set_integer("control.law", 2),
+        f.set_integer_parameter("control.law", 2),
         fmi2OK,
         "skyhook: {}",
         f.last()
@@ -271,7 +267,7 @@ fn a_failed_set_of_states_keeps_the_semi_active_force_held() {
         fmi2OK
     );
     // value references 9 and 3, 4: body.bounceAcceleration, the two wheel displacements.
-    assert_eq!(f.real(9).0, fmi2OK, "{}", f.last());
+    assert_eq!(f.get_real(9).0, fmi2OK, "{}", f.last());
     let before = f.serialized_state();
     let vrs = [4, 3, parameter("road.nuMin")];
     assert_eq!(f.set_reals(&vrs, &[0.0, 4.23, 1e6]), fmi2Error);
@@ -298,7 +294,7 @@ fn a_failed_set_of_states_keeps_the_semi_active_force_held() {
 /// end of the step).
 #[test]
 fn a_communication_point_off_by_more_than_rounding_is_refused() {
-    let mut f = Fmu::new(1, "hostile");
+    let f = Fmu::new(1, "hostile");
     assert_eq!(f.exit_initialization(), fmi2OK);
     assert_eq!(f.do_step(1e-6, 1000.0), fmi2Error);
     let message = f.last();

@@ -41,7 +41,7 @@ fn bits(values: &[f64]) -> Vec<u64> {
 
 #[test]
 fn outputs_read_at_once_are_fresh_after_every_change() {
-    let mut f = Fmu::new(1, "reads");
+    let f = Fmu::new(1, "reads");
     // Before the stepper exists the states read as their start values, and every other
     // output of the same call is computed (once, the outputs after the first one read
     // were left unwritten before).
