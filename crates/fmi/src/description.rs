@@ -276,7 +276,7 @@ impl EnumerationType {
 }
 
 /// `DefaultExperiment`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DefaultExperiment {
     /// Start time, s.
     pub start_time: f64,
@@ -337,7 +337,45 @@ pub struct ModelDescription {
     pub initial_unknowns: Vec<Unknown>,
 }
 
+/// Who writes a model description: the FMU crate's name and version
+/// (`env!("CARGO_PKG_NAME")`, `env!("CARGO_PKG_VERSION")`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Generator {
+    /// The crate's name.
+    pub name: &'static str,
+    /// The crate's version, also the FMU's `version`.
+    pub version: &'static str,
+}
+
 impl ModelDescription {
+    /// The frame of the description of an FMU packaged as `identifier` (the model itself
+    /// or one of its [variants](crate::variant)): `modelName` and `modelIdentifier` are the
+    /// identifier, `description` the model's `text` followed by the variant's `summary`
+    /// (none for the model itself), `version` and `generationTool` the generator's. The
+    /// rest is empty, for the model to fill in (`..ModelDescription::packaged(…)`).
+    pub fn packaged(identifier: &str, text: &str, summary: &str, generator: Generator) -> Self {
+        let description = if summary.is_empty() {
+            text.to_string()
+        } else {
+            format!("{text}. {summary}")
+        };
+        Self {
+            model_name: identifier.into(),
+            model_identifier: identifier.into(),
+            description,
+            version: generator.version.into(),
+            generation_tool: format!("{} {}", generator.name, generator.version),
+            capabilities: Capabilities::default(),
+            units: Vec::new(),
+            enumerations: Vec::new(),
+            default_experiment: DefaultExperiment::default(),
+            variables: Vec::new(),
+            outputs: Vec::new(),
+            derivatives: Vec::new(),
+            initial_unknowns: Vec::new(),
+        }
+    }
+
     /// The variable with this base type and value reference.
     pub fn variable(&self, base: BaseType, vr: u32) -> Option<&ScalarVariable> {
         self.variables

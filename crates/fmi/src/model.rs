@@ -33,6 +33,7 @@
 //!   fmi2Warning when it was but the model doubts the result.
 
 use crate::description::ModelDescription;
+use crate::variant::Package;
 
 /// How a model answers a call it does not carry out as asked: the FMI 2.0 status the
 /// importer gets, short of fmi2Fatal (which only a panic gives).
@@ -151,17 +152,24 @@ pub trait Model: Clone + Send + 'static {
     /// The interface of the model (the same table `modelDescription.xml` is written from).
     fn description() -> ModelDescription;
 
-    /// The GUID of the `modelDescription.xml` shipped with this library.
-    fn guid() -> &'static str;
+    /// The committed `modelDescription.xml` and the variants this library ships with, from
+    /// which [`Model::guid`] and [`Model::variant_guid`] come. None by default, for a
+    /// model that names its GUID itself.
+    const PACKAGE: Package = Package::NONE;
+
+    /// The GUID of the `modelDescription.xml` shipped with this library: by default that
+    /// of [`Model::PACKAGE`].
+    fn guid() -> &'static str {
+        Self::PACKAGE.guid()
+    }
 
     /// The GUID of variant `index` of the variants the library also serves, `None` past
     /// the last: model descriptions with the same variables as [`Model::description`]
     /// that differ in start values only (and in the model identifier they are packaged
     /// under), so that one binary ships as several preconfigured FMUs. fmi2Instantiate
-    /// picks the variant by its GUID. None by default.
+    /// picks the variant by its GUID. By default the variants of [`Model::PACKAGE`].
     fn variant_guid(index: usize) -> Option<&'static str> {
-        let _ = index;
-        None
+        Self::PACKAGE.variant_guid(index)
     }
 
     /// A new instance with every start value, at time 0.

@@ -6,6 +6,36 @@
 //! [`crate::Model::new_variant`]). Its settings are text, as the model's own vocabulary
 //! reads them: what they mean is the model's business, not the layer's.
 
+/// What a model's library ships with: its own committed `modelDescription.xml` and its
+/// variants. [`crate::Model::guid`] and [`crate::Model::variant_guid`] come from it.
+#[derive(Debug, Clone, Copy)]
+pub struct Package {
+    /// The committed `modelDescription.xml` of the model itself (`include_str!`).
+    pub model_description: &'static str,
+    /// The variants, in the order of their indices.
+    pub variants: &'static [Variant],
+}
+
+impl Package {
+    /// A library without a committed description or variants (its model names its GUID
+    /// itself).
+    pub const NONE: Package = Package {
+        model_description: "",
+        variants: &[],
+    };
+
+    /// The GUID of the model's own committed description ("" when it has none, which no
+    /// importer can match).
+    pub fn guid(&self) -> &'static str {
+        crate::description::guid_of(self.model_description).unwrap_or("")
+    }
+
+    /// The GUID of variant `index`, `None` past the last.
+    pub fn variant_guid(&self, index: usize) -> Option<&'static str> {
+        self.variants.get(index).map(Variant::guid)
+    }
+}
+
 /// One preconfigured FMU of a model.
 #[derive(Debug, Clone, Copy)]
 pub struct Variant {

@@ -22,13 +22,17 @@ pub mod variants;
 
 pub use controller::SuspensionController;
 
-/// The committed `modelDescription.xml`, as packaged into SuspensionController.fmu.
-pub const MODEL_DESCRIPTION: &str =
-    include_str!("../../../modelDescription/SuspensionController.xml");
+/// What the library ships with: the committed `modelDescription.xml` of
+/// SuspensionController.fmu and the variants packaged from the same binary.
+pub const PACKAGE: fmi2_export::variant::Package = fmi2_export::variant::Package {
+    model_description: include_str!("../../../modelDescription/SuspensionController.xml"),
+    variants: &variants::VARIANTS,
+};
 
-/// The GUID of [`MODEL_DESCRIPTION`], which fmi2Instantiate requires.
+/// The GUID of SuspensionController.fmu's committed description, which fmi2Instantiate
+/// requires.
 pub fn guid() -> &'static str {
-    fmi2_export::description::guid_of(MODEL_DESCRIPTION).unwrap_or("")
+    PACKAGE.guid()
 }
 
 fmi2_export::export_fmi2!(crate::SuspensionController);

@@ -8,7 +8,8 @@
 
 use fmi2_export::description::{
     BaseUnit, Capabilities, Causality, DefaultExperiment, DependencyKind, DisplayUnit,
-    EnumerationType, ModelDescription, ScalarVariable, Unit, Unknown, Variability, VariableType,
+    EnumerationType, Generator, ModelDescription, ScalarVariable, Unit, Unknown, Variability,
+    VariableType,
 };
 use halfcar_core::control::ControlLaw;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value};
@@ -207,6 +208,10 @@ fn variables(defaults: &Parameters) -> Vec<ScalarVariable> {
     variables
 }
 
+/// What the model description says the FMU is (a variant adds its summary).
+const DESCRIPTION: &str = "Active and semi-active suspension control of a half car (skyhook, \
+                           groundhook, hybrid), the same law on both axles; no states";
+
 /// The model's interface: SuspensionController.fmu's, every parameter at the core's default.
 pub fn model_description() -> ModelDescription {
     model_description_of("SuspensionController", "", &Parameters::default())
@@ -246,18 +251,7 @@ pub fn model_description_of(
         })
         .collect();
 
-    let mut description = "Active and semi-active suspension control of a half car (skyhook, \
-                           groundhook, hybrid), the same law on both axles; no states"
-        .to_string();
-    if !summary.is_empty() {
-        description = format!("{description}. {summary}");
-    }
     ModelDescription {
-        model_name: identifier.into(),
-        model_identifier: identifier.into(),
-        description,
-        version: env!("CARGO_PKG_VERSION").into(),
-        generation_tool: format!("suspension-controller-fmu {}", env!("CARGO_PKG_VERSION")),
         capabilities: Capabilities {
             can_handle_variable_communication_step_size: true,
             can_interpolate_inputs: false,
@@ -285,5 +279,14 @@ pub fn model_description_of(
         outputs,
         derivatives: vec![],
         initial_unknowns,
+        ..ModelDescription::packaged(
+            identifier,
+            DESCRIPTION,
+            summary,
+            Generator {
+                name: env!("CARGO_PKG_NAME"),
+                version: env!("CARGO_PKG_VERSION"),
+            },
+        )
     }
 }

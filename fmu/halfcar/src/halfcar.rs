@@ -160,15 +160,7 @@ impl Model for HalfCar {
         crate::variables::model_description()
     }
 
-    fn guid() -> &'static str {
-        crate::guid()
-    }
-
-    fn variant_guid(index: usize) -> Option<&'static str> {
-        crate::variants::VARIANTS
-            .get(index)
-            .map(fmi2_export::variant::Variant::guid)
-    }
+    const PACKAGE: fmi2_export::variant::Package = crate::PACKAGE;
 
     fn new(_interface: Interface) -> Self {
         Self::starting_from(Parameters::default())

@@ -16,12 +16,16 @@ pub mod variants;
 
 pub use halfcar::HalfCar;
 
-/// The committed `modelDescription.xml`, as packaged into HalfCar.fmu.
-pub const MODEL_DESCRIPTION: &str = include_str!("../../../modelDescription/HalfCar.xml");
+/// What the library ships with: the committed `modelDescription.xml` of HalfCar.fmu and
+/// the variants packaged from the same binary.
+pub const PACKAGE: fmi2_export::variant::Package = fmi2_export::variant::Package {
+    model_description: include_str!("../../../modelDescription/HalfCar.xml"),
+    variants: &variants::VARIANTS,
+};
 
-/// The GUID of [`MODEL_DESCRIPTION`], which fmi2Instantiate requires.
+/// The GUID of HalfCar.fmu's committed description, which fmi2Instantiate requires.
 pub fn guid() -> &'static str {
-    fmi2_export::description::guid_of(MODEL_DESCRIPTION).unwrap_or("")
+    PACKAGE.guid()
 }
 
 fmi2_export::export_fmi2!(crate::HalfCar);

@@ -11,8 +11,8 @@
 
 use fmi2_export::description::{
     BaseUnit, Capabilities, Causality, DefaultExperiment, DependencyKind, DisplayUnit,
-    EnumerationType, Initial, ModelDescription, ScalarVariable, Unit, Unknown, Variability,
-    VariableType,
+    EnumerationType, Generator, Initial, ModelDescription, ScalarVariable, Unit, Unknown,
+    Variability, VariableType,
 };
 use halfcar_core::model::{DOF, HalfCarModel, InputKind, STATES, Signal};
 use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value, Vehicle};
@@ -480,6 +480,12 @@ fn row_dependencies(
     deps
 }
 
+/// What the model description says the FMU is (a variant adds its summary).
+const DESCRIPTION: &str = "Planar half-car ride model (bounce, pitch, front and rear wheel hop) \
+                           driven by a road profile and four force inputs (strut actuators, \
+                           body force and moment), with an optional built-in controller; exact \
+                           stepping";
+
 /// The model's interface: HalfCar.fmu's, every parameter at the core's default.
 pub fn model_description() -> ModelDescription {
     model_description_of("HalfCar", "", &Parameters::default())
@@ -712,20 +718,7 @@ pub fn model_description_of(
         })
         .collect();
 
-    let mut description = "Planar half-car ride model (bounce, pitch, front and rear wheel hop) \
-                           driven by a road profile and four force inputs (strut actuators, \
-                           body force and moment), with an optional built-in controller; exact \
-                           stepping"
-        .to_string();
-    if !summary.is_empty() {
-        description = format!("{description}. {summary}");
-    }
     ModelDescription {
-        model_name: identifier.into(),
-        model_identifier: identifier.into(),
-        description,
-        version: env!("CARGO_PKG_VERSION").into(),
-        generation_tool: format!("halfcar-fmu {}", env!("CARGO_PKG_VERSION")),
         capabilities: Capabilities {
             can_handle_variable_communication_step_size: true,
             can_interpolate_inputs: true,
@@ -746,5 +739,14 @@ pub fn model_description_of(
         outputs,
         derivatives,
         initial_unknowns,
+        ..ModelDescription::packaged(
+            identifier,
+            DESCRIPTION,
+            summary,
+            Generator {
+                name: env!("CARGO_PKG_NAME"),
+                version: env!("CARGO_PKG_VERSION"),
+            },
+        )
     }
 }
