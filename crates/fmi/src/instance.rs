@@ -427,9 +427,9 @@ impl<M: Model> Instance<M> {
     /// the state, few fail).
     #[cold]
     #[inline(never)]
-    fn illegal_call(&self, _function: &str) -> Failure {
+    fn illegal_call(&self, function: &str) -> Failure {
         Failure::error(format!(
-            "illegal call sequence: not allowed in the {} state",
+            "illegal call sequence: {function} is not allowed in the {} state",
             self.mode.name()
         ))
     }
