@@ -131,19 +131,15 @@ def test_semi_active_cosimulation_equals_halfcar_simulate(fmu_path, controller_f
 def test_the_ssp_closed_loop_converges_to_the_continuous_one(ssp_path, reference):
     """ActiveHalfCar.ssp through fmpy's master follows the core's exact active skyhook loop
     within 1 % of each body signal's peak at a 1 ms step, and the error halves with the step
-    (the master holds each force over a step and feeds it back one step late)."""
+    (the master holds each force over a step and feeds it back one step late). No parameter
+    is passed: the controller the SSP carries starts with the skyhook law."""
     from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.ssp.ssd import Parameter, ParameterSet
 
-    parameters = ParameterSet(name="skyhook", parameters=[
-        Parameter(name="controller.control.law", type="Integer", value=2),
-        Parameter(name="controller.control.semiActive", type="Boolean", value=False)])
     signals = ["body.bounce", "body.pitch", "body.bounceAcceleration"]
     expected = reference.simulate(dt=1e-3, duration=5.0, settings=[("control.law", "skyhook")])
     errors = {}
     for dt in [1e-3, 5e-4]:
-        result = simulate_ssp(ssp_path, start_time=0.0, stop_time=5.0, step_size=dt,
-                              parameter_set=parameters)
+        result = simulate_ssp(ssp_path, start_time=0.0, stop_time=5.0, step_size=dt)
         # fmpy's master records, in the row of time t, the outputs after the step from t.
         every = int(round(1e-3 / dt))
         end_times = result["time"] + dt

@@ -151,10 +151,13 @@ def test_each_archive_and_the_ssp_carry_both_platforms(fmu, ssp_path):
     with zipfile.ZipFile(path) as z:
         binaries = sorted(n for n in z.namelist() if n.startswith("binaries/"))
         assert binaries == [f"binaries/linux64/{name}.so", f"binaries/win64/{name}.dll"]
-    # The SSP carries the very archives: both platforms, the same GUID.
-    with zipfile.ZipFile(ssp_path) as ssp, open(path, "rb") as f:
-        assert ssp.read(f"resources/{name}.fmu") == f.read(), \
-            f"the SSP's {name}.fmu is not target/fmu/{name}.fmu"
+    # The SSP carries the very archives (the controller as its SkyhookController variant,
+    # whose start values are the SSP's law): both platforms, the same GUID.
+    carried = {"HalfCar": "HalfCar", "SuspensionController": "SkyhookController"}[name]
+    with zipfile.ZipFile(ssp_path) as ssp, \
+            open(os.path.join(os.path.dirname(path), f"{carried}.fmu"), "rb") as f:
+        assert ssp.read(f"resources/{carried}.fmu") == f.read(), \
+            f"the SSP's {carried}.fmu is not target/fmu/{carried}.fmu"
 
 
 def test_every_archive_carries_both_platforms_and_variants_share_their_models_binaries(

@@ -6,8 +6,9 @@
 //!   (pytest in a virtual environment at `tests/.venv` that this task creates).
 //! - `cargo xtask fmu`: builds the release libraries for every platform (linux64 against
 //!   glibc 2.17, win64; see `platforms.rs`) and writes `HalfCar.fmu`,
-//!   `SuspensionController.fmu` and `ActiveHalfCar.ssp` (the two in a closed loop) into
-//!   `<target dir>/fmu/` (`target/fmu/` by default).
+//!   `SuspensionController.fmu`, their variants and `ActiveHalfCar.ssp` (the car and
+//!   SkyhookController.fmu in a closed loop) into `<target dir>/fmu/` (`target/fmu/` by
+//!   default).
 //! - `cargo xtask cross-check`: the FMUs and the FMI Cross-Check vendor bundle in
 //!   `<target dir>/cross-check/` (see `cross_check.rs`).
 //! - `cargo xtask fmu-test`: the FMUs, the bundle and the pytest suite only (the last step
