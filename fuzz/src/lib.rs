@@ -29,7 +29,8 @@
 //! [`fmi`], not taken from `fmi2-export`'s state machine. The importer's side of the FMI
 //! targets (the recording logger, calloc/free) is `fmi2_host::Host`, the one every C-ABI
 //! test uses: it stands where an importer stands and takes only the C types of
-//! `fmi2-export`, none of the code under judgement.
+//! `fmi2-export` (and `abi::Functions`, the table of the FMU's exported symbols), none of
+//! the code under judgement.
 
 pub mod engine;
 pub mod fmi;

@@ -18,6 +18,11 @@
 //!   reference, type, call sequence and who may set what now; NULL arrays with nvr > 0 are
 //!   refused with a message, nvr = 0 with NULL is a valid empty call.
 //! - Multi-value sets that apply all or nothing (see [`model`]).
+//! - A model answers with [`ModelError`]: fmi2Warning (carried out, logged in
+//!   logStatusWarning), fmi2Discard or fmi2Error (not carried out, nothing changed).
+//! - What an FMU crate repeats otherwise, once: the packaging ([`variant::Package`], which
+//!   gives the GUIDs; [`ModelDescription::packaged`]), the byte format of saved states
+//!   ([`state_bytes`]), and the table of the C functions ([`abi::Functions`]).
 //! - Model exchange and co-simulation, with any number of continuous states including none
 //!   (nx = 0, NULL arrays allowed); saved states in memory and serialised (versioned, with
 //!   the GUID and a length check); directional derivatives of Real variables;
