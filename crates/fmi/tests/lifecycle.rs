@@ -1,18 +1,18 @@
-//! The layer with a toy model (ẋ = −k·x), through the generic C functions: a panic in the
+//! The layer with a toy model (ẋ = −k·x), through the generic C functions (`abi::Functions::of`,
+//! called with `fmi2_host::Instance`, without exported symbols): a panic in the
 //! model becomes fmi2Fatal with a log message and only fmi2FreeInstance is allowed after it;
 //! the description checks catch illegal tables; a state saved by one interface is not
 //! restored into the other.
 
-use std::ffi::CString;
-
 use fmi2_export::abi;
+use fmi2_export::abi::Functions;
 use fmi2_export::description::{
     Capabilities, Causality, DefaultExperiment, Initial, ModelDescription, ScalarVariable, Unknown,
     Variability, VariableType,
 };
-use fmi2_export::types::{fmi2CallbackFunctions, fmi2Status};
+use fmi2_export::types::fmi2Status;
 use fmi2_export::{Interface, Model, ModelError};
-use fmi2_host::Host;
+use fmi2_host::{Host, Instance};
 
 #[derive(Debug, Clone)]
 struct Toy {
@@ -203,72 +203,40 @@ impl Model for Toy {
     }
 }
 
+/// An instance of the toy through the layer's generic functions, for `fmu_type` (0 model
+/// exchange, 1 co-simulation) and `guid`; `Err` with the log when it is refused.
+fn toy(fmu_type: i32, guid: &str) -> Result<Instance, Host> {
+    Instance::new(Functions::of::<Toy>(), fmu_type, "toy", guid)
+}
+
 #[test]
 fn a_panic_is_fatal_logged_and_only_free_instance_follows() {
-    let log = Host::new();
-    let callbacks = log.callbacks();
-    let name = CString::new("toy").unwrap();
-    let guid = CString::new("{toy}").unwrap();
-    unsafe {
-        let c = abi::fmi2Instantiate::<Toy>(
-            name.as_ptr(),
-            1,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &raw const callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(
-            abi::fmi2SetupExperiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
-            fmi2Status::fmi2OK
-        );
-        assert_eq!(
-            abi::fmi2EnterInitializationMode::<Toy>(c),
-            fmi2Status::fmi2OK
-        );
-        assert_eq!(
-            abi::fmi2ExitInitializationMode::<Toy>(c),
-            fmi2Status::fmi2OK
-        );
-        assert_eq!(abi::fmi2DoStep::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
-        let vr = [1u32];
-        let mut x = [0.0];
-        assert_eq!(
-            abi::fmi2GetReal::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
-            fmi2Status::fmi2OK
-        );
-        assert!((x[0] - (-0.5f64).exp()).abs() < 1e-15);
+    let toy = toy(1, "{toy}").unwrap();
+    toy.initialize();
+    assert_eq!(toy.do_step(0.0, 0.5), fmi2Status::fmi2OK);
+    assert!((toy.real(1) - (-0.5f64).exp()).abs() < 1e-15);
 
-        let hook = std::panic::take_hook();
-        std::panic::set_hook(Box::new(|_| {}));
-        let status = abi::fmi2DoStep::<Toy>(c, 0.5, 500.0, 0);
-        std::panic::set_hook(hook);
-        assert_eq!(status, fmi2Status::fmi2Fatal);
-        let (s, category, message) = log.last().unwrap();
-        assert_eq!(
-            (s, category.as_str()),
-            (fmi2Status::fmi2Fatal, "logStatusFatal")
-        );
-        assert!(
-            message.contains("fmi2DoStep: internal error: toy model refuses to step 500 s"),
-            "{message}"
-        );
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let status = toy.do_step(0.5, 500.0);
+    std::panic::set_hook(hook);
+    assert_eq!(status, fmi2Status::fmi2Fatal);
+    let (s, category, message) = toy.log.last().unwrap();
+    assert_eq!(
+        (s, category.as_str()),
+        (fmi2Status::fmi2Fatal, "logStatusFatal")
+    );
+    assert!(
+        message.contains("fmi2DoStep: internal error: toy model refuses to step 500 s"),
+        "{message}"
+    );
 
-        assert_eq!(
-            abi::fmi2GetReal::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
-            fmi2Status::fmi2Error
-        );
-        assert!(
-            log.last()
-                .unwrap()
-                .2
-                .contains("only fmi2FreeInstance is allowed")
-        );
-        assert_eq!(abi::fmi2Reset::<Toy>(c), fmi2Status::fmi2Error);
-        abi::fmi2FreeInstance::<Toy>(c);
-    }
+    assert_eq!(toy.get_real(1).0, fmi2Status::fmi2Error);
+    assert!(
+        toy.last_message()
+            .contains("only fmi2FreeInstance is allowed")
+    );
+    assert_eq!(toy.reset(), fmi2Status::fmi2Error);
 }
 
 #[test]
@@ -334,117 +302,55 @@ fn a_model_without_booleans_refuses_them_with_a_message_not_a_panic() {
     );
 }
 
-/// Instantiates the toy for co-simulation with `guid`, logging into `log`.
-unsafe fn toy_instance(
-    guid: &str,
-    callbacks: &fmi2CallbackFunctions,
-) -> fmi2_export::types::fmi2Component {
-    let name = CString::new("toy").unwrap();
-    let guid = CString::new(guid).unwrap();
-    unsafe {
-        abi::fmi2Instantiate::<Toy>(
-            name.as_ptr(),
-            1,
-            guid.as_ptr(),
-            std::ptr::null(),
-            callbacks,
-            0,
-            0,
-        )
-    }
-}
-
-/// Initializes `c` and steps it by 0.5 s; returns x.
-unsafe fn step_half_a_second(c: fmi2_export::types::fmi2Component) -> f64 {
-    unsafe {
-        assert_eq!(
-            abi::fmi2SetupExperiment::<Toy>(c, 0, 0.0, 0.0, 0, 0.0),
-            fmi2Status::fmi2OK
-        );
-        for (name, call) in [
-            (
-                "fmi2EnterInitializationMode",
-                abi::fmi2EnterInitializationMode::<Toy> as Step,
-            ),
-            (
-                "fmi2ExitInitializationMode",
-                abi::fmi2ExitInitializationMode::<Toy>,
-            ),
-        ] {
-            assert_eq!(call(c), fmi2Status::fmi2OK, "{name}");
-        }
-        assert_eq!(abi::fmi2DoStep::<Toy>(c, 0.0, 0.5, 0), fmi2Status::fmi2OK);
-        let mut x = [0.0];
-        assert_eq!(
-            abi::fmi2GetReal::<Toy>(c, [1u32].as_ptr(), 1, x.as_mut_ptr()),
-            fmi2Status::fmi2OK
-        );
-        x[0]
-    }
+/// Initializes `toy` and steps it by 0.5 s; returns x.
+fn step_half_a_second(toy: &Instance) -> f64 {
+    toy.initialize();
+    assert_eq!(toy.do_step(0.0, 0.5), fmi2Status::fmi2OK);
+    toy.real(1)
 }
 
 #[test]
 fn a_variant_guid_chooses_its_start_values_through_reset_and_saved_states() {
-    let log = Host::new();
-    let callbacks = log.callbacks();
-    unsafe {
-        let own = toy_instance("{toy}", &callbacks);
-        let variant = toy_instance("{toy with k = 2}", &callbacks);
-        assert!(!own.is_null() && !variant.is_null());
-        assert_eq!(step_half_a_second(own), (-0.5f64).exp());
-        assert_eq!(step_half_a_second(variant), (-1.0f64).exp());
+    let own = toy(1, "{toy}").unwrap();
+    let variant = toy(1, "{toy with k = 2}").unwrap();
+    assert_eq!(step_half_a_second(&own), (-0.5f64).exp());
+    assert_eq!(step_half_a_second(&variant), (-1.0f64).exp());
 
-        // A state saved by the variant is the variant's: the own model refuses it.
-        let mut state: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(
-            abi::fmi2GetFMUstate::<Toy>(variant, &raw mut state),
-            fmi2Status::fmi2OK
-        );
-        let mut size = 0;
-        assert_eq!(
-            abi::fmi2SerializedFMUstateSize::<Toy>(variant, state, &raw mut size),
-            fmi2Status::fmi2OK
-        );
-        let mut bytes = vec![0; size];
-        assert_eq!(
-            abi::fmi2SerializeFMUstate::<Toy>(variant, state, bytes.as_mut_ptr(), size),
-            fmi2Status::fmi2OK
-        );
-        let mut restored: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(
-            abi::fmi2DeSerializeFMUstate::<Toy>(own, bytes.as_ptr(), size, &raw mut restored),
-            fmi2Status::fmi2Error
-        );
-        assert!(
-            log.last()
-                .unwrap()
-                .2
-                .contains("saved by the FMU with GUID {toy with k = 2}, this is {toy}"),
-            "{:?}",
-            log.last()
-        );
-        assert_eq!(
-            abi::fmi2FreeFMUstate::<Toy>(variant, &raw mut state),
-            fmi2Status::fmi2OK
-        );
+    // A state saved by the variant is the variant's: the own model refuses it.
+    let bytes = variant.serialized_state();
+    let mut restored: fmi2_export::types::fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(
+        unsafe {
+            (own.functions.deserialize)(
+                own.c,
+                bytes.as_ptr().cast(),
+                bytes.len(),
+                &raw mut restored,
+            )
+        },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        own.last_message()
+            .contains("saved by the FMU with GUID {toy with k = 2}, this is {toy}"),
+        "{:?}",
+        own.log
+    );
 
-        // fmi2Reset returns to the variant's start values, not the own model's.
-        assert_eq!(abi::fmi2Reset::<Toy>(variant), fmi2Status::fmi2OK);
-        assert_eq!(step_half_a_second(variant), (-1.0f64).exp());
-        abi::fmi2FreeInstance::<Toy>(own);
-        abi::fmi2FreeInstance::<Toy>(variant);
+    // fmi2Reset returns to the variant's start values, not the own model's.
+    assert_eq!(variant.reset(), fmi2Status::fmi2OK);
+    assert_eq!(step_half_a_second(&variant), (-1.0f64).exp());
 
-        // A GUID of neither is refused, and the message counts the variants.
-        assert!(toy_instance("{other}", &callbacks).is_null());
-        let message = &log.last().unwrap().2;
-        assert!(
-            message.contains(
-                "the GUID \"{other}\" does not match this FMU's GUID \"{toy}\" (nor that of \
-                 any of its 1 variants)"
-            ),
-            "{message}"
-        );
-    }
+    // A GUID of neither is refused, and the message counts the variants.
+    let log = toy(1, "{other}").unwrap_err();
+    let message = log.last_message();
+    assert!(
+        message.contains(
+            "the GUID \"{other}\" does not match this FMU's GUID \"{toy}\" (nor that of \
+             any of its 1 variants)"
+        ),
+        "{message}"
+    );
 }
 
 #[test]
@@ -488,48 +394,14 @@ fn a_variant_may_differ_in_the_start_values_it_sets_and_nothing_else() {
 type Step = unsafe extern "C" fn(fmi2_export::types::fmi2Component) -> fmi2Status;
 
 #[test]
-#[allow(clippy::too_many_lines)] // three saved states, five restores
 fn a_state_of_the_other_interface_is_refused() {
-    let log = Host::new();
-    let callbacks = log.callbacks();
-    let name = CString::new("toy").unwrap();
-    let guid = CString::new("{toy}").unwrap();
-    let instantiate = |kind| unsafe {
-        let c = abi::fmi2Instantiate::<Toy>(
-            name.as_ptr(),
-            kind,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &raw const callbacks,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        c
-    };
     // The bytes of a state saved by an instance of `kind` after `calls`.
-    let saved = |kind, calls: &[(&str, Step)]| unsafe {
-        let c = instantiate(kind);
+    let saved = |kind, calls: &[(&str, Step)]| {
+        let toy = toy(kind, "{toy}").unwrap();
         for (name, f) in calls {
-            assert_eq!(f(c), fmi2Status::fmi2OK, "{name}");
+            assert_eq!(unsafe { f(toy.c) }, fmi2Status::fmi2OK, "{name}");
         }
-        let mut state = std::ptr::null_mut();
-        assert_eq!(
-            abi::fmi2GetFMUstate::<Toy>(c, &raw mut state),
-            fmi2Status::fmi2OK
-        );
-        let mut size = 0;
-        assert_eq!(
-            abi::fmi2SerializedFMUstateSize::<Toy>(c, state, &raw mut size),
-            fmi2Status::fmi2OK
-        );
-        let mut bytes = vec![0 as std::ffi::c_char; size];
-        assert_eq!(
-            abi::fmi2SerializeFMUstate::<Toy>(c, state, bytes.as_mut_ptr(), size),
-            fmi2Status::fmi2OK
-        );
-        abi::fmi2FreeInstance::<Toy>(c);
-        bytes
+        toy.serialized_state()
     };
     let enter: Step = abi::fmi2EnterInitializationMode::<Toy>;
     let exit: Step = abi::fmi2ExitInitializationMode::<Toy>;
@@ -566,21 +438,22 @@ fn a_state_of_the_other_interface_is_refused() {
         (0, &me_continuous, None),
         (1, &cs_step_complete, None),
     ] {
-        unsafe {
-            let c = instantiate(kind);
-            let mut state = std::ptr::null_mut();
-            let status =
-                abi::fmi2DeSerializeFMUstate::<Toy>(c, bytes.as_ptr(), bytes.len(), &raw mut state);
-            if let Some(why) = refused {
-                assert_eq!(status, fmi2Status::fmi2Error);
-                assert!(state.is_null());
-                let message = &log.last().unwrap().2;
-                assert!(message.contains(why), "{message}");
-            } else {
-                assert_eq!(status, fmi2Status::fmi2OK, "{:?}", log.last());
-                assert_eq!(abi::fmi2SetFMUstate::<Toy>(c, state), fmi2Status::fmi2OK);
-            }
-            abi::fmi2FreeInstance::<Toy>(c);
+        let toy = toy(kind, "{toy}").unwrap();
+        let f = &toy.functions;
+        let mut state = std::ptr::null_mut();
+        let status =
+            unsafe { (f.deserialize)(toy.c, bytes.as_ptr().cast(), bytes.len(), &raw mut state) };
+        if let Some(why) = refused {
+            assert_eq!(status, fmi2Status::fmi2Error);
+            assert!(state.is_null());
+            let message = toy.last_message();
+            assert!(message.contains(why), "{message}");
+        } else {
+            assert_eq!(status, fmi2Status::fmi2OK, "{:?}", toy.log.last());
+            assert_eq!(
+                unsafe { (f.set_fmu_state)(toy.c, state) },
+                fmi2Status::fmi2OK
+            );
         }
     }
 }
