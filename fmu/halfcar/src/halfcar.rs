@@ -398,7 +398,8 @@ impl Model for HalfCar {
                 .and_then(Stepper::held_forces_now),
         };
         let result = apply(self);
-        if result.is_err() {
+        // A warning was carried out: only a discard or an error is undone.
+        if result.as_ref().is_err_and(|e| !e.carried_out()) {
             let changed =
                 self.params != undo.params || self.sample_interval != undo.sample_interval;
             self.params = undo.params;
