@@ -435,7 +435,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Fails unless the instance was created for `interface`.
-    pub fn require_interface(&self, _function: &str, interface: Interface) -> Result<(), Failure> {
+    pub fn require_interface(&self, function: &str, interface: Interface) -> Result<(), Failure> {
         if self.interface == interface {
             return Ok(());
         }
@@ -444,7 +444,7 @@ impl<M: Model> Instance<M> {
             Interface::ModelExchange => ("model-exchange", "co-simulation"),
         };
         Err(Failure::error(format!(
-            "a {wanted} function, but this instance was created for {has}"
+            "this instance was created for {has}, and {function} is a {wanted} function"
         )))
     }
 
@@ -806,7 +806,7 @@ impl<M: Model> Instance<M> {
             model: self.model.clone(),
         };
         if existing != 0 {
-            *self.owned_mut(existing, "fmi2GetFMUstate")? = copy;
+            *self.owned_mut(existing)? = copy;
             return Ok(existing);
         }
         Ok(self.adopt(copy))
@@ -819,34 +819,34 @@ impl<M: Model> Instance<M> {
         handle
     }
 
-    fn not_ours(handle: usize, _function: &str) -> Failure {
+    fn not_ours(handle: usize) -> Failure {
         Failure::error(format!(
             "the FMU state {handle:#x} was not created by this instance \
              (or was freed already)"
         ))
     }
 
-    fn owned(&self, handle: usize, function: &str) -> Result<&SavedState<M>, Failure> {
+    fn owned(&self, handle: usize) -> Result<&SavedState<M>, Failure> {
         if handle == 0 {
             return Err(Failure::error("the FMU state is NULL"));
         }
         self.saved
             .get(&handle)
             .map(AsRef::as_ref)
-            .ok_or_else(|| Self::not_ours(handle, function))
+            .ok_or_else(|| Self::not_ours(handle))
     }
 
-    fn owned_mut(&mut self, handle: usize, function: &str) -> Result<&mut SavedState<M>, Failure> {
+    fn owned_mut(&mut self, handle: usize) -> Result<&mut SavedState<M>, Failure> {
         self.saved
             .get_mut(&handle)
             .map(AsMut::as_mut)
-            .ok_or_else(|| Self::not_ours(handle, function))
+            .ok_or_else(|| Self::not_ours(handle))
     }
 
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, handle: usize) -> Result<(), Failure> {
         self.require("fmi2SetFMUstate", allowed::ANY)?;
-        let saved = self.owned(handle, "fmi2SetFMUstate")?;
+        let saved = self.owned(handle)?;
         let (mode, model) = (saved.mode, saved.model.clone());
         self.mode = mode;
         self.model = model;
@@ -862,7 +862,7 @@ impl<M: Model> Instance<M> {
         self.saved
             .remove(&handle)
             .map(drop)
-            .ok_or_else(|| Self::not_ours(handle, "fmi2FreeFMUstate"))
+            .ok_or_else(|| Self::not_ours(handle))
     }
 
     fn serialize_state(&self, state: &SavedState<M>) -> Vec<u8> {
@@ -882,7 +882,7 @@ impl<M: Model> Instance<M> {
     /// fmi2SerializedFMUstateSize / fmi2SerializeFMUstate: the bytes of a saved state.
     pub fn serialized(&self, handle: usize, function: &str) -> Result<Vec<u8>, Failure> {
         self.require(function, allowed::ANY)?;
-        Ok(self.serialize_state(self.owned(handle, function)?))
+        Ok(self.serialize_state(self.owned(handle)?))
     }
 
     /// fmi2DeSerializeFMUstate: checks tag, format version, GUID, mode and length before
