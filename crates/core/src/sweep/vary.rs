@@ -120,6 +120,16 @@ pub enum VaryError {
         /// The values as given.
         text: String,
     },
+    /// An item of a list on a numeric key that is not a finite number (a whole one for an
+    /// integer key): refused like a bound of a range, before any design runs.
+    ListItemNotANumber {
+        /// The key.
+        key: &'static str,
+        /// The item as given.
+        item: String,
+        /// Whether the key takes whole numbers only.
+        whole: bool,
+    },
 }
 
 impl fmt::Display for VaryError {
@@ -166,6 +176,18 @@ impl fmt::Display for VaryError {
                 f,
                 "`{key}={text}`: a list needs a value between every pair of commas (V1,V2,…)"
             ),
+            VaryError::ListItemNotANumber { key, item, whole } => {
+                let kind = if *whole {
+                    "a whole number"
+                } else {
+                    "a finite number"
+                };
+                write!(
+                    f,
+                    "`{key}`: the listed value `{item}` is not {kind}; `{key}` takes numbers \
+                     (V1,V2,…, e.g. {key}=500,1000, or a range FROM:TO:N)"
+                )
+            }
         }
     }
 }
@@ -212,6 +234,24 @@ impl Vary {
             return Err(VaryError::EmptyValue {
                 key,
                 text: values.to_string(),
+            });
+        }
+        // Whether a number keeps the key's rule is asked per design, but text that is no
+        // number at all is a malformed study, refused as a malformed range is.
+        let whole = matches!(spec.rule, Rule::IntegerRange { .. });
+        if numeric
+            && let Some(item) = items.iter().find(|item| {
+                if whole {
+                    item.parse::<i64>().is_err()
+                } else {
+                    !item.parse::<f64>().is_ok_and(f64::is_finite)
+                }
+            })
+        {
+            return Err(VaryError::ListItemNotANumber {
+                key,
+                item: (*item).to_string(),
+                whole,
             });
         }
         if items.len() > MAX_VALUES_PER_KEY {
@@ -265,6 +305,7 @@ fn range_levels(key: &'static str, spacing: Spacing, range: &str) -> Result<Vec<
         return Err(VaryError::LogNotPositive { key, from, to });
     }
     let last = (n - 1).max(1) as f64;
+    let (low, high) = (from.min(to), from.max(to));
     let levels = (0..n)
         .map(|i| {
             // The ends are given exactly, not as the sum or product of the steps.
@@ -275,14 +316,28 @@ fn range_levels(key: &'static str, spacing: Spacing, range: &str) -> Result<Vec<
                 return to;
             }
             let t = i as f64 / last;
-            match spacing {
-                Spacing::Geometric => (from.ln() + t * (to.ln() - from.ln())).exp(),
-                _ => from + t * (to - from),
-            }
+            let value = match spacing {
+                Spacing::Geometric => between(from.ln(), to.ln(), t).exp(),
+                _ => between(from, to, t),
+            };
+            // Rounding must not step past an end (the exp of a log near f64::MAX could).
+            value.clamp(low, high)
         })
         .map(Level::Number)
         .collect();
     Ok(levels)
+}
+
+/// The point a fraction `t` (0 to 1) of the way from `a` to `b`: a + t·(b − a), whose
+/// steps are the most even, unless b − a overflows (ends of opposite sign near the f64
+/// limit); then a·(1−t) + b·t, which stays finite.
+fn between(a: f64, b: f64, t: f64) -> f64 {
+    let span = b - a;
+    if span.is_finite() {
+        a + t * span
+    } else {
+        a * (1.0 - t) + b * t
+    }
 }
 
 #[cfg(test)]
@@ -458,6 +513,48 @@ mod tests {
                 "{bad}"
             );
         }
+    }
+
+    #[test]
+    fn a_range_whose_span_overflows_interpolates_finite_values() {
+        let v = Vary::parse("road.eventHeight=-1e308:1e308:3").unwrap();
+        assert_eq!(numbers(&v), [-1e308, 0.0, 1e308]);
+        let v = Vary::parse("road.eventHeight=-1.7e308:1.7e308:7").unwrap();
+        let x = numbers(&v);
+        assert!(x.iter().all(|x| x.is_finite()), "{x:?}");
+        assert!(x.windows(2).all(|w| w[0] < w[1]), "{x:?}");
+        let v = Vary::parse("body.mass=log:1e300:1.7e308:5").unwrap();
+        let x = numbers(&v);
+        assert!(x.iter().all(|x| x.is_finite()), "{x:?}");
+        assert!(x.windows(2).all(|w| w[0] <= w[1]), "{x:?}");
+    }
+
+    #[test]
+    fn a_list_item_that_is_no_number_is_refused_on_a_numeric_key() {
+        let e = Vary::parse("front.damping=500,abc").unwrap_err();
+        assert_eq!(
+            e,
+            VaryError::ListItemNotANumber {
+                key: "front.damping",
+                item: "abc".into(),
+                whole: false
+            }
+        );
+        let message = e.to_string();
+        assert!(
+            message.contains("`abc` is not a finite number"),
+            "{message}"
+        );
+        assert!(message.contains("front.damping=500,1000"), "{message}");
+        assert!(matches!(
+            Vary::parse("front.damping=500,inf").unwrap_err(),
+            VaryError::ListItemNotANumber { .. }
+        ));
+        // A number that breaks the rule is the design's error, not the study's.
+        assert!(Vary::parse("front.damping=-100,500").is_ok());
+        // Words are the vocabulary's question, per design; a file name is any text.
+        assert!(Vary::parse("control.law=passive,sky").is_ok());
+        assert!(Vary::parse("road.profileFile=a.csv,b.csv").is_ok());
     }
 
     #[test]
