@@ -93,6 +93,17 @@ impl From<VaryError> for SweepError {
     }
 }
 
+/// How long a worker that ran ahead sleeps before it looks again whether the caller took
+/// the results it waits on.
+const WAIT_FOR_THE_CALLER: std::time::Duration = std::time::Duration::from_millis(1);
+
+/// Most designs [`Sweep::run`] runs past the first one not yet handed over, for `threads`
+/// workers: enough that no worker waits while the caller keeps up (a slow design holds up
+/// only its own slot), few enough that what waits for the caller stays small.
+fn designs_ahead(threads: usize) -> usize {
+    64 + 16 * threads
+}
+
 /// The K-th of N deterministic slices of a study (1 ≤ K ≤ N): consecutive designs, the
 /// slices as equal as whole designs allow, in order. Their rows, concatenated from K = 1
 /// to N, are the rows of the whole study.
@@ -351,10 +362,15 @@ impl Sweep {
         // Each worker takes the next index from one counter, so designs finish roughly in
         // order and few results wait for an earlier one.
         let next = AtomicUsize::new(range.start);
+        // The first design not yet handed over: a worker waits rather than run more than
+        // `ahead` designs past it, so that a caller slow to take the results (a reader
+        // that stops reading) holds at most that many, not the whole study.
+        let handed = AtomicUsize::new(range.start);
+        let ahead = designs_ahead(rayon::current_num_threads());
         let (send, receive) = mpsc::channel::<DesignResult>();
         let mut expected = range.start;
         std::thread::scope(|scope| {
-            let (next, range, evaluate) = (&next, range.clone(), &evaluate);
+            let (next, handed, range, evaluate) = (&next, &handed, range.clone(), &evaluate);
             let workers = scope.spawn(move || {
                 rayon::scope(|workers| {
                     for _ in 0..rayon::current_num_threads() {
@@ -365,6 +381,14 @@ impl Sweep {
                                 let index = next.fetch_add(1, Ordering::Relaxed);
                                 if index >= range.end {
                                     break;
+                                }
+                                // The design `handed` is never waited for: it has the
+                                // smallest index in flight, so this cannot deadlock.
+                                while index >= handed.load(Ordering::Acquire) + ahead {
+                                    if cancel.load(Ordering::Relaxed) {
+                                        return;
+                                    }
+                                    std::thread::sleep(WAIT_FOR_THE_CALLER);
                                 }
                                 let result = evaluate(index);
                                 done.fetch_add(1, Ordering::Relaxed);
@@ -383,6 +407,7 @@ impl Sweep {
                 while let Some(result) = waiting.remove(&expected) {
                     emit(result);
                     expected += 1;
+                    handed.store(expected, Ordering::Release);
                 }
             }
             // rayon hands a worker's panic to this thread; joined here, it goes on with its
@@ -608,6 +633,39 @@ mod tests {
         );
         assert_eq!(completion, Completion::Cancelled { handed: 0 });
         assert_eq!(done.load(Ordering::Relaxed), 0);
+    }
+
+    #[test]
+    fn a_caller_that_stops_taking_results_stops_the_work_after_a_bounded_lead() {
+        let s = sweep(&["front.damping=300:1500:100000"]);
+        let done = AtomicUsize::new(0);
+        let cancel = AtomicBool::new(false);
+        let mut seen_while_blocked = None;
+        s.run_with(
+            0..s.len(),
+            // Cheap designs, so that an unbounded lead would run far ahead.
+            |index| DesignResult {
+                index,
+                values: Vec::new(),
+                ride: Err(AnalysisError::Options("not analysed".into())),
+            },
+            &cancel,
+            &done,
+            |result| {
+                if result.index == 0 {
+                    // A reader that stops reading for a while.
+                    std::thread::sleep(std::time::Duration::from_millis(300));
+                    seen_while_blocked = Some(done.load(Ordering::Relaxed));
+                    cancel.store(true, Ordering::Relaxed);
+                }
+            },
+        );
+        let bound = designs_ahead(rayon::current_num_threads()) + rayon::current_num_threads();
+        let seen = seen_while_blocked.unwrap();
+        assert!(
+            seen <= bound,
+            "{seen} designs ran while the caller took none (bound {bound})"
+        );
     }
 
     #[test]
