@@ -548,6 +548,26 @@ impl<'a> Base<'a> {
             None,
         )
         .map_err(AnalysisError::Simulation)?;
+        // The comfort metric weights the spectrum of the record (ISO 2631 W_k): a single
+        // sample has none, and its weighted RMS would read as a perfect ride.
+        if response.time.len() < 2 {
+            let dt = short_number(options.time_step);
+            return Err(AnalysisError::Options(match options.duration {
+                Some(d) => format!(
+                    "a time-domain run of {} s at a time step of {dt} s is a single sample, too \
+                     short to weight the body acceleration (ISO 2631 W_k): the shortest run \
+                     accepted is one step, a duration of {dt} s",
+                    short_number(d)
+                ),
+                None => format!(
+                    "the time-domain run, one road period L/V = {} s, is a single sample at a \
+                     time step of {dt} s, too short to weight the body acceleration (ISO 2631 \
+                     W_k): the step must be at most {} s (two samples per period)",
+                    short_number(self.road.length() / speed),
+                    short_number(self.road.length() / speed / 1.5)
+                ),
+            }));
+        }
         Ok((initial, response))
     }
 }
@@ -564,6 +584,28 @@ mod tests {
 
     /// The default road reaches 0.5 cycles/m × 20 m/s = 10 Hz, past both wheel hops at
     /// 9.144 Hz; at 18 m/s it stops at 9 Hz, below both, and the message names both figures.
+    #[test]
+    fn a_time_domain_run_of_one_sample_is_refused_with_the_shortest_accepted() {
+        let p = Parameters::default();
+        let options = |time_step: f64, duration: Option<f64>| AnalysisOptions {
+            time_step,
+            duration,
+            ..AnalysisOptions::default()
+        };
+        let e = Analysis::run(&p, None, &options(1e-3, Some(0.0))).unwrap_err();
+        assert!(matches!(e, AnalysisError::Options(_)), "{e:?}");
+        let message = e.to_string();
+        assert!(
+            message.contains("the shortest run accepted is one step, a duration of 0.001 s"),
+            "{message}"
+        );
+        // One road period shorter than two steps: the message says the largest step.
+        let e = Analysis::ride(&p, None, &options(10.0, None), true).unwrap_err();
+        assert!(e.to_string().contains("the step must be at most"), "{e}");
+        // One step is enough.
+        assert!(Analysis::run(&p, None, &options(1e-3, Some(1e-3))).is_ok());
+    }
+
     #[test]
     fn a_road_whose_top_line_stays_below_wheel_hop_is_named() {
         let mut p = Parameters::default();

@@ -294,6 +294,7 @@ pub fn weighted_rms(samples: &[f64], dt: f64) -> f64 {
         samples.iter().map(|&v| FftComplex::new(v, 0.0)).collect();
     FftPlanner::new().plan_fft_forward(n).process(&mut buffer);
     let bin = 1.0 / (n as f64 * dt);
+    // Folded from +0: `sum` starts from −0, which an empty spectrum would keep.
     let total: f64 = buffer
         .iter()
         .enumerate()
@@ -302,7 +303,7 @@ pub fn weighted_rms(samples: &[f64], dt: f64) -> f64 {
             let f = bin * k.min(n - k) as f64;
             wk_squared(f) * x.norm_sqr()
         })
-        .sum();
+        .fold(0.0, |total, term| total + term);
     (total / (n as f64 * n as f64)).sqrt()
 }
 
@@ -366,6 +367,14 @@ mod tests {
     use crate::params::{IsoClass, Parameters};
     use crate::road::Road;
     use crate::simulation::{InitialState, simulate};
+
+    #[test]
+    fn the_weighted_rms_of_a_record_without_a_spectrum_is_a_positive_zero() {
+        for samples in [&[][..], &[0.7][..]] {
+            let w = weighted_rms(samples, 1e-3);
+            assert!(w == 0.0 && w.is_sign_positive(), "{w:?}");
+        }
+    }
 
     #[test]
     fn steady_time_response_over_one_period_equals_the_line_spectrum() {
