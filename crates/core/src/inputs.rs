@@ -46,6 +46,9 @@ impl InputSeries {
     /// of numbers. Blank lines and lines starting with `#` are skipped.
     #[allow(clippy::too_many_lines)] // one check per way a file can be wrong, in file order
     pub fn from_csv_str(text: &str) -> Result<Self, InputSeriesError> {
+        // Spreadsheets save "CSV UTF-8" with a byte order mark before the header: it marks
+        // the encoding, it is not part of the first name (or number).
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let at = |line: usize, message: String| InputSeriesError {
             line: Some(line),
             message,
@@ -229,6 +232,14 @@ pub(crate) fn interpolate_without_overflow(x0: f64, x1: f64, y0: f64, y1: f64, x
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_byte_order_mark_before_the_header_is_not_part_of_the_time_column() {
+        let s =
+            InputSeries::from_csv_str("\u{feff}time,front.actuatorForce\n0,0\n1,100\n").unwrap();
+        assert_eq!(s.columns[0].0, InputKind::FrontActuatorForce);
+        assert_eq!(s.value_at(0, 0.5), 50.0);
+    }
 
     /// A NaN time gave an index underflow (a panic) in the search for its rows.
     #[test]

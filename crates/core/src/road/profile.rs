@@ -45,6 +45,9 @@ impl ProfileRoad {
     /// Parses CSV text with columns `x_m,elevation_m` (a header line is optional; blank
     /// lines and lines starting with `#` are skipped). Errors name the line.
     pub fn from_csv_str(text: &str) -> Result<Self, RoadError> {
+        // Spreadsheets save "CSV UTF-8" with a byte order mark before the header: it marks
+        // the encoding, it is not part of the first name (or number).
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let (mut x, mut z) = (Vec::new(), Vec::new());
         for (number, line) in text.lines().enumerate() {
             let line = line.trim();
@@ -137,6 +140,18 @@ impl ProfileRoad {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_byte_order_mark_before_the_first_line_is_not_part_of_it() {
+        let with_header =
+            ProfileRoad::from_csv_str("\u{feff}x_m,elevation_m\n0,0.5\n10,0\n").unwrap();
+        assert_eq!((with_header.start(), with_header.end()), (0.0, 10.0));
+        // Without a header the mark sits before the first number: that sample is kept,
+        // not taken for a header.
+        let without = ProfileRoad::from_csv_str("\u{feff}0,0.5\n10,0\n20,0\n").unwrap();
+        assert_eq!(without.start(), 0.0);
+        assert_eq!(without.elevation(0.0), 0.5);
+    }
 
     /// Issue 10: `0.000,0.000000,7` was read as if the third column were not there.
     #[test]
