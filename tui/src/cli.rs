@@ -277,9 +277,9 @@ pub struct SweepArgs {
     /// Also simulate each design and write its time-domain metrics.
     #[arg(long)]
     pub time: bool,
-    /// Time step of the simulation with --time, s.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.001)]
-    pub dt: f64,
+    /// Time step of the simulation with --time, s [default: 0.001].
+    #[arg(long, allow_negative_numbers = true)]
+    pub dt: Option<f64>,
     /// Simulated time with --time, s [default: one road period, L/V less one step].
     #[arg(long, allow_negative_numbers = true)]
     pub duration: Option<f64>,

@@ -11,7 +11,7 @@ use halfcar_core::inputs::InputSeries;
 use halfcar_core::metrics::{RideMetrics, response_psd, road_psd_in_time, spectral_metrics};
 use halfcar_core::model::{DOF, INPUTS, SIGNALS, STATES};
 use halfcar_core::modes::{COORDINATE_KEYS, Mode, modes};
-use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value};
+use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value, short_number};
 use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::statics::StaticEquilibrium;
@@ -64,7 +64,8 @@ impl Context {
 /// (`NaN`, `inf`, as Rust writes them in CSV and text) is refused, so that a model that
 /// overflows is an error (exit 1), never a result. JSON cannot hold them: serde_json
 /// writes them as `null`, and the core refuses the analyses that would make them
-/// (degenerate modes, a state that is no longer finite).
+/// (degenerate modes, a state that is no longer finite). A negative zero is written as
+/// zero ([`without_negative_zeros`]).
 pub fn refuse_non_finite(output: String) -> Result<String, String> {
     for (number, line) in output.lines().enumerate() {
         let bad = line
@@ -79,7 +80,37 @@ pub fn refuse_non_finite(output: String) -> Result<String, String> {
             ));
         }
     }
-    Ok(output)
+    Ok(without_negative_zeros(output))
+}
+
+/// `text` with each number that is a negative zero (`-0`, `-0.0`, `-0e0`, as Rust and
+/// serde_json write −0.0) written without its sign: a script comparing `x < 0` or
+/// printing the value should not see a sign that no computation meant.
+pub fn without_negative_zeros(text: String) -> String {
+    let in_number = |c: char| c.is_ascii_alphanumeric() || c == '.' || c == '+' || c == '-';
+    let mut signs = Vec::new();
+    let mut start = None;
+    for (i, c) in text.char_indices().chain([(text.len(), ' ')]) {
+        if in_number(c) {
+            start.get_or_insert(i);
+        } else if let Some(s) = start.take() {
+            let word = &text[s..i];
+            if word.starts_with("-0") && word.parse::<f64>().is_ok_and(|x| x == 0.0) {
+                signs.push(s);
+            }
+        }
+    }
+    if signs.is_empty() {
+        return text;
+    }
+    let mut out = String::with_capacity(text.len());
+    let mut from = 0;
+    for sign in signs {
+        out.push_str(&text[from..sign]);
+        from = sign + 1;
+    }
+    out.push_str(&text[from..]);
+    out
 }
 
 /// The same check for the numbers of a JSON document, which serde_json would write as
@@ -424,15 +455,29 @@ fn warnings(ctx: &Context, road: &Road, dt: f64, run: Run<'_>) -> Vec<String> {
             .windows(2)
             .map(|w| w[1] - w[0])
             .fold(f64::INFINITY, f64::min);
-        if closest < dt {
+        // Rows on the step's own grid (0.1, 0.2, 0.3 s at a step of 0.1 s) differ from it
+        // by the rounding of their times only.
+        if closest < dt * (1.0 - INPUT_SPACING_TOLERANCE) {
+            let closest = short_time(closest);
             out.push(format!(
-                "--inputs has rows {closest} s apart, closer than the step of {dt} s: the inputs \
+                "--inputs has rows {closest} s apart, closer than the step of {} s: the inputs \
                  are sampled at each step and joined linearly, so what lies between steps is \
-                 lost. Use --dt {closest} or less."
+                 lost. Use --dt {closest} or less.",
+                short_time(dt)
             ));
         }
     }
     out
+}
+
+/// Relative amount by which input rows may be closer than the step without a warning:
+/// far above the rounding of times written in decimal, far below a real difference.
+const INPUT_SPACING_TOLERANCE: f64 = 1e-9;
+
+/// A time as a message writes it: to 10 significant digits, so that the difference of two
+/// decimal times (0.3 − 0.2 = 0.09999999999999998) reads as the decimal it stands for.
+fn short_time(seconds: f64) -> String {
+    short_number(format!("{seconds:.9e}").parse().unwrap_or(seconds))
 }
 
 fn print_warnings(warnings: &[String]) {
@@ -1044,4 +1089,30 @@ pub fn summary(ctx: &Context) -> Result<String, String> {
         );
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn negative_zeros_lose_their_sign_and_nothing_else_changes() {
+        let text = "a,-0,-0.0,-0e0,-0.01,-1,0.0,front-0,\"-0.5\",[-0.0]\n";
+        assert_eq!(
+            without_negative_zeros(text.to_string()),
+            "a,0,0.0,0e0,-0.01,-1,0.0,front-0,\"-0.5\",[0.0]\n"
+        );
+        assert_eq!(
+            without_negative_zeros(json!({"x": -0.0, "y": -2.5}).to_string()),
+            r#"{"x":0.0,"y":-2.5}"#
+        );
+        assert_eq!(without_negative_zeros("-0".into()), "0");
+    }
+
+    #[test]
+    fn times_are_written_as_the_decimals_they_stand_for() {
+        assert_eq!(short_time(0.3 - 0.2), "0.1");
+        assert_eq!(short_time(0.001), "0.001");
+        assert_eq!(short_time(1.25e-7), "1.25e-7");
+    }
 }

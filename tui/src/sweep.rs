@@ -17,7 +17,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use halfcar_core::modes::ModeLabel;
-use halfcar_core::params::{RoadSource, Value};
+use halfcar_core::params::{RoadSource, Value, short_number};
 use halfcar_core::sweep::{
     Completion, DesignResult, Level, Profiles, Shard, Sweep, SweepOptions, non_dominated,
 };
@@ -236,11 +236,27 @@ impl Plan {
         let varied: Vec<&str> = args.vary.iter().map(String::as_str).collect();
         let sweep = Sweep::parse(base, &varied).map_err(|e| format!("--vary: {e}"))?;
         let profiles = profiles(&sweep)?;
+        if !args.time {
+            // Without --time no design is simulated: a step or duration would be ignored.
+            for (option, given) in [
+                ("--dt", args.dt.is_some()),
+                ("--duration", args.duration.is_some()),
+            ] {
+                if given {
+                    return Err(format!(
+                        "{option} sets the simulation that --time adds to each design: add \
+                         --time to simulate, or drop {option} (the frequency-domain metrics \
+                         take no time step)"
+                    ));
+                }
+            }
+        }
+        let defaults = AnalysisOptions::default();
         let options = SweepOptions {
             analysis: AnalysisOptions {
-                time_step: args.dt,
+                time_step: args.dt.unwrap_or(defaults.time_step),
                 duration: args.duration,
-                ..AnalysisOptions::default()
+                ..defaults
             },
             time: args.time,
         };
@@ -265,6 +281,9 @@ impl Plan {
                 ])
             }
         };
+        if let Some(objectives) = &pareto {
+            refuse_a_front_without_spectra(&sweep, objectives)?;
+        }
         let shard = args
             .shard
             .as_deref()
@@ -291,18 +310,27 @@ impl Plan {
         })
     }
 
-    /// Runs the study and writes it to `out`, stopping when `cancel` is set.
+    /// Runs the study and writes it to `out`, stopping when `cancel` is set or at the first
+    /// write that fails (the header's included: nothing runs for an output that is gone).
     pub fn run(&self, mut out: impl Write, cancel: &AtomicBool) -> Result<Ending, String> {
         let mut writer = RowWriter {
-            plan: self,
+            format: self.format,
             out: &mut out,
             written: 0,
             failure: None,
         };
         writer.write(&self.head());
+        if writer.failure.is_some() {
+            return writer.ending(Completion::Cancelled { handed: 0 });
+        }
         let done = AtomicUsize::new(0);
         let finished = AtomicBool::new(false);
-        let mut buffered = Vec::new();
+        let mut spool = match self.pareto {
+            Some(_) => Some(Spool::new().map_err(|e| {
+                format!("--pareto: cannot make a temporary file for the rows: {e}")
+            })?),
+            None => None,
+        };
         let completion = std::thread::scope(|scope| {
             // Rows written to the same terminal would be overdrawn by the bar, and show
             // the progress themselves.
@@ -316,14 +344,19 @@ impl Plan {
                 cancel,
                 &done,
                 |result| {
-                    let row = self.row(&result);
-                    if let Some(objectives) = &self.pareto {
-                        // Held until the end: keep the objectives and the selected metrics
-                        // only.
-                        let point = objectives[0].value(&row).zip(objectives[1].value(&row));
-                        buffered.push((self.select(row), point));
-                    } else if writer.failure.is_none() && writer.row(row).is_err() {
-                        // Nobody reads the rest: start no more designs.
+                    let mut row = self.row(&result);
+                    let stop = match (&mut spool, &self.pareto) {
+                        (Some(spool), Some(objectives)) => {
+                            // The mark is known only when every design is done: the row
+                            // waits on disk with a placeholder, its objectives in memory.
+                            let point = objectives[0].value(&row).zip(objectives[1].value(&row));
+                            row.insert("pareto".into(), Json::Null);
+                            spool.push(&self.row_text(row), point).is_err()
+                        }
+                        _ => writer.row(&self.row_text(row)).is_err(),
+                    };
+                    if stop {
+                        // Nobody reads the rest (or it cannot be kept): start no more designs.
                         cancel.store(true, Ordering::SeqCst);
                     }
                 },
@@ -331,28 +364,20 @@ impl Plan {
             finished.store(true, Ordering::SeqCst);
             completion
         });
-        if self.pareto.is_some() {
+        if let Some(spool) = spool {
             // The marks are among the rows written: all of them, or the finished ones
             // after Ctrl-C.
-            let points: Vec<Option<(f64, f64)>> = buffered.iter().map(|(_, p)| *p).collect();
-            for ((mut row, _), front) in buffered.into_iter().zip(non_dominated(&points)) {
-                row.insert("pareto".into(), json!(front));
-                if writer.row(row).is_err() {
-                    break;
-                }
+            let format = self.format;
+            let written = spool.replay(|text, front| writer.row(&marked(format, text, front)));
+            if let Err(e) = written {
+                return Err(format!(
+                    "--pareto: cannot read back the rows kept on disk: {e}"
+                ));
             }
         }
-        let complete = completion == Completion::Complete;
         // After a failed write nothing more is written, the tail included.
-        writer.write(&self.tail(complete));
-        match writer.failure.take() {
-            Some(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Ending::ReaderGone),
-            Some(e) => Err(format!("cannot write the output: {e}")),
-            None if complete => Ok(Ending::Complete),
-            None => Ok(Ending::Interrupted {
-                written: writer.written,
-            }),
-        }
+        writer.write(&self.tail(completion == Completion::Complete));
+        writer.ending(completion)
     }
 
     /// The row of one design, with every metric (the selection applies when it is written).
@@ -431,6 +456,17 @@ impl Plan {
             }
         }
         row
+    }
+
+    /// The text of one row as the format writes it (without the line end or the separator
+    /// between JSON rows), with only the selected metrics.
+    fn row_text(&self, row: Map<String, Json>) -> String {
+        let row = self.select(row);
+        let text = match self.format {
+            Format::Csv => self.cells(&row).join(","),
+            Format::Json => Json::Object(row).to_string(),
+        };
+        headless::without_negative_zeros(text)
     }
 
     /// Keeps the selected metrics of each domain, in column order.
@@ -533,6 +569,11 @@ impl Plan {
 
     /// What comes before the rows: the CSV header, or the JSON document's opening.
     fn head(&self) -> String {
+        headless::without_negative_zeros(self.opening())
+    }
+
+    /// [`Plan::head`] as written, before negative zeros lose their sign.
+    fn opening(&self) -> String {
         match self.format {
             Format::Csv => {
                 let columns: Vec<String> = self.columns().iter().map(|c| csv_text(c)).collect();
@@ -602,7 +643,7 @@ pub fn csv(sweep: &Sweep, options: &SweepOptions, results: &[DesignResult]) -> S
     };
     let mut out = Vec::new();
     let mut writer = RowWriter {
-        plan: &plan,
+        format: plan.format,
         out: &mut out,
         written: 0,
         failure: None,
@@ -610,14 +651,79 @@ pub fn csv(sweep: &Sweep, options: &SweepOptions, results: &[DesignResult]) -> S
     writer.write(&plan.head());
     for result in results {
         // Writing into memory cannot fail.
-        let _ = writer.row(plan.row(result));
+        let _ = writer.row(&plan.row_text(plan.row(result)));
     }
     String::from_utf8_lossy(&out).into_owned()
 }
 
+/// A row of a `--pareto` study with its mark, from the text [`Plan::row_text`] made of it
+/// with `pareto` set to null: in CSV the last cell, in JSON the field.
+fn marked(format: Format, text: &str, front: bool) -> String {
+    match format {
+        Format::Csv => format!("{text}{front}"),
+        // Keys are written in order and text values with their quotes escaped, so the first
+        // `"pareto":null` is the field.
+        Format::Json => text.replacen("\"pareto\":null", &format!("\"pareto\":{front}"), 1),
+    }
+}
+
+/// The rows of a `--pareto` study while it runs: their text in a temporary file (deleted
+/// when it closes), in design order, and in memory only the two objectives of each design,
+/// which is all the front needs.
+struct Spool {
+    file: std::io::BufWriter<std::fs::File>,
+    points: Vec<Option<(f64, f64)>>,
+}
+
+impl Spool {
+    fn new() -> std::io::Result<Self> {
+        Ok(Self {
+            file: std::io::BufWriter::new(tempfile::tempfile()?),
+            points: Vec::new(),
+        })
+    }
+
+    /// Keeps the next row: its text, length first, and its objectives.
+    fn push(&mut self, text: &str, point: Option<(f64, f64)>) -> std::io::Result<()> {
+        self.file.write_all(&(text.len() as u64).to_le_bytes())?;
+        self.file.write_all(text.as_bytes())?;
+        self.points.push(point);
+        Ok(())
+    }
+
+    /// Hands each kept row, in order, to `write` with whether it is on the front; stops
+    /// at the first row `write` refuses.
+    fn replay(self, mut write: impl FnMut(&str, bool) -> Result<(), ()>) -> std::io::Result<()> {
+        use std::io::{BufReader, Read as _, Seek as _};
+        let front = non_dominated(&self.points);
+        let mut file = self
+            .file
+            .into_inner()
+            .map_err(std::io::IntoInnerError::into_error)?;
+        file.rewind()?;
+        let mut file = BufReader::new(file);
+        let mut text = Vec::new();
+        for on_front in front {
+            let mut length = [0; 8];
+            file.read_exact(&mut length)?;
+            text.resize(
+                usize::try_from(u64::from_le_bytes(length)).unwrap_or(usize::MAX),
+                0,
+            );
+            file.read_exact(&mut text)?;
+            let text = std::str::from_utf8(&text)
+                .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))?;
+            if write(text, on_front).is_err() {
+                break;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Writes rows as they come; the first write error stops it.
 struct RowWriter<'a, W: Write> {
-    plan: &'a Plan,
+    format: Format,
     out: &'a mut W,
     written: usize,
     failure: Option<std::io::Error>,
@@ -635,18 +741,14 @@ impl<W: Write> RowWriter<'_, W> {
         }
     }
 
-    /// One whole row, flushed, so that an interrupted run ends after a complete row.
-    fn row(&mut self, row: Map<String, Json>) -> Result<(), ()> {
-        let row = self.plan.select(row);
-        let text = match self.plan.format {
-            Format::Csv => {
-                let mut line = self.plan.cells(&row).join(",");
-                line.push('\n');
-                line
-            }
+    /// One whole row from its [`Plan::row_text`], flushed, so that an interrupted run ends
+    /// after a complete row; `Err` once a write has failed.
+    fn row(&mut self, text: &str) -> Result<(), ()> {
+        let text = match self.format {
+            Format::Csv => format!("{text}\n"),
             Format::Json => {
                 let separator = if self.written == 0 { "    " } else { ",\n    " };
-                format!("{separator}{}", Json::Object(row))
+                format!("{separator}{text}")
             }
         };
         self.write(&text);
@@ -656,11 +758,26 @@ impl<W: Write> RowWriter<'_, W> {
         self.written += 1;
         Ok(())
     }
+
+    /// How the run ended, given how the study did: a failed write decides it.
+    fn ending(&mut self, completion: Completion) -> Result<Ending, String> {
+        match self.failure.take() {
+            Some(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(Ending::ReaderGone),
+            Some(e) => Err(format!("cannot write the output: {e}")),
+            None if completion == Completion::Complete => Ok(Ending::Complete),
+            None => Ok(Ending::Interrupted {
+                written: self.written,
+            }),
+        }
+    }
 }
 
 /// A parameter value as JSON: numbers, words, booleans.
 fn value_json(value: &Value) -> Json {
     match value {
+        // JSON has no such number (serde_json would write null, CSV an empty cell): the
+        // value that was tried is written as text instead.
+        Value::Real(x) if !x.is_finite() => json!(short_number(*x)),
         Value::Real(x) => json!(x),
         Value::Integer(i) => json!(i),
         Value::Text(t) => json!(t),
@@ -731,13 +848,25 @@ fn show_progress(done: &AtomicUsize, total: usize, finished: &AtomicBool) {
     }
 }
 
-/// The samples of every profile road a design may drive: the base's file and each file a
-/// varied `road.profileFile` lists (paths as given, relative to the working folder).
+/// The samples of every profile road a design may drive: the base's file (unless the file
+/// is varied) when its source is a profile or the source varies, and each file a varied
+/// `road.profileFile` lists (paths as given, relative to the working folder).
 fn profiles(sweep: &Sweep) -> Result<Profiles, String> {
+    let varies = |key: &str| sweep.varied().iter().any(|v| v.key == key);
     let mut profiles = Profiles::new();
     let base = sweep.base();
-    if let Some(samples) = load::profile(base)? {
-        profiles.insert(base.road.profile_file.clone(), samples);
+    if !varies("road.profileFile") && !base.road.profile_file.is_empty() {
+        // A design may take the base's file with a varied source too.
+        let mut params = base.clone();
+        if varies("road.source") {
+            params.road.source = RoadSource::Profile;
+        }
+        if let Some(samples) = load::profile(&params)? {
+            profiles.insert(base.road.profile_file.clone(), samples);
+        }
+    } else if base.road.source == RoadSource::Profile && !varies("road.profileFile") {
+        // Says that the file is missing.
+        load::profile(base)?;
     }
     for vary in sweep
         .varied()
@@ -758,6 +887,27 @@ fn profiles(sweep: &Sweep) -> Result<Profiles, String> {
         }
     }
     Ok(profiles)
+}
+
+/// Refuses `--pareto` on a frequency-domain metric when no design can have one: the
+/// spectral metrics exist only for random roads, so every mark would be false.
+fn refuse_a_front_without_spectra(
+    sweep: &Sweep,
+    objectives: &[Objective; 2],
+) -> Result<(), String> {
+    let source = sweep.base().road.source;
+    let random = matches!(source, RoadSource::Gillespie | RoadSource::Iso8608);
+    let source_varies = sweep.varied().iter().any(|v| v.key == "road.source");
+    match objectives.iter().find(|o| o.domain == FREQUENCY) {
+        Some(objective) if !random && !source_varies => Err(format!(
+            "--pareto: `{}` is a frequency-domain metric, which only a random road (road.source \
+             = gillespie or iso8608) has, and the road is {}: every design would be off the \
+             front. Use time-domain metrics (time_domain.NAME, with --time) or a random road",
+            objective.name,
+            source.key()
+        )),
+        _ => Ok(()),
+    }
 }
 
 #[cfg(test)]
@@ -781,6 +931,23 @@ mod tests {
         let mut expected = METRIC_NAMES.to_vec();
         expected.sort_unstable();
         assert_eq!(names, expected);
+    }
+
+    #[test]
+    fn a_varied_value_is_never_written_as_null() {
+        assert_eq!(value_json(&Value::Real(f64::INFINITY)), json!("inf"));
+        assert_eq!(value_json(&Value::Real(f64::NAN)), json!("NaN"));
+        assert_eq!(value_json(&Value::Real(-1e308)), json!(-1e308));
+    }
+
+    #[test]
+    fn a_pareto_mark_fills_the_placeholder_of_its_row() {
+        assert_eq!(marked(Format::Csv, "0,500,", true), "0,500,true");
+        let text = r#"{"error":"x \"pareto\":null","pareto":null,"z":1}"#;
+        assert_eq!(
+            marked(Format::Json, text, false),
+            r#"{"error":"x \"pareto\":null","pareto":false,"z":1}"#
+        );
     }
 
     #[test]

@@ -1872,3 +1872,392 @@ fn sweep_ctrl_c_closes_the_json_document() {
         assert!(row["frequency_domain"]["weighted_acceleration_rms_m_s2"].is_f64());
     }
 }
+
+/// Waits for `child` at most `seconds`; kills it and fails when it runs on.
+#[cfg(unix)]
+fn exit_within(mut child: std::process::Child, seconds: u64, what: &str) -> (Option<i32>, String) {
+    use std::io::Read as _;
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if std::time::Instant::now() > deadline {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            panic!("{what}: still running after {seconds} s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let mut stderr = String::new();
+    if let Some(mut e) = child.stderr.take() {
+        e.read_to_string(&mut stderr).unwrap();
+    }
+    (status.code(), stderr)
+}
+
+#[cfg(unix)]
+#[test]
+fn a_sweep_whose_output_is_gone_stops_at_the_first_failed_write() {
+    use std::process::Stdio;
+    // A million designs: hours of work, if a failed write did not stop it.
+    let study = ["sweep", "--vary", "front.damping=100:5000:1000000"];
+    let pareto = [
+        "--pareto",
+        "weighted_acceleration_rms_m_s2,front_relative_tire_load",
+    ];
+    for extra in [&[][..], &["--json"], &pareto] {
+        // A reader that closed the pipe before anything was written (`| true`): its
+        // choice, exit 0 without a word.
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
+            .args(study)
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let (code, stderr) = exit_within(child, 30, "a closed pipe");
+        assert_eq!(code, Some(0), "{extra:?}: {stderr}");
+        assert!(stderr.is_empty(), "{extra:?}: {stderr}");
+    }
+    for extra in [&[][..], &["--json"], &pareto] {
+        // A full disk is an error.
+        let full = std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap();
+        let child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
+            .args(study)
+            .args(extra)
+            .stdout(full)
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let (code, stderr) = exit_within(child, 30, "/dev/full");
+        assert_eq!(code, Some(1), "{extra:?}: {stderr}");
+        assert!(
+            stderr.contains("cannot write the output"),
+            "{extra:?}: {stderr}"
+        );
+    }
+}
+
+/// Two profile files of different roughness in a folder that lives as long as it.
+fn two_profiles() -> (tempfile::TempDir, String, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut names = Vec::new();
+    for (name, height) in [("a.csv", 0.002), ("b.csv", 0.006)] {
+        let mut csv = String::from("x_m,elevation_m\n");
+        for k in 0..=200 {
+            let x = f64::from(k) * 0.25;
+            let _ = writeln!(csv, "{x},{}", height * (x / 2.0).sin());
+        }
+        let path = dir.path().join(name);
+        std::fs::write(&path, csv).unwrap();
+        names.push(path.to_str().unwrap().to_string());
+    }
+    let b = names.pop().unwrap();
+    let a = names.pop().unwrap();
+    (dir, a, b)
+}
+
+/// The `time_domain` field of `halfcar metrics --json` with `settings`.
+fn time_metrics_of(settings: &[String]) -> Value {
+    let mut args = vec!["metrics", "--json", "--dt", "0.005"];
+    for s in settings {
+        args.extend(["--set", s.as_str()]);
+    }
+    json(&args)["time_domain"].clone()
+}
+
+#[test]
+fn sweeps_vary_profile_files_and_road_sources_as_metrics_reads_them() {
+    let (_dir, a, b) = two_profiles();
+    // The file varies: the base needs none.
+    let rows = sweep_rows(&[
+        "--set",
+        "road.source=profile",
+        "--vary",
+        &format!("road.profileFile={a},{b}"),
+        "--time",
+        "--dt",
+        "0.005",
+    ]);
+    assert_eq!(rows.len(), 2);
+    for (row, file) in rows.iter().zip([&a, &b]) {
+        assert!(row["error"].is_null(), "{row}");
+        let expected = time_metrics_of(&[
+            "road.source=profile".into(),
+            format!("road.profileFile={file}"),
+        ]);
+        assert_eq!(row["time_domain"], expected, "{file}");
+    }
+    assert_ne!(rows[0]["time_domain"], rows[1]["time_domain"]);
+    // The source varies: the profile designs drive the base's file.
+    let rows = sweep_rows(&[
+        "--set",
+        &format!("road.profileFile={a}"),
+        "--vary",
+        "road.source=profile,bump",
+        "--time",
+        "--dt",
+        "0.005",
+    ]);
+    for (row, source) in rows.iter().zip(["profile", "bump"]) {
+        assert!(row["error"].is_null(), "{source}: {row}");
+        let expected = time_metrics_of(&[
+            format!("road.source={source}"),
+            format!("road.profileFile={a}"),
+        ]);
+        assert_eq!(row["time_domain"], expected, "{source}");
+    }
+    // A base with a profile road and no file at all is still refused up front.
+    let e = failure(&[
+        "sweep",
+        "--set",
+        "road.source=profile",
+        "--vary",
+        "front.damping=500,1000",
+    ]);
+    assert!(e.contains("needs road.profileFile"), "{e}");
+}
+
+#[test]
+fn a_range_whose_span_overflows_has_a_finite_middle_and_every_value_written() {
+    let rows = sweep_rows(&["--vary", "road.eventHeight=-1e308:1e308:3"]);
+    let values: Vec<f64> = rows
+        .iter()
+        .map(|r| r["parameters"]["road.eventHeight"].as_f64().unwrap())
+        .collect();
+    assert_eq!(values, [-1e308, 0.0, 1e308]);
+    // The ends break the model's bound: error rows, with their value written.
+    assert!(
+        rows[0]["error"]
+            .as_str()
+            .unwrap()
+            .contains("road.eventHeight")
+    );
+    let csv = stdout(&["sweep", "--vary", "road.eventHeight=-1e308:1e308:3"]);
+    let table = csv_rows(&csv);
+    let column = table[0]
+        .iter()
+        .position(|c| c == "road.eventHeight")
+        .unwrap();
+    for row in &table[1..] {
+        assert!(!row[column].is_empty(), "{row:?}");
+    }
+}
+
+#[test]
+fn a_time_domain_run_too_short_to_weight_is_refused_with_the_shortest_accepted() {
+    let e = failure(&["metrics", "--duration", "0", "--json"]);
+    assert!(e.contains("too short to weight"), "{e}");
+    assert!(
+        e.contains("the shortest run accepted is one step, a duration of 0.001 s"),
+        "{e}"
+    );
+    // One road period shorter than two steps, in a study: each design says why.
+    let rows = sweep_rows(&["--vary", "front.damping=500,1000", "--time", "--dt", "10"]);
+    for row in &rows {
+        let message = row["error"].as_str().unwrap();
+        assert!(message.contains("the step must be at most"), "{message}");
+    }
+    // One step is accepted.
+    let v = json(&["metrics", "--duration", "0.001", "--json"]);
+    assert!(
+        v["time_domain"]["weighted_acceleration_rms_m_s2"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+}
+
+/// The numbers of `text` that are a negative zero, as written.
+fn negative_zeros(text: &str) -> Vec<&str> {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '.' || c == '+' || c == '-'))
+        .filter(|w| {
+            w.parse::<f64>()
+                .is_ok_and(|x| x == 0.0 && x.is_sign_negative())
+        })
+        .collect()
+}
+
+#[test]
+fn no_document_writes_a_negative_zero() {
+    // The state-space matrices hold −0.0 products (a zero gain times a negative term).
+    for args in [
+        &["statespace"][..],
+        &["statespace", "--set", "control.law=skyhook"],
+        &["metrics", "--json", "--duration", "0.001"],
+    ] {
+        let text = stdout(args);
+        assert_eq!(negative_zeros(&text), Vec::<&str>::new(), "{args:?}");
+    }
+    // A varied value written -0, in the list of values and in its rows.
+    for format in ["--json", "--csv"] {
+        let study = stdout(&["sweep", format, "--vary", "road.eventHeight=-0,0.1"]);
+        assert_eq!(negative_zeros(&study), Vec::<&str>::new(), "{study}");
+    }
+}
+
+#[test]
+fn input_rows_on_the_step_grid_are_not_warned_about_and_numbers_are_short() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("grid.csv");
+    std::fs::write(&path, "time,body.verticalForce\n0.1,0\n0.2,100\n0.3,0\n").unwrap();
+    let path = path.to_str().unwrap();
+    let run = |dt: &str| {
+        let out = halfcar()
+            .args([
+                "simulate",
+                "--inputs",
+                path,
+                "--dt",
+                dt,
+                "--duration",
+                "0.5",
+            ])
+            .assert()
+            .success()
+            .get_output()
+            .clone();
+        String::from_utf8(out.stderr).unwrap()
+    };
+    let err = run("0.1");
+    assert!(!err.contains("closer than the step"), "{err}");
+    // Rows 0.1 s apart (0.09999999999999998 in binary) under a longer step: the warning
+    // writes both numbers short.
+    let err = run("0.15");
+    assert!(
+        err.contains("rows 0.1 s apart, closer than the step of 0.15 s"),
+        "{err}"
+    );
+    assert!(err.contains("Use --dt 0.1 or less"), "{err}");
+}
+
+#[test]
+fn a_byte_order_mark_before_a_csv_header_is_read_as_the_encoding_mark() {
+    let dir = tempfile::tempdir().unwrap();
+    // Profile files: without a header the mark sits before the first sample, which is
+    // kept (it was taken for a header, so the road lost its first 10 m).
+    let profile = dir.path().join("bom.csv");
+    std::fs::write(&profile, "\u{feff}0,0.005\n10,0\n20,0\n").unwrap();
+    let set = format!("road.profileFile={}", profile.display());
+    let v = json(&[
+        "road",
+        "--json",
+        "--set",
+        "road.source=profile",
+        "--set",
+        &set,
+    ]);
+    assert_eq!(v["length_m"].as_f64(), Some(20.0), "{v}");
+    // Input files: the header's first name is `time`, mark or not.
+    let inputs = dir.path().join("inputs.csv");
+    std::fs::write(
+        &inputs,
+        "\u{feff}time,body.verticalForce\n0,0\n0.01,100\n0.02,0\n",
+    )
+    .unwrap();
+    let inputs = inputs.to_str().unwrap();
+    let with_mark = stdout(&["simulate", "--inputs", inputs, "--duration", "0.05"]);
+    std::fs::write(inputs, "time,body.verticalForce\n0,0\n0.01,100\n0.02,0\n").unwrap();
+    let without = stdout(&["simulate", "--inputs", inputs, "--duration", "0.05"]);
+    assert_eq!(with_mark, without);
+}
+
+#[test]
+fn sweep_refuses_options_that_would_be_ignored_or_meaningless() {
+    let study = ["sweep", "--vary", "front.damping=500,1000"];
+    // The step and duration of a simulation that does not run.
+    for (option, value) in [("--dt", "0.01"), ("--duration", "2")] {
+        let e = failure(&with(&study, &[option, value]));
+        assert!(
+            e.contains(&format!("{option} sets the simulation that --time adds")),
+            "{e}"
+        );
+    }
+    assert!(
+        !sweep_rows(&["--vary", "front.damping=500,1000", "--time", "--dt", "0.01"]).is_empty()
+    );
+    // A front of frequency-domain metrics on a road without a spectrum.
+    let pareto = "weighted_acceleration_rms_m_s2,front_relative_tire_load";
+    let e = failure(&with(
+        &study,
+        &["--set", "road.source=bump", "--pareto", pareto],
+    ));
+    assert!(e.contains("only a random road"), "{e}");
+    assert!(e.contains("the road is bump"), "{e}");
+    // Time-domain metrics have a front on any road; a varied source may be random.
+    let rows = sweep_rows(&[
+        "--vary",
+        "front.damping=500,1000,2000",
+        "--set",
+        "road.source=bump",
+        "--time",
+        "--dt",
+        "0.005",
+        "--pareto",
+        "time_domain.weighted_acceleration_rms_m_s2,time_domain.front_relative_tire_load",
+    ]);
+    assert!(rows.iter().any(|r| r["pareto"] == true));
+    assert!(
+        !sweep_rows(&[
+            "--vary",
+            "road.source=bump,iso8608",
+            "--set",
+            "road.source=bump",
+            "--pareto",
+            pareto
+        ])
+        .is_empty()
+    );
+    // A listed value that is no number, refused up front as a bad range is.
+    let e = failure(&["sweep", "--vary", "front.damping=500,abc"]);
+    assert!(e.contains("`abc` is not a finite number"), "{e}");
+}
+
+/// The peak resident memory of `halfcar ARGS`, kB, from /proc while it runs.
+#[cfg(target_os = "linux")]
+fn peak_memory_kb(args: &[&str]) -> u64 {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let status = format!("/proc/{}/status", child.id());
+    let mut peak = 0;
+    while child.try_wait().unwrap().is_none() {
+        if let Ok(text) = std::fs::read_to_string(&status)
+            && let Some(kb) = text
+                .lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        {
+            peak = peak.max(kb);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    assert!(child.wait().unwrap().success());
+    peak
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn sweep_pareto_holds_the_objectives_not_the_rows() {
+    // 5000 designs: rows held in memory took about 11 kB each, 55 MB here.
+    let study = ["sweep", "--vary", "front.damping=300:3000:5000"];
+    let plain = peak_memory_kb(&study);
+    let pareto = peak_memory_kb(&with(
+        &study,
+        &[
+            "--pareto",
+            "weighted_acceleration_rms_m_s2,front_relative_tire_load",
+        ],
+    ));
+    assert!(
+        pareto < plain + 15_000,
+        "--pareto peaked at {pareto} kB, the same study without it at {plain} kB"
+    );
+}
