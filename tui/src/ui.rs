@@ -16,6 +16,7 @@ mod bindings;
 mod editor;
 mod fields;
 mod fit;
+mod form;
 mod frequency;
 mod help;
 mod io;

@@ -24,10 +24,32 @@ pub struct FrequencyView {
     pub shown: [bool; SIGNALS],
     /// The highlighted signal of the list.
     pub cursor: usize,
-    /// Which input drives the response: 0 the road (rear one wheelbase later), then
-    /// 1 + the index of one input of `InputKind::ALL` alone (front tyre, rear tyre, front
-    /// and rear actuator, body force, body moment).
-    pub input: usize,
+    /// What drives the responses drawn.
+    pub drive: Drive,
+}
+
+/// What drives the Frequency screen's responses: the road, or one input alone.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drive {
+    /// The road under both tyres (the rear one wheelbase later).
+    Road,
+    /// One input of `InputKind::ALL` alone (a tyre, an actuator, a body force or moment).
+    Single(InputKind),
+}
+
+impl Drive {
+    /// The next drive `i` gives: the road, then each input of `InputKind::ALL` in order,
+    /// then the road again.
+    pub fn next(self) -> Self {
+        let after = match self {
+            Drive::Road => 0,
+            Drive::Single(input) => input.index() + 1,
+        };
+        InputKind::ALL
+            .get(after)
+            .copied()
+            .map_or(Drive::Road, Drive::Single)
+    }
 }
 
 impl Default for FrequencyView {
@@ -36,20 +58,17 @@ impl Default for FrequencyView {
         Self {
             shown: first_four(),
             cursor: 0,
-            input: 0,
+            drive: Drive::Road,
         }
     }
 }
 
-/// The inputs `i` cycles through: the road, then each input of `InputKind::ALL` alone.
-pub const INPUTS: usize = 1 + InputKind::ALL.len();
-
 /// The input alone that drives the response (None: the road).
 pub fn single_input(app: &App) -> Option<InputKind> {
-    app.frequency
-        .input
-        .checked_sub(1)
-        .and_then(|i| InputKind::ALL.get(i).copied())
+    match app.frequency.drive {
+        Drive::Road => None,
+        Drive::Single(input) => Some(input),
+    }
 }
 
 /// Per what the responses are: the input's unit (in SI, as the responses are ratios of SI
@@ -262,7 +281,7 @@ impl View for Frequency {
             Action::Down => view.cursor = (view.cursor + 1) % n,
             Action::Up => view.cursor = (view.cursor + n - 1) % n,
             Action::Toggle => view.shown[view.cursor] = !view.shown[view.cursor],
-            Action::NextInput => view.input = (view.input + 1) % INPUTS,
+            Action::NextInput => view.drive = view.drive.next(),
             _ => return Outcome::Ignored,
         }
         Outcome::DONE

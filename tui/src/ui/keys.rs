@@ -4,7 +4,7 @@
 //! whenever its 1024-byte read buffer came back full, and then holds it until more bytes
 //! arrive: after a burst (3,000 pasted characters) Esc took no effect until the next key,
 //! which it then merged with (Esc and `q` read as Alt-q; Esc then F6 read as `1`, a screen
-//! switch; issue 10). Here a lone Esc is answered as soon as no further byte follows
+//! switch). Here a lone Esc is answered as soon as no further byte follows
 //! within [`ESC_TIMEOUT`], however long the burst before it, and an Esc followed by a byte
 //! that cannot continue a sequence is an Esc and that key, never one merged key.
 //!
@@ -377,8 +377,8 @@ mod tests {
         assert!(!keys(&long).iter().any(|(c, _)| *c == KeyCode::Char('1')));
     }
 
-    /// Issue 10: after a long burst a lone Esc was held until the next key, then merged
-    /// with it. Here it is the Esc key as soon as the input goes quiet, and Esc followed
+    /// After a long burst a lone Esc must not be held until the next key, nor merged
+    /// with it: it is the Esc key as soon as the input goes quiet, and Esc followed
     /// at once by another key is two keys.
     #[test]
     fn a_lone_esc_after_a_burst_is_answered_and_never_merged() {

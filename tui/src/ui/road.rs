@@ -8,7 +8,8 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 
 use super::bindings::{Action, Binding, FORM};
-use super::fields::{self, Form, FormKind, render_form, road_fields};
+use super::fields::{self, road_fields};
+use super::form::{Form, FormKind, render_form};
 use super::plot::{Axis, Mark, Plot, Series, draw_plots, range_or};
 use super::{App, Outcome, Screen, View};
 

@@ -207,9 +207,9 @@ fn a_bad_value_shows_its_reason_and_is_never_applied() {
     assert!(screen(&app, 80, 24).contains("1500"));
 }
 
-/// Issue 10: m_v = 1e308 kg then Enter froze the UI (the eigen-solver looped), m_d =
-/// 1e308 kg killed it (a panic in the SVD), ν_0 = 1e300 showed "RMS elevation NaN mm".
-/// Each is now refused while typing, with the range of the model named, and never applied.
+/// Values past the model's range would freeze the UI (m_v = 1e308 kg makes the
+/// eigen-solver loop), kill it (m_d = 1e308 kg panics in the SVD) or show NaN (ν_0 = 1e300
+/// gives "RMS elevation NaN mm"). Each is refused while typing, with the range of the model named, and never applied.
 #[test]
 fn values_that_overflow_the_model_are_refused_in_the_form() {
     // (screen, moves, typed, the value in SI as the message names it, the bound)
@@ -408,7 +408,7 @@ fn a_malformed_file_shows_line_and_column_and_keeps_the_values() {
     assert_eq!(app.params, before);
 }
 
-/// Issue 10: opening a TOML with `mass = 1e308` froze the UI; it is refused at its line.
+/// A TOML with `mass = 1e308` would freeze the UI's analysis: it is refused at its line.
 #[test]
 fn a_file_outside_the_model_limits_is_refused_and_keeps_the_values() {
     let dir = tempfile::tempdir().unwrap();
@@ -872,7 +872,7 @@ fn frequency_inputs_include_the_forces_with_their_units() {
         );
         keys(&mut app, "i");
     }
-    assert_eq!(app.frequency.input, 0);
+    assert_eq!(app.frequency.drive, frequency::Drive::Road);
     // Per newton of F_ad: y_v is in m/N, θ in rad/N.
     keys(&mut app, "iii");
     let text = screen(&app, 120, 40);
@@ -882,7 +882,7 @@ fn frequency_inputs_include_the_forces_with_their_units() {
         "{text}"
     );
     // Accelerations in the vocabulary's spelling of their SI unit, not the core's ASCII.
-    app.frequency.input = 0;
+    app.frequency.drive = frequency::Drive::Road;
     app.frequency.shown[Signal::BodyBounceAcceleration.index()] = true;
     let names: Vec<String> = frequency::plots(&app)[0]
         .1

@@ -8,7 +8,8 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
 use super::bindings::{Action, Binding, FORM};
-use super::fields::{self, Form, FormKind, render_form, vehicle_fields, vehicle_screen_fields};
+use super::fields::{self, vehicle_fields, vehicle_screen_fields};
+use super::form::{Form, FormKind, render_form};
 use super::ride::{control_name, judged, percent_change};
 use super::{App, Outcome, Screen, View};
 
