@@ -69,7 +69,10 @@ fn study(c: &mut Criterion) {
     app.screen = Screen::named("study").expect("the Study screen");
     let params = app.params.clone();
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("test backend");
-    assert!(app.study.start(&params), "the default study runs");
+    app.study
+        .start(&params)
+        .expect("the default study runs")
+        .spawn();
     app.study.wait();
     assert_eq!(app.study.results().len(), 625);
     c.bench_function("study 25x25 map redraw 120x40", |b| {
@@ -83,7 +86,9 @@ fn study(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("25x25 map computed and drawn 120x40", |b| {
         b.iter(|| {
-            app.study.start(black_box(&params));
+            if let Some(run) = app.study.start(black_box(&params)) {
+                run.spawn();
+            }
             app.study.wait();
             terminal.draw(|frame| app.render(frame)).expect("draw");
         });

@@ -27,6 +27,7 @@ mod ride;
 mod road;
 mod screen;
 pub mod study;
+mod test_hooks;
 mod theme;
 mod time;
 mod vehicle;
@@ -137,6 +138,11 @@ pub enum Msg {
         /// The results, or why the set cannot be analysed.
         result: Result<Box<Results>, String>,
     },
+    /// The Study screen's export ([`Effect::ExportStudy`]) ended.
+    StudyExported {
+        /// The files written, or why not.
+        result: Result<Vec<PathBuf>, String>,
+    },
     /// Files were written (or not).
     Written {
         /// What was written, for the status line.
@@ -165,6 +171,12 @@ pub enum Effect {
     /// Analyse a parameter set and answer [`Msg::Analysed`]. The event loop runs it on a
     /// thread of its own, so that keys (`q` above all) are answered while it runs.
     Analyse(Box<Analyse>),
+    /// Start the Study screen's run, which the view already shows as running: its
+    /// designs reach the view on each [`Msg::Tick`]. No answer.
+    Study(study::StudyRun),
+    /// Write the Study screen's export and answer [`Msg::StudyExported`]. The event loop
+    /// runs it on a thread of its own, as it does an analysis: a study's CSV takes seconds.
+    ExportStudy(Box<study::StudyExport>),
 }
 
 /// A parameter set to analyse and put in force.
@@ -643,6 +655,13 @@ impl App {
                 self.analysed(*request, result);
                 None
             }
+            Msg::StudyExported { result } => {
+                self.study.exported();
+                self.update(Msg::Written {
+                    what: "exported".into(),
+                    result,
+                })
+            }
             Msg::Written { what, result } => {
                 match result {
                     Ok(files) => {
@@ -655,10 +674,13 @@ impl App {
         }
     }
 
-    /// Whether the event loop must send [`Msg::Tick`]: while the modes are animated or a
-    /// study runs, and not otherwise, so that an idle UI sleeps.
+    /// Whether the event loop must send [`Msg::Tick`]: while the modes are animated, a
+    /// study runs or its export does (whose progress is drawn), and not otherwise, so that
+    /// an idle UI sleeps.
     pub fn ticking(&self) -> bool {
-        self.animation.is_some() || self.study.is_running()
+        self.animation.is_some()
+            || self.study.is_running()
+            || self.study.export_progress().is_some()
     }
 
     // Every key goes through the declaration (`bindings`), in the order the contexts take
@@ -858,6 +880,19 @@ impl App {
     }
 
     fn export(&mut self) -> Option<Effect> {
+        // A study's rows take seconds to write: its export runs off the UI thread.
+        if self.screen == study::SCREEN {
+            return match self.study.export(&self.export_dir, &self.params) {
+                Ok(export) => {
+                    self.info("exporting the study ...", StatusKind::Info);
+                    Some(Effect::ExportStudy(Box::new(export)))
+                }
+                Err(e) => {
+                    self.info(e, StatusKind::Error);
+                    None
+                }
+            };
+        }
         let slug = self.screen.slug();
         let mut files = Vec::new();
         if let Some(table) = self.table_csv() {
@@ -906,10 +941,7 @@ impl App {
         let area = frame.area();
         let theme = self.theme();
         if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
-            let text = format!(
-                "terminal too small (need {MIN_WIDTH}×{MIN_HEIGHT}, have {}×{})",
-                area.width, area.height
-            );
+            let text = too_small(area.width, area.height);
             let y = area.height / 2;
             frame.render_widget(
                 Paragraph::new(Line::styled(text, theme.error())).centered(),
@@ -1044,6 +1076,27 @@ impl App {
             spans.push(Span::styled(format!(" {}  ", hint.word), theme.dim()));
         }
         frame.render_widget(Line::from(spans), area);
+    }
+}
+
+/// What a terminal smaller than [`MIN_WIDTH`] × [`MIN_HEIGHT`] shows: the longest of the
+/// messages, from the whole sentence down to the size needed, that fits its `width`, so
+/// that what it says is never cut in the middle of a number.
+fn too_small(width: u16, height: u16) -> String {
+    let need = format!("{MIN_WIDTH}×{MIN_HEIGHT}");
+    let have = format!("{width}×{height}");
+    let messages = [
+        format!("terminal too small (need {need}, have {have})"),
+        format!("too small: need {need}, have {have}"),
+        format!("need {need}, have {have}"),
+        format!("need {need}"),
+        need,
+    ];
+    let room = usize::from(width);
+    match messages.iter().find(|m| m.chars().count() <= room) {
+        Some(message) => message.clone(),
+        // Narrower than the size itself: as much of it as fits, its cut marked.
+        None => fit::ellipsis(&messages[messages.len() - 1], room),
     }
 }
 

@@ -291,9 +291,9 @@ fn a_short_sweep_shows_no_progress() {
     assert_eq!(rows.lines().count(), 3);
 }
 
-/// Issue 10: after 3,000 typed or pasted characters, Esc (and Enter in the open-file
-/// prompt) took no effect until more keys arrived, and a later F6 switched screens. Now
-/// a field stops at its limit and says so, and every key is answered with no key after it.
+/// After 3,000 typed or pasted characters, Esc (and Enter in the open-file prompt) must
+/// take effect without more keys after them, and a later F6 must not switch screens: a
+/// field stops at its limit and says so, and every key is answered with no key after it.
 #[test]
 fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
     let dir = tempfile::tempdir().unwrap();
@@ -334,7 +334,7 @@ fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
     assert!(exit_status(&mut child, wait).success());
 }
 
-/// Issue 10, item 6: a panic inside the UI loop (the test key of HALFCAR_TEST_PANIC_KEY)
+/// A panic inside the UI loop (the test key of HALFCAR_TEST_PANIC_KEY)
 /// leaves the alternate screen, shows the cursor, turns raw mode off (stty, run after
 /// halfcar in the same terminal, sees canonical mode and echo) and prints the message.
 #[test]
@@ -380,9 +380,8 @@ fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
     }
 }
 
-/// Issue 10: an edit whose analysis is slow kept the UI thread busy, so `q` was not
-/// answered until it was done. The analysis runs on a thread of its own: `q` is answered
-/// while it runs. The set is near the UI's work budget (a semi-active skyhook car, and the
+/// An edit whose analysis is slow must not keep the UI thread busy: the analysis runs on
+/// a thread of its own, so `q` is answered while it runs. The set is near the UI's work budget (a semi-active skyhook car, and the
 /// passive one, over 1000 s of a 500-harmonic road); the test measures its analysis first.
 #[test]
 fn q_is_answered_while_a_slow_analysis_runs() {
@@ -500,7 +499,7 @@ fn esc_cancels_a_running_study_and_q_is_answered_while_one_runs() {
     assert!(answered < Duration::from_secs(2), "q took {answered:?}");
 }
 
-/// Issue 10: a panic of the analysis (the test mass of HALFCAR_TEST_PANIC_MASS) is caught
+/// A panic of the analysis (the test mass of HALFCAR_TEST_PANIC_MASS) is caught
 /// on its thread and reported on the status line with its message; the UI still answers
 /// keys, the set in force is the last good one, and the next good edit is analysed and
 /// applied by the same thread.
@@ -579,4 +578,61 @@ fn a_panic_of_a_study_is_reported_as_a_failure_and_the_ui_goes_on() {
     screen.wait_for("sprung mass", wait);
     press(&mut keys, b"q");
     assert!(exit_status(&mut child, wait).success());
+}
+
+/// The shipped binary holds no test hook: every `HALFCAR_TEST_` name, and every reading
+/// of the environment a hook needs, is in `ui/test_hooks.rs`, under the `test-hooks`
+/// feature (the dev-dependency of this crate on itself turns it on for the tests' binary),
+/// and the module's checks are empty without it.
+#[test]
+fn the_test_hooks_live_only_in_their_feature_gated_module() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = vec![root.clone()];
+    let mut sources = Vec::new();
+    while let Some(path) = files.pop() {
+        if path.is_dir() {
+            files.extend(std::fs::read_dir(&path).unwrap().map(|e| e.unwrap().path()));
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            sources.push(path);
+        }
+    }
+    let hooks = root.join("ui").join("test_hooks.rs");
+    for path in &sources {
+        let text = std::fs::read_to_string(path).unwrap();
+        if *path == hooks {
+            continue;
+        }
+        assert!(
+            !text.contains("HALFCAR_TEST_"),
+            "{} names a test hook's variable outside ui/test_hooks.rs",
+            path.display()
+        );
+    }
+    let text = std::fs::read_to_string(&hooks).unwrap();
+    // Each name of a variable is declared under the feature alone.
+    for name in ["HALFCAR_TEST_PANIC_KEY\";", "HALFCAR_TEST_PANIC_MASS\";"] {
+        let at = text.find(name).unwrap_or_else(|| panic!("{name} declared"));
+        let declaration = &text[..at];
+        let line_before = declaration.lines().rev().nth(1).unwrap_or_default();
+        assert_eq!(line_before, "#[cfg(feature = \"test-hooks\")]", "{name}");
+    }
+    // The environment is read only in the feature's branch of `from_env`.
+    let reads: Vec<usize> = text
+        .match_indices("std::env::var")
+        .map(|(i, _)| i)
+        .collect();
+    let branch = text
+        .find("#[cfg(feature = \"test-hooks\")]\n        {")
+        .expect("the feature's branch of from_env");
+    let end = text[branch..].find("\n        }\n").unwrap() + branch;
+    assert!(!reads.is_empty() && reads.iter().all(|i| (branch..end).contains(i)));
+    // Both checks are compiled only with the hooks.
+    for check in ["pub fn check_key", "pub fn check_mass"] {
+        let body = &text[text.find(check).unwrap()..];
+        let body = &body[..body.find("\n    }\n").unwrap()];
+        assert!(
+            body.contains("#[cfg(any(test, feature = \"test-hooks\"))]\n        assert!"),
+            "{check} panics without the feature: {body}"
+        );
+    }
 }

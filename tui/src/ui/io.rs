@@ -13,12 +13,13 @@ use std::time::{Duration, Instant};
 
 use ratatui::Terminal;
 use ratatui::crossterm::cursor::Show;
-use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture, Event, KeyCode};
+use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture, Event};
 use ratatui::crossterm::execute;
 use ratatui::crossterm::terminal::{EnterAlternateScreen, enable_raw_mode};
 use ratatui::layout::Rect;
 
 use super::keys::{self, Decoder};
+use super::test_hooks::Hooks;
 use super::{Ansi16Backend, App, Effect, Msg, Results, study};
 use crate::load;
 
@@ -28,25 +29,6 @@ const FRAME: Duration = Duration::from_millis(80);
 /// How often an idle UI looks whether the terminal was resized (the keys are read here,
 /// not by crossterm, so no SIGWINCH event arrives; drawing also picks up a new size).
 const RESIZE_CHECK: Duration = Duration::from_millis(100);
-
-/// The environment variable of the test of the panic path (`tui/tests/pty.rs`): when it
-/// holds a character, that key makes the UI loop panic, so that the test can see the
-/// terminal restored and the message printed. Nobody sets it in use.
-pub const TEST_PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
-
-/// The environment variable of the test of the analysis thread's panic path
-/// (`tui/tests/pty.rs`): when it holds a sprung mass in kg, the analysis of a set with
-/// exactly that body mass panics, so that the test can see the panic reported on the status
-/// line and the UI go on; so does the hand-over of a study's design of that mass, which
-/// the Study screen then reports as failed. No input is known that makes the analysis or a
-/// study panic, so without it the paths could not be exercised. It is read once, when the
-/// UI starts, and it takes an exact number in an environment variable nobody sets in use:
-/// it cannot be triggered by accident, and costs one comparison per analysis or design
-/// otherwise.
-pub const TEST_PANIC_MASS: &str = "HALFCAR_TEST_PANIC_MASS";
-
-/// The panic message of the [`TEST_PANIC_MASS`] hook.
-const TEST_PANIC_MESSAGE: &str = "HALFCAR_TEST_PANIC_MASS: test panic";
 
 /// Carries out `effect` and returns the message that reports it (None for Quit, which the
 /// event loop handles itself).
@@ -64,6 +46,13 @@ pub fn perform(effect: Effect) -> Option<Msg> {
             });
             Some(Msg::Opened { path, result })
         }
+        Effect::Study(run) => {
+            run.spawn();
+            None
+        }
+        Effect::ExportStudy(export) => Some(Msg::StudyExported {
+            result: export.write(),
+        }),
         Effect::LoadProfile(params) => {
             let result = load::profile(&params);
             Some(Msg::ProfileLoaded { params, result })
@@ -100,7 +89,7 @@ fn init() -> io::Result<Screen> {
         // whose panics reach the study's thread.
         if matches!(
             std::thread::current().name(),
-            Some(ANALYSIS_THREAD | study::STUDY_THREAD)
+            Some(ANALYSIS_THREAD | EXPORT_THREAD | study::STUDY_THREAD)
         ) || rayon::current_thread_index().is_some()
         {
             return;
@@ -126,12 +115,13 @@ pub fn run(app: &mut App) -> io::Result<()> {
             return Err(e);
         }
     };
-    app.study.set_test_panic_mass(test_panic_mass());
+    let hooks = Hooks::from_env();
+    app.study.set_hooks(hooks);
     let mouse = app.options.mouse;
     if mouse {
         execute!(io::stdout(), EnableMouseCapture)?;
     }
-    let result = event_loop(app, &mut terminal);
+    let result = event_loop(app, &mut terminal, hooks);
     if mouse {
         let _ = execute!(io::stdout(), DisableMouseCapture);
     }
@@ -150,11 +140,13 @@ enum Incoming {
 /// The name of the thread that runs [`Effect::Analyse`].
 const ANALYSIS_THREAD: &str = "analysis";
 
+/// The name of the thread that runs [`Effect::ExportStudy`].
+const EXPORT_THREAD: &str = "export";
+
 /// Runs the analyses the app asks for, one after the other, on a thread of their own, and
 /// sends each answer to the event loop. A panic inside one is the answer's error.
-fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
+fn spawn_analyst(send: mpsc::Sender<Incoming>, hooks: Hooks) -> mpsc::Sender<Effect> {
     let (ask, requests) = mpsc::channel::<Effect>();
-    let panic_mass = test_panic_mass();
     std::thread::Builder::new()
         .name(ANALYSIS_THREAD.into())
         .spawn(move || {
@@ -163,7 +155,7 @@ fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
                     continue;
                 };
                 if send
-                    .send(Incoming::Reply(analyse_caught(request, panic_mass)))
+                    .send(Incoming::Reply(analyse_caught(request, hooks)))
                     .is_err()
                 {
                     break;
@@ -174,24 +166,13 @@ fn spawn_analyst(send: mpsc::Sender<Incoming>) -> mpsc::Sender<Effect> {
     ask
 }
 
-/// The sprung mass of the [`TEST_PANIC_MASS`] hook, if the variable holds a finite number.
-fn test_panic_mass() -> Option<f64> {
-    std::env::var(TEST_PANIC_MASS)
-        .ok()
-        .and_then(|text| text.trim().parse::<f64>().ok())
-        .filter(|mass| mass.is_finite())
-}
-
 /// Analyses `request`, turning a panic into the [`Msg::Analysed`] error that names its
-/// message, so that the UI keeps the set in force and goes on. `panic_mass` is the
-/// [`TEST_PANIC_MASS`] hook: a set with exactly that body mass panics.
-fn analyse_caught(request: Box<super::Analyse>, panic_mass: Option<f64>) -> Msg {
+/// message, so that the UI keeps the set in force and goes on. `hooks` are the tests'
+/// (none in the shipped binary).
+fn analyse_caught(request: Box<super::Analyse>, hooks: Hooks) -> Msg {
     let asked = request.clone();
     let analysis = std::panic::catch_unwind(move || {
-        assert!(
-            panic_mass != Some(request.params.vehicle.body_mass),
-            "{TEST_PANIC_MESSAGE}"
-        );
+        hooks.check_mass(request.params.vehicle.body_mass);
         let result = Results::compute(&request.params, request.profile.clone()).map(Box::new);
         Msg::Analysed { request, result }
     });
@@ -231,16 +212,13 @@ fn spawn_reader(send: mpsc::Sender<Incoming>) -> io::Result<()> {
     Ok(())
 }
 
-fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
+fn event_loop(app: &mut App, terminal: &mut Screen, hooks: Hooks) -> io::Result<()> {
     let (send, input) = mpsc::channel();
     spawn_reader(send.clone())?;
-    let analyst = spawn_analyst(send);
+    let analyst = spawn_analyst(send.clone(), hooks);
     let mut replies: VecDeque<Msg> = VecDeque::new();
     let mut decoder = Decoder::default();
     let mut events: VecDeque<Event> = VecDeque::new();
-    let panic_key = std::env::var(TEST_PANIC_KEY)
-        .ok()
-        .and_then(|k| k.chars().next());
     let mut size = terminal.size()?;
     loop {
         // The timer runs while the app asks for it (an animation, a running study).
@@ -254,10 +232,7 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
             if let Some(event) = events.pop_front() {
                 match event {
                     Event::Key(key) => {
-                        assert!(
-                            !panic_key.is_some_and(|c| key.code == KeyCode::Char(c)),
-                            "{TEST_PANIC_KEY}: the test of the panic path pressed its key"
-                        );
+                        hooks.check_key(key.code);
                         break Msg::Key(key);
                     }
                     Event::Mouse(mouse) => {
@@ -308,6 +283,29 @@ fn event_loop(app: &mut App, terminal: &mut Screen) -> io::Result<()> {
                         return Err(io::Error::other("the analysis thread has stopped"));
                     }
                 }
+                Effect::ExportStudy(export) => {
+                    // Off the UI thread too; the view shows the rows written meanwhile.
+                    let send = send.clone();
+                    let started = std::thread::Builder::new()
+                        .name(EXPORT_THREAD.into())
+                        .spawn(move || {
+                            // A panic is the export's failure, so that the view stops
+                            // waiting for it.
+                            let result = std::panic::catch_unwind(move || export.write())
+                                .unwrap_or_else(|panic| {
+                                    Err(format!(
+                                        "the export failed: {}",
+                                        study::panic_message(panic.as_ref())
+                                    ))
+                                });
+                            let _ = send.send(Incoming::Reply(Msg::StudyExported { result }));
+                        });
+                    if let Err(e) = started {
+                        next = app.update(Msg::StudyExported {
+                            result: Err(format!("cannot start the export's thread: {e}")),
+                        });
+                    }
+                }
                 other => {
                     if let Some(reply) = perform(other) {
                         next = app.update(reply);
@@ -342,7 +340,7 @@ mod tests {
         let Msg::Analysed {
             request: asked,
             result,
-        } = analyse_caught(request(params.clone()), Some(mass))
+        } = analyse_caught(request(params.clone()), Hooks::panicking_at_mass(mass))
         else {
             panic!("not an analysis answer");
         };
@@ -350,8 +348,16 @@ mod tests {
         let Err(error) = result else {
             panic!("the panic is not an error");
         };
-        assert_eq!(error, format!("the analysis failed: {TEST_PANIC_MESSAGE}"));
-        let Msg::Analysed { result, .. } = analyse_caught(request(params), Some(mass + 1.0)) else {
+        assert_eq!(
+            error,
+            format!(
+                "the analysis failed: {}",
+                super::super::test_hooks::PANIC_MASS_MESSAGE
+            )
+        );
+        let Msg::Analysed { result, .. } =
+            analyse_caught(request(params), Hooks::panicking_at_mass(mass + 1.0))
+        else {
             panic!("not an analysis answer");
         };
         assert!(result.is_ok(), "{:?}", result.err());

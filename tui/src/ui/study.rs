@@ -15,8 +15,10 @@
 //! path, and keeps the event loop ticking while a study runs (`App::ticking`).
 
 mod draw;
+mod export;
 mod form;
 mod heatmap;
+mod held;
 mod worker;
 
 #[cfg(test)]
@@ -26,14 +28,18 @@ use halfcar_core::Parameters;
 use halfcar_core::metrics::RideMetrics;
 use halfcar_core::params::{RoadSource, Value};
 use halfcar_core::sweep::{DesignResult, Level, Profiles, Sweep, SweepOptions};
-use halfcar_core::vocabulary::RideRow;
+use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
 use ratatui::Frame;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, MouseButton, MouseEvent, MouseEventKind};
 use ratatui::layout::Rect;
 
-pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, numeric_keys};
+pub use export::{ExportProgress, StudyExport};
+pub use form::{DEFAULT_COUNT, Field, Form, KeyRange, MAX_STUDY_DESIGNS, numeric_keys};
 pub use heatmap::HeatMap;
-pub use worker::{Ended, STUDY_THREAD, Worker, panic_message};
+pub use held::{Designs, ParetoFront};
+pub use worker::{Ended, STUDY_THREAD, StudyRun, Worker, panic_message};
+
+use super::test_hooks::Hooks;
 
 use super::bindings::{self, Action, Binding, Hint, Key, TYPING, hint};
 use super::screen::footer;
@@ -50,6 +56,8 @@ pub enum StudyAction {
     Adopt(Box<Parameters>),
     /// Put these parameters back in force (`u`: the design before the last adoption).
     Undo(Box<Parameters>),
+    /// Start this run (`g`, or Enter in the form): the host hands it to the event loop.
+    Run(StudyRun),
 }
 
 /// Which chart the body shows for two keys.
@@ -78,7 +86,9 @@ pub struct StudyView {
     /// Its options (whether the time response is simulated).
     options: SweepOptions,
     /// Its results so far, in design order (a prefix of the study).
-    results: Vec<DesignResult>,
+    results: Designs,
+    /// The Pareto front of comfort against road holding of the results so far.
+    front: ParetoFront,
     /// The run, while it goes on and after it ended (for how it ended).
     worker: Option<Worker>,
     /// Progress and end of the run as last seen: what a clone shows.
@@ -90,8 +100,10 @@ pub struct StudyView {
     undo: Vec<Parameters>,
     /// A one-line note: why a run did not start, what `u` did.
     pub status: Option<String>,
-    /// The test hook of a run's panic (`panic_mass` of [`Worker::start`]); None in use.
-    test_panic_mass: Option<f64>,
+    /// The tests' hooks of a run's panic (none in the shipped binary).
+    hooks: Hooks,
+    /// The export running in the background, while it does.
+    export: Option<ExportProgress>,
 }
 
 impl StudyView {
@@ -105,22 +117,22 @@ impl StudyView {
             cursor: (0, 0),
             sweep: None,
             options: SweepOptions::default(),
-            results: Vec::new(),
+            results: Designs::default(),
+            front: ParetoFront::default(),
             worker: None,
             last_progress: None,
             last_ended: None,
             profiles: Profiles::new(),
             undo: Vec::new(),
             status: None,
-            test_panic_mass: None,
+            hooks: Hooks::default(),
+            export: None,
         }
     }
 
-    /// Sets the test hook of a run's panic: the hand-over of a design with exactly this
-    /// sprung mass panics (`HALFCAR_TEST_PANIC_MASS`, which `ui::io` reads; nobody sets it
-    /// in use).
-    pub fn set_test_panic_mass(&mut self, mass: Option<f64>) {
-        self.test_panic_mass = mass;
+    /// Sets the tests' hooks that make a run panic (none in the shipped binary).
+    pub fn set_hooks(&mut self, hooks: Hooks) {
+        self.hooks = hooks;
     }
 
     /// The samples of profile roads the base may drive, by `road.profileFile` value (the
@@ -129,19 +141,21 @@ impl StudyView {
         self.profiles = profiles;
     }
 
-    /// Starts the form's study around `params`, cancelling a running one. Returns false
-    /// (with the reason in [`StudyView::status`]) when the form is not valid.
-    pub fn start(&mut self, params: &Parameters) -> bool {
+    /// Sets up the form's study around `params`, cancelling a running one, and returns
+    /// its run for the host to start ([`StudyRun::spawn`], which the event loop does for
+    /// `Effect::Study`): from then on the view shows it as running. None (with the reason
+    /// in [`StudyView::status`]) when the form is not valid.
+    pub fn start(&mut self, params: &Parameters) -> Option<StudyRun> {
         self.form.validate();
         if let Some(reason) = self.form.error() {
             self.status = Some(reason.to_string());
-            return false;
+            return None;
         }
         let sweep = match self.form.sweep(params) {
             Ok(s) => s,
             Err(e) => {
                 self.status = Some(e.to_string());
-                return false;
+                return None;
             }
         };
         if let Some(old) = &self.worker {
@@ -164,18 +178,30 @@ impl StudyView {
             self.cursor.0.min(counts.0 - 1),
             self.cursor.1.min(counts.1 - 1),
         ));
-        self.results.clear();
+        self.results = Designs::default();
+        self.front = ParetoFront::default();
         self.last_progress = None;
         self.last_ended = None;
-        self.worker = Some(Worker::start(
+        let (worker, run) = Worker::new(
             sweep.clone(),
             self.profiles.clone(),
             self.options.clone(),
-            self.test_panic_mass,
-        ));
+            self.hooks,
+        );
+        self.worker = Some(worker);
         self.sweep = Some(sweep);
         self.status = None;
-        true
+        Some(run)
+    }
+
+    /// Files a batch of results: held, and on the Pareto front where they belong.
+    fn take(&mut self, batch: Vec<DesignResult>) {
+        for result in &batch {
+            if let Some(point) = pareto_point(result) {
+                self.front.insert(result.index, point);
+            }
+        }
+        self.results.extend(batch);
     }
 
     /// Takes the results that arrived; call on every tick (`App` does on each `Msg::Tick`,
@@ -187,7 +213,7 @@ impl StudyView {
         let was_running = worker.ended().is_none();
         let new = worker.poll();
         let changed = !new.is_empty() || (was_running && worker.ended().is_some());
-        self.results.extend(new);
+        self.take(new);
         self.last_progress = self.progress();
         self.last_ended = self.ended();
         changed
@@ -197,7 +223,7 @@ impl StudyView {
     pub fn wait(&mut self) {
         if let Some(worker) = &mut self.worker {
             let rest = worker.wait();
-            self.results.extend(rest);
+            self.take(rest);
         }
         self.last_progress = self.progress();
         self.last_ended = self.ended();
@@ -237,8 +263,19 @@ impl StudyView {
     }
 
     /// The results so far, in design order.
-    pub fn results(&self) -> &[DesignResult] {
+    pub fn results(&self) -> &Designs {
         &self.results
+    }
+
+    /// Whether `design` is on the Pareto front of comfort against road holding among the
+    /// results so far.
+    pub fn on_pareto_front(&self, design: &DesignResult) -> bool {
+        pareto_point(design).is_some_and(|p| self.front.contains(design.index, p))
+    }
+
+    /// The Pareto front of comfort against road holding of the results so far.
+    pub fn pareto_front(&self) -> &ParetoFront {
+        &self.front
     }
 
     /// Whether the results held are of two keys (a map) rather than one (curves).
@@ -258,31 +295,37 @@ impl StudyView {
         self.results.get(self.cursor.0 * n2 + self.cursor.1)
     }
 
-    /// The map's cells: the mapped metric of each design of a two-key study (in its
-    /// display unit), `[first * rows + second]`, None where a design is not done or has no
-    /// finite value. For one key, the points of its curve.
-    pub fn map_values(&self) -> Vec<Option<f64>> {
-        let Some(sweep) = &self.sweep else {
-            return Vec::new();
-        };
-        let row = self.form.metric_row();
-        (0..sweep.len())
-            .map(|i| self.results.get(i).and_then(|r| shown(row, r)))
-            .collect()
+    /// A cell of the map: the mapped metric of design `index` (`first * rows + second`) in
+    /// its display unit, None where the design is not done or has no finite value. For one
+    /// key, a point of its curve.
+    pub fn map_value(&self, index: usize) -> Option<f64> {
+        self.results
+            .get(index)
+            .and_then(|r| shown(self.form.metric_row(), r))
     }
 
-    /// Whether each design breaks the limit (indexed as [`StudyView::map_values`]).
-    pub fn map_breaks(&self) -> Vec<bool> {
-        let Some(sweep) = &self.sweep else {
-            return Vec::new();
-        };
-        let (row, limit) = (self.form.limit_row(), self.form.limit());
-        (0..sweep.len())
-            .map(|i| {
-                let value = self.results.get(i).and_then(|r| shown(row, r));
-                value.zip(limit).is_some_and(|(v, l)| v > l)
-            })
-            .collect()
+    /// A cell of the map and whether its design breaks the limit, when it has a value.
+    pub fn map_cell(&self, index: usize) -> Option<(f64, bool)> {
+        let design = self.results.get(index)?;
+        let value = shown(self.form.metric_row(), design)?;
+        let broken = shown(self.form.limit_row(), design)
+            .zip(self.form.limit())
+            .is_some_and(|(v, l)| v > l);
+        Some((value, broken))
+    }
+
+    /// The smallest and largest value of the map's cells, when one has a value: a pass
+    /// over the results held, with nothing allocated.
+    pub fn map_bounds(&self) -> Option<(f64, f64)> {
+        let row = self.form.metric_row();
+        let (lo, hi) = self
+            .results
+            .iter()
+            .filter_map(|r| shown(row, r))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        (lo <= hi).then_some((lo, hi))
     }
 
     /// Answers an action of [`BINDINGS`] (or of [`FORM_BINDINGS`] while the form is open;
@@ -290,11 +333,9 @@ impl StudyView {
     /// (the base of a new study, the design `u` returns to).
     pub fn act(&mut self, action: Action, typed: Option<char>, params: &Parameters) -> StudyAction {
         if let Some(field) = self.editing {
-            return if self.form_action(field, action, typed, params) {
-                StudyAction::None
-            } else {
-                StudyAction::Unhandled
-            };
+            return self
+                .form_action(field, action, typed, params)
+                .unwrap_or(StudyAction::Unhandled);
         }
         let counts = self.sweep.as_ref().map_or((1, 1), level_counts);
         match action {
@@ -312,7 +353,9 @@ impl StudyView {
             }
             Action::OpenForm => self.editing = Some(Field::FirstKey),
             Action::Run => {
-                self.start(params);
+                if let Some(run) = self.start(params) {
+                    return StudyAction::Run(run);
+                }
             }
             // One key has curves only: nothing to switch.
             Action::SwitchChart if !self.is_map() => {}
@@ -369,21 +412,22 @@ impl StudyView {
         }
     }
 
-    /// An action of the open form; false when it is not one of [`FORM_BINDINGS`].
+    /// An action of the open form; None when it is not one of [`FORM_BINDINGS`].
     fn form_action(
         &mut self,
         field: Field,
         action: Action,
         typed: Option<char>,
         params: &Parameters,
-    ) -> bool {
+    ) -> Option<StudyAction> {
         let at = Field::ALL.iter().position(|f| *f == field).unwrap_or(0);
         match action {
             Action::Cancel => self.editing = None,
             Action::Confirm => {
                 // A form that does not run stays open, its reason shown.
-                if self.start(params) {
+                if let Some(run) = self.start(params) {
                     self.editing = None;
+                    return Some(StudyAction::Run(run));
                 }
             }
             Action::Up => self.editing = Some(Field::ALL[at.saturating_sub(1)]),
@@ -413,9 +457,9 @@ impl StudyView {
                 }
                 self.form.validate();
             }
-            _ => return false,
+            _ => return None,
         }
-        true
+        Some(StudyAction::None)
     }
 
     fn adopt(&mut self) -> StudyAction {
@@ -452,7 +496,65 @@ impl StudyView {
     /// The study as the CSV of `halfcar sweep --csv` (what `e` exports), once one ran.
     pub fn csv(&self) -> Option<String> {
         let sweep = self.sweep.as_ref()?;
-        Some(crate::sweep::csv(sweep, &self.options, &self.results))
+        let mut out = Vec::new();
+        let rows = std::sync::atomic::AtomicUsize::new(0);
+        // Writing into memory cannot fail.
+        export::write_table(&mut out, sweep, &self.options, &self.results, &rows).ok()?;
+        Some(String::from_utf8_lossy(&out).into_owned())
+    }
+
+    /// The export of `e` into `dir`: the study's CSV, the heat map's grid while the map is
+    /// shown, and the charts shown; the view shows its progress from now until
+    /// [`StudyView::exported`]. Refused (with the reason) before a study ran and while
+    /// another export runs.
+    pub fn export(
+        &mut self,
+        dir: &std::path::Path,
+        params: &Parameters,
+    ) -> Result<StudyExport, String> {
+        let Some(sweep) = &self.sweep else {
+            return Err("nothing to export on Study yet: g runs the study".into());
+        };
+        if let Some(export) = &self.export {
+            let (written, total) = export.rows();
+            return Err(format!(
+                "an export is running ({written} of {total} rows): e again once it is done"
+            ));
+        }
+        let stem = |name: &str| dir.join(format!("halfcar-study{name}"));
+        let map = (self.is_map() && self.view == View::Map)
+            .then(|| (stem("-map.csv"), self.form.metric_row()));
+        let mut charts = Vec::new();
+        // The heat map is its own file; the other charts are plotted.
+        if map.is_none() {
+            for (name, plot) in self.plots(params) {
+                charts.push((stem(&format!("-{name}.csv")), super::plot::to_csv(&plot)));
+                charts.push((
+                    stem(&format!("-{name}.svg")),
+                    super::plot::to_svg(&plot, 900, 560)?,
+                ));
+            }
+        }
+        let export = StudyExport::new(
+            sweep.clone(),
+            self.options.clone(),
+            self.results.clone(),
+            stem(".csv"),
+            map,
+            charts,
+        );
+        self.export = Some(export.progress());
+        Ok(export)
+    }
+
+    /// The export of [`StudyView::export`] has ended (written or failed).
+    pub fn exported(&mut self) {
+        self.export = None;
+    }
+
+    /// Rows of the running export written so far, and rows to write.
+    pub fn export_progress(&self) -> Option<(usize, usize)> {
+        self.export.as_ref().map(ExportProgress::rows)
     }
 
     /// The charts shown, each with the name of its exported file (`params`, those in
@@ -472,13 +574,15 @@ impl Clone for StudyView {
             sweep: self.sweep.clone(),
             options: self.options.clone(),
             results: self.results.clone(),
+            front: self.front.clone(),
             worker: None,
             last_progress: self.progress(),
             last_ended: self.ended(),
             profiles: self.profiles.clone(),
             undo: self.undo.clone(),
             status: self.status.clone(),
-            test_panic_mass: self.test_panic_mass,
+            hooks: self.hooks,
+            export: self.export.clone(),
         }
     }
 }
@@ -490,6 +594,24 @@ fn level_counts(sweep: &Sweep) -> (usize, usize) {
         varied[0].levels.len(),
         varied.get(1).map_or(1, |v| v.levels.len()),
     )
+}
+
+/// The metrics of the Pareto chart: comfort against road holding.
+const PARETO_X: &str = "weighted_acceleration_rms_m_s2";
+const PARETO_Y: &str = "front_relative_tire_load";
+
+/// The rows of the Pareto chart's metrics.
+fn pareto_rows() -> (&'static RideRow, &'static RideRow) {
+    (
+        &RIDE_ROWS[form::metric_index(PARETO_X)],
+        &RIDE_ROWS[form::metric_index(PARETO_Y)],
+    )
+}
+
+/// A design's point on the Pareto chart, when it has both metrics.
+fn pareto_point(result: &DesignResult) -> Option<(f64, f64)> {
+    let (x, y) = pareto_rows();
+    shown(x, result).zip(shown(y, result))
 }
 
 /// The ride metrics of a design: the spectral ones on a random road, else those of the
@@ -525,17 +647,14 @@ fn current_cell(sweep: &Sweep, params: &Parameters) -> Option<(usize, usize)> {
         let Ok(Value::Real(x)) = params.get(vary.key) else {
             return None;
         };
-        let values: Vec<f64> = vary.levels.iter().map(level_value).collect();
-        let (lo, hi) = values
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(*v), hi.max(*v))
-            });
+        let values = || vary.levels.iter().map(level_value);
+        let (lo, hi) = values().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
         if !(lo..=hi).contains(&x) {
             return None;
         }
-        values
-            .iter()
+        values()
             .enumerate()
             .min_by(|a, b| (a.1 - x).abs().total_cmp(&(b.1 - x).abs()))
             .map(|(i, _)| i)
@@ -735,6 +854,7 @@ fn study_action(app: &mut App, action: Action, typed: Option<char>) -> Outcome {
         StudyAction::None => None,
         StudyAction::Adopt(design) => app.apply_study(*design, StudyStep::Adopt),
         StudyAction::Undo(design) => app.apply_study(*design, StudyStep::Undo),
+        StudyAction::Run(run) => Some(Effect::Study(run)),
     };
     Outcome::Consumed(effect)
 }

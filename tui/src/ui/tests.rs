@@ -159,6 +159,25 @@ fn ascii_charts_and_help_and_small_terminal() {
     assert!(screen(&app, 100, 12).contains("have 100×12"));
 }
 
+/// A terminal too small for the UI says what it needs in the room it has: the longest
+/// message that fits its width, never one cut inside a number.
+#[test]
+fn a_tiny_terminal_is_told_the_size_it_needs_in_the_room_it_has() {
+    let app = app();
+    for (width, height, expected) in [
+        (20, 10, "need 80×24"),
+        (30, 10, "need 80×24, have 30×10"),
+        (40, 10, "too small: need 80×24, have 40×10"),
+        (10, 10, "need 80×24"),
+        (9, 3, "80×24"),
+        (5, 1, "80×24"),
+        (4, 1, "80×…"),
+    ] {
+        let text = screen(&app, width, height);
+        assert_eq!(text.trim(), expected, "at {width}×{height}");
+    }
+}
+
 #[test]
 fn tabs_switch_screens_and_q_quits() {
     let mut app = app();
@@ -1762,7 +1781,7 @@ fn esc_cancels_a_running_study_and_q_quits_while_it_runs() {
 }
 
 #[test]
-fn e_on_the_study_screen_writes_the_study_csv_and_its_charts() {
+fn e_on_the_study_screen_writes_the_study_csv_and_the_chart_shown() {
     let dir = tempfile::tempdir().unwrap();
     let mut app = study_app();
     app.export_dir = dir.path().to_path_buf();
@@ -1774,18 +1793,100 @@ fn e_on_the_study_screen_writes_the_study_csv_and_its_charts() {
     app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
     keys(&mut app, "g");
     tick_until_the_study_ends(&mut app);
+    // The heat map is shown: its grid is written, not the Pareto chart.
     keys(&mut app, "e");
     let (text, kind) = app.status.clone().unwrap();
     assert_eq!(kind, StatusKind::Ok, "{text}");
     assert!(
-        text.contains("halfcar-study.csv, halfcar-study-pareto.{csv,svg}"),
+        text.contains("halfcar-study.csv, halfcar-study-map.csv"),
         "{text}"
     );
+    assert!(!dir.path().join("halfcar-study-pareto.svg").exists());
     let csv = std::fs::read_to_string(dir.path().join("halfcar-study.csv")).unwrap();
     assert_eq!(csv, app.study.csv().unwrap());
     assert_eq!(csv.lines().count(), 1 + 20);
+    // The grid: the first key's 5 values across, a row for each of the second key's 4,
+    // every cell the mapped metric as the map shows it.
+    let map = std::fs::read_to_string(dir.path().join("halfcar-study-map.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = map.lines().map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 1 + 4, "{map}");
+    assert!(
+        rows[0][0].starts_with("rear.damping \\ front.damping = "),
+        "{map}"
+    );
+    assert_eq!(rows[0][1..], ["500", "1000", "1500", "2000", "2500"]);
+    for (row, cells) in rows[1..].iter().enumerate() {
+        assert_eq!(cells.len(), 1 + 5);
+        for (column, cell) in cells[1..].iter().enumerate() {
+            let value: f64 = cell.parse().unwrap();
+            assert_eq!(Some(value), app.study.map_value(column * 4 + row), "{map}");
+        }
+    }
+    // The Pareto chart shown: it is written.
+    keys(&mut app, "pe");
+    let (text, _) = app.status.clone().unwrap();
+    assert!(
+        text.contains("halfcar-study.csv, halfcar-study-pareto.{csv,svg}"),
+        "{text}"
+    );
     let svg = std::fs::read_to_string(dir.path().join("halfcar-study-pareto.svg")).unwrap();
     assert!(svg.starts_with("<svg"));
+}
+
+/// `e` on the Study screen writes nothing on the UI thread: the update hands the event
+/// loop an effect to run on a thread of its own, and until its answer arrives the screen
+/// shows the rows written and keys are answered; the answer puts the files in the status.
+#[test]
+fn the_study_export_runs_off_the_ui_thread_and_keys_are_answered_meanwhile() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut app = study_app();
+    app.export_dir = dir.path().to_path_buf();
+    app.study.form.first.text = "500:2500:5".into();
+    app.study.form.second.as_mut().unwrap().text = "500:2500:4".into();
+    keys(&mut app, "g");
+    tick_until_the_study_ends(&mut app);
+    assert!(!app.ticking());
+    let Some(Effect::ExportStudy(export)) =
+        app.update(Msg::Key(KeyEvent::from(KeyCode::Char('e'))))
+    else {
+        panic!("no background export");
+    };
+    assert!(
+        !dir.path().join("halfcar-study.csv").exists(),
+        "written by update"
+    );
+    assert!(
+        app.ticking(),
+        "the progress is redrawn while the export runs"
+    );
+    assert!(screen(&app, 120, 40).contains("exporting: 0 of 20 rows"));
+    // A key is answered while the export waits for its thread.
+    let cursor = app.study.cursor;
+    assert_eq!(app.update(Msg::Key(KeyEvent::from(KeyCode::Right))), None);
+    assert_ne!(app.study.cursor, cursor);
+    // A second export waits for the first.
+    assert_eq!(
+        app.update(Msg::Key(KeyEvent::from(KeyCode::Char('e')))),
+        None
+    );
+    assert!(
+        app.status
+            .as_ref()
+            .unwrap()
+            .0
+            .contains("an export is running")
+    );
+    // The event loop's thread writes the files and answers.
+    let reply = std::thread::spawn(move || perform(Effect::ExportStudy(export)))
+        .join()
+        .unwrap()
+        .expect("an answer");
+    assert_eq!(app.update(reply), None);
+    assert!(!app.ticking());
+    let (text, kind) = app.status.clone().unwrap();
+    assert_eq!(kind, StatusKind::Ok, "{text}");
+    assert!(dir.path().join("halfcar-study.csv").exists());
+    assert!(!screen(&app, 120, 40).contains("exporting"));
 }
 
 #[test]
@@ -1859,5 +1960,5 @@ fn a_study_on_a_profile_road_drives_its_samples() {
         let ride = design.ride.as_ref().expect("analysed");
         assert!(ride.time.is_some(), "a time response");
     }
-    assert!(app.study.map_values().iter().all(Option::is_some));
+    assert!((0..3).all(|i| app.study.map_value(i).is_some()));
 }

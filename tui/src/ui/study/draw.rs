@@ -4,7 +4,7 @@
 
 use halfcar_core::Parameters;
 use halfcar_core::params::{Value, spec};
-use halfcar_core::sweep::{Completion, DesignResult, Sweep, non_dominated};
+use halfcar_core::sweep::{Completion, DesignResult, Sweep};
 use halfcar_core::vocabulary::{RIDE_ROWS, RideRow, si_symbol};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -15,11 +15,20 @@ use super::super::plot::{Axis, Mark, Plot, PlotWidget, Series, finite_range};
 use super::super::{Options, Theme};
 use super::form::{Field, metric_index};
 use super::heatmap::{self, HeatMap, short};
-use super::{Ended, StudyView, View, current_cell, level_counts, level_value, metrics, shown};
+use super::{
+    Ended, StudyView, View, current_cell, level_counts, level_value, metrics, pareto_point,
+    pareto_rows, shown,
+};
 
-/// The metrics of the Pareto chart: comfort against road holding.
-const PARETO_X: &str = "weighted_acceleration_rms_m_s2";
-const PARETO_Y: &str = "front_relative_tire_load";
+/// Most designs drawn as dots on the Pareto chart, and points of a curve over one key: a
+/// chart is a few hundred dots wide, and a redraw builds no list of every design. The
+/// designs shown are evenly spread over the study; the Pareto front is drawn whole.
+pub const MOST_CHART_POINTS: usize = 2000;
+
+/// Every `stride`-th of `n` designs keeps a chart within [`MOST_CHART_POINTS`].
+fn stride(n: usize) -> usize {
+    n.div_ceil(MOST_CHART_POINTS).max(1)
+}
 
 /// Draws the whole screen into `area`.
 pub fn render(
@@ -48,12 +57,11 @@ pub fn render(
     if view.is_map() && view.view == View::Map {
         let (columns, rows) = level_counts(sweep);
         let metric = view.form.metric_row();
-        let values = view.map_values();
-        let breaks = view.map_breaks();
+        let cell = |i: usize| view.map_cell(i);
         let map = HeatMap {
             title: map_title(view, main.width),
-            values: &values,
-            breaks: &breaks,
+            cell: &cell,
+            bounds: view.map_bounds(),
             columns,
             rows,
             x_labels: key_labels(sweep, 0),
@@ -197,6 +205,9 @@ fn render_form(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
         })
         .title(Span::styled(" Study ", theme.title()));
     if let Some(reason) = form.error() {
+        // Cut with an ellipsis, not silently, where the border is shorter; Enter puts the
+        // whole reason in the panel.
+        let reason = super::super::fit::ellipsis(reason, usize::from(area.width.saturating_sub(4)));
         block = block.title_bottom(Span::styled(format!(" {reason} "), theme.error()));
     }
     frame.render_widget(Paragraph::new(vec![first, second]).block(block), area);
@@ -252,8 +263,7 @@ fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
                     theme.text(),
                 ));
                 if view.is_map() {
-                    let front = pareto_front(view.results());
-                    let on = front.get(design.index).copied().unwrap_or(false);
+                    let on = view.on_pareto_front(design);
                     lines.push(pair(
                         "Pareto front".into(),
                         if on { "yes" } else { "no" }.into(),
@@ -302,6 +312,12 @@ fn render_side(view: &StudyView, frame: &mut Frame, area: Rect, theme: Theme) {
 /// panic's message, in the error style: the map is partial and nobody stopped it).
 fn progress_line(view: &StudyView, theme: Theme) -> Option<Line<'static>> {
     let (done, total) = view.progress()?;
+    if let Some((written, total)) = view.export_progress() {
+        return Some(Line::styled(
+            format!("exporting: {written} of {total} rows"),
+            theme.text(),
+        ));
+    }
     let (state, style) = match view.ended() {
         None => (format!("running: {done} of {total} designs"), theme.text()),
         Some(Ended::Completed(Completion::Complete)) => {
@@ -329,19 +345,6 @@ fn value_text(row: &RideRow, design: &DesignResult) -> String {
     }
 }
 
-/// Whether each result is on the Pareto front of a_w and front relative tyre load.
-fn pareto_front(results: &[DesignResult]) -> Vec<bool> {
-    let (x, y) = (
-        &RIDE_ROWS[metric_index(PARETO_X)],
-        &RIDE_ROWS[metric_index(PARETO_Y)],
-    );
-    let points: Vec<Option<(f64, f64)>> = results
-        .iter()
-        .map(|r| shown(x, r).zip(shown(y, r)))
-        .collect();
-    non_dominated(&points)
-}
-
 /// The charts of the view, each with the slug of its exported file: the curves of the
 /// metric's and the limit's unit over one key, or the Pareto chart of two. `params`, when
 /// given, marks the design in force.
@@ -356,37 +359,33 @@ pub fn plots(view: &StudyView, params: Option<&Parameters>) -> Vec<(&'static str
     curve_plots(view, sweep, current)
 }
 
-/// The Pareto chart: every design's a_w against its front relative tyre load, the front
-/// as a line, the cursor and current designs as points of their own.
+/// The Pareto chart: the designs' a_w against their front relative tyre load (at most
+/// [`MOST_CHART_POINTS`] of them, spread over the study), the whole front as a line, the
+/// cursor and current designs as points of their own.
 fn pareto_plot(view: &StudyView, sweep: &Sweep, current: Option<(usize, usize)>) -> Plot {
     let results = view.results();
-    let (x_row, y_row) = (
-        &RIDE_ROWS[metric_index(PARETO_X)],
-        &RIDE_ROWS[metric_index(PARETO_Y)],
-    );
-    let points: Vec<Option<(f64, f64)>> = results
-        .iter()
-        .map(|r| shown(x_row, r).zip(shown(y_row, r)))
-        .collect();
-    let front = non_dominated(&points);
+    let (_, y_row) = pareto_rows();
     // Designs as dots: a break (NaN) after each point keeps them unconnected.
     let mut dots = Vec::new();
-    let mut on_front: Vec<(f64, f64)> = Vec::new();
-    for (p, front) in points.iter().zip(&front) {
-        if let Some(p) = p {
-            dots.extend([*p, (f64::NAN, f64::NAN)]);
-            if *front {
-                on_front.push(*p);
-            }
+    for design in results.iter().step_by(stride(results.len())) {
+        if let Some(p) = pareto_point(design) {
+            dots.extend([p, (f64::NAN, f64::NAN)]);
         }
     }
-    on_front.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let on_front: Vec<(f64, f64)> = view.pareto_front().points().collect();
+    // The axes span the dots and the front (the front holds each metric's smallest).
+    let x = Axis::linear(
+        "a_w (m/s²)",
+        finite_range(dots.iter().chain(&on_front).map(|p| p.0)),
+        6,
+    );
+    let y = Axis::linear(
+        y_row.label,
+        finite_range(dots.iter().chain(&on_front).map(|p| p.1)),
+        5,
+    );
     let (_, n2) = level_counts(sweep);
-    let at = |cell: (usize, usize)| {
-        results
-            .get(cell.0 * n2 + cell.1)
-            .and_then(|r| shown(x_row, r).zip(shown(y_row, r)))
-    };
+    let at = |cell: (usize, usize)| results.get(cell.0 * n2 + cell.1).and_then(pareto_point);
     let mut series = vec![
         Series {
             name: "designs".into(),
@@ -417,13 +416,11 @@ fn pareto_plot(view: &StudyView, sweep: &Sweep, current: Option<(usize, usize)>)
             points: vec![p],
         });
     }
-    let xs = points.iter().flatten().map(|p| p.0);
-    let ys = points.iter().flatten().map(|p| p.1);
     Plot {
         title: "Pareto: comfort against road holding".into(),
         // Short titles leave room for the tick labels.
-        x: Axis::linear("a_w (m/s²)", finite_range(xs), 6),
-        y: Axis::linear(y_row.label, finite_range(ys), 5),
+        x,
+        y,
         series,
         // A study's designs are compared on its own chart; the pinned baseline is drawn
         // on Time, Frequency, Modes and Ride.
@@ -441,19 +438,25 @@ fn curve_plots(
 ) -> Vec<(&'static str, Plot)> {
     let results = view.results();
     let vary = &sweep.varied()[0];
-    let xs: Vec<f64> = vary.levels.iter().map(level_value).collect();
+    // The levels drawn: at most MOST_CHART_POINTS of them, spread over the key's range.
+    let step = stride(vary.levels.len());
+    let xs: Vec<f64> = vary.levels.iter().step_by(step).map(level_value).collect();
+    let drawn = || results.iter().step_by(step);
     let unit = spec(vary.key).map_or("", |s| si_symbol(s.unit));
     let x_title = format!("{} ({unit})", vary.key);
     let mut vertical = Vec::new();
-    if let Some(&x) = xs.get(view.cursor.0) {
+    if let Some(x) = vary.levels.get(view.cursor.0).map(level_value) {
         vertical.push(Mark {
             at: x,
             label: "cursor".into(),
         });
     }
-    if let Some((i, _)) = current {
+    if let Some(x) = current
+        .and_then(|(i, _)| vary.levels.get(i))
+        .map(level_value)
+    {
         vertical.push(Mark {
-            at: xs[i],
+            at: x,
             label: "current".into(),
         });
     }
@@ -467,7 +470,7 @@ fn curve_plots(
                 name: row.label.into(),
                 points: xs
                     .iter()
-                    .zip(results)
+                    .zip(drawn())
                     .map(|(x, r)| (*x, shown(row, r).unwrap_or(f64::NAN)))
                     .collect(),
             })

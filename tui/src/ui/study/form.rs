@@ -13,6 +13,36 @@ use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
 /// Values per key in a prefilled range: a 25 × 25 map for two keys.
 pub const DEFAULT_COUNT: usize = 25;
 
+/// Most designs a study of this screen holds: a 400 × 400 map. The screen keeps every
+/// design's whole analysis (for the cursor's numbers, adoption and the export), a few
+/// kilobytes each, so a study of the sweep's own limit (10⁹ designs) would not fit in
+/// memory; `halfcar sweep` streams larger ones.
+pub const MAX_STUDY_DESIGNS: usize = 160_000;
+
+/// The count of values a range text declares, without building them: N of `FROM:TO:N`
+/// and `log:FROM:TO:N`, the number of words of a list. None when N is not a plain whole
+/// number (the core's parser then says what is wrong).
+fn declared_count(text: &str) -> Option<usize> {
+    if text.contains(':') {
+        text.rsplit(':').next()?.trim().parse().ok()
+    } else {
+        Some(text.split(',').count())
+    }
+}
+
+/// How the reason a study is too big ends (what to do about it).
+const TOO_MANY_ADVICE: &str = "narrow a range, or use `halfcar sweep`";
+
+/// Why a study of `designs` designs is refused here, when it is.
+fn too_many(designs: u128, what: &str) -> Option<String> {
+    (designs > MAX_STUDY_DESIGNS as u128).then(|| {
+        format!(
+            "{what} = {designs} designs; this screen holds {MAX_STUDY_DESIGNS} (400 × 400): \
+             {TOO_MANY_ADVICE}"
+        )
+    })
+}
+
 /// The row of `RIDE_ROWS` mapped by default: the Wk-weighted acceleration a_w.
 const DEFAULT_METRIC: &str = "weighted_acceleration_rms_m_s2";
 /// The row of the default limit: front suspension travel RMS.
@@ -79,9 +109,22 @@ impl KeyRange {
         format!("{}={}", self.key, self.text)
     }
 
-    /// Re-parses the text with the core's parser.
+    /// Re-parses the text with the core's parser, after refusing a count of values the
+    /// screen cannot hold (before the values of a huge range are made).
     pub fn validate(&mut self) {
-        self.error = Vary::parse(&self.vary_text()).err().map(|e| e.to_string());
+        let count = declared_count(&self.text).unwrap_or(0);
+        self.error = too_many(count as u128, &format!("{count} values"))
+            .or_else(|| Vary::parse(&self.vary_text()).err().map(|e| e.to_string()));
+    }
+
+    /// Number of values of the range, when it parses or is refused only for its size.
+    fn count(&self) -> Option<usize> {
+        match &self.error {
+            None => declared_count(&self.text)
+                .or_else(|| Vary::parse(&self.vary_text()).ok().map(|v| v.levels.len())),
+            Some(e) if e.ends_with(TOO_MANY_ADVICE) => declared_count(&self.text),
+            Some(_) => None,
+        }
     }
 }
 
@@ -195,11 +238,18 @@ impl Form {
         }
     }
 
-    /// Re-validates every text.
+    /// Re-validates every text; two ranges that make more designs than the screen holds
+    /// are refused at both fields with their product, even where one alone is too long.
     pub fn validate(&mut self) {
         self.first.validate();
-        if let Some(s) = &mut self.second {
-            s.validate();
+        if let Some(second) = &mut self.second {
+            second.validate();
+            if let (Some(n1), Some(n2)) = (self.first.count(), second.count())
+                && let Some(reason) = too_many(n1 as u128 * n2 as u128, &format!("{n1} × {n2}"))
+            {
+                self.first.error = Some(reason.clone());
+                second.error = Some(reason);
+            }
         }
         self.limit_error = parse_limit(&self.limit_text).err();
     }

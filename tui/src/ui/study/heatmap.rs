@@ -39,11 +39,13 @@ const BREAKS: (char, char) = ('×', 'x');
 pub struct HeatMap<'a> {
     /// Title on the border.
     pub title: String,
-    /// Values, `values[column * rows + row]` (row 0 at the bottom); None for a design not
-    /// yet done or without the metric.
-    pub values: &'a [Option<f64>],
-    /// Designs that break the limit, indexed as `values`.
-    pub breaks: &'a [bool],
+    /// The value of design `column * rows + row` (row 0 at the bottom) and whether it
+    /// breaks the limit; None for a design not yet done or without the metric. Only the
+    /// designs under a screen cell are asked for, so a map of any size draws in the time
+    /// of its screen cells.
+    pub cell: &'a dyn Fn(usize) -> Option<(f64, bool)>,
+    /// The smallest and largest value of every design, which the shades span.
+    pub bounds: Option<(f64, f64)>,
     /// Number of values of the first key.
     pub columns: usize,
     /// Number of values of the second key.
@@ -65,18 +67,6 @@ pub struct HeatMap<'a> {
 }
 
 impl HeatMap<'_> {
-    /// The smallest and largest value shown, when there is one.
-    pub fn bounds(&self) -> Option<(f64, f64)> {
-        let (lo, hi) = self
-            .values
-            .iter()
-            .flatten()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(*v), hi.max(*v))
-            });
-        lo.is_finite().then_some((lo, hi))
-    }
-
     fn levels(&self) -> usize {
         if self.ascii {
             ASCII_SHADES.len()
@@ -230,7 +220,7 @@ impl Widget for HeatMap<'_> {
             return;
         };
         let (w, h) = (usize::from(canvas.width), usize::from(canvas.height));
-        let bounds = self.bounds();
+        let bounds = self.bounds;
         let index = |column: usize, row: usize| column * self.rows + row;
         for cy in 0..h {
             // Screen rows go down, the second key goes up.
@@ -239,13 +229,13 @@ impl Widget for HeatMap<'_> {
                 let column = design_at(cx, w, self.columns);
                 let i = index(column, row);
                 let cell = &mut buf[(canvas.x + cx as u16, canvas.y + cy as u16)];
-                match (self.values.get(i).copied().flatten(), bounds) {
-                    (Some(v), Some(b)) => {
+                match ((self.cell)(i), bounds) {
+                    (Some((v, broken)), Some(b)) => {
                         let (symbol, style) = self.shade(self.level(v, b));
                         // A cell breaking the limit shows its mark at its centre.
                         let centre = cell_of(column, w, self.columns) == cx
                             && cell_of(row, h, self.rows) == h - 1 - cy;
-                        let symbol = if centre && self.breaks.get(i) == Some(&true) {
+                        let symbol = if centre && broken {
                             self.mark(BREAKS)
                         } else {
                             symbol
@@ -310,11 +300,10 @@ mod tests {
 
     #[test]
     fn the_extremes_take_the_first_and_last_shade() {
-        let values = [Some(1.0), Some(2.0), None, Some(3.0)];
         let map = HeatMap {
             title: String::new(),
-            values: &values,
-            breaks: &[false; 4],
+            cell: &|_| None,
+            bounds: Some((1.0, 3.0)),
             columns: 2,
             rows: 2,
             x_labels: Default::default(),
@@ -325,8 +314,7 @@ mod tests {
             theme: Theme { color: false },
             ascii: true,
         };
-        let b = map.bounds().unwrap();
-        assert_eq!(b, (1.0, 3.0));
+        let b = map.bounds.unwrap();
         assert_eq!(map.level(1.0, b), 0);
         assert_eq!(map.level(3.0, b), ASCII_SHADES.len() - 1);
         assert_eq!(short(0.61234), "0.6123");

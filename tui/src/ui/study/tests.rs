@@ -11,6 +11,7 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+use super::super::test_hooks::PANIC_MASS_MESSAGE;
 use super::*;
 use crate::cli::{Cli, Command};
 
@@ -90,7 +91,9 @@ fn finished_from(
         Some(text) => view.form.second.as_mut().expect("two keys").text = text.into(),
         None => view.form.second = None,
     }
-    assert!(view.start(params), "{:?}", view.status);
+    view.start(params)
+        .unwrap_or_else(|| panic!("{:?}", view.status))
+        .spawn();
     view.wait();
     view
 }
@@ -212,7 +215,7 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
     let mut view = StudyView::new(&params);
     view.form.first.text = "500:2500:400".into();
     view.form.second.as_mut().unwrap().text = "500:2500:400".into();
-    assert!(view.start(&params));
+    view.start(&params).expect("the study runs").spawn();
     assert!(view.is_running());
     assert!(view.cancel());
     view.wait();
@@ -234,7 +237,7 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
     // A new study starts from nothing.
     view.form.first.text = "500:2500:2".into();
     view.form.second.as_mut().unwrap().text = "500:2500:2".into();
-    assert!(view.start(&params));
+    view.start(&params).expect("the study runs").spawn();
     view.wait();
     assert_eq!(view.ended(), Some(Ended::Completed(Completion::Complete)));
     assert_eq!(view.results().len(), 4);
@@ -247,19 +250,21 @@ fn esc_cancels_a_running_study_and_a_new_start_replaces_it() {
 fn a_study_whose_run_panics_says_it_failed_and_keeps_what_arrived() {
     let params = Parameters::default();
     let mut view = StudyView::new(&params);
-    view.set_test_panic_mass(Some(1234.0));
+    view.set_hooks(Hooks::panicking_at_mass(1234.0));
     // Five rear dampings at each of 1000 and 1234 kg: the sixth design panics.
     view.form.first = KeyRange::new("body.mass", &params);
     view.form.first.text = "1000:1234:2".into();
     view.form.second.as_mut().unwrap().text = "500:2500:5".into();
-    assert!(view.start(&params), "{:?}", view.status);
+    view.start(&params)
+        .unwrap_or_else(|| panic!("{:?}", view.status))
+        .spawn();
     view.wait();
     assert!(!view.is_running());
     assert_eq!(
         view.ended(),
         Some(Ended::Failed {
             handed: 5,
-            message: worker::TEST_PANIC_MESSAGE.into(),
+            message: PANIC_MASS_MESSAGE.into(),
         })
     );
     assert_eq!(view.results().len(), 5);
@@ -334,11 +339,8 @@ fn the_maps_extreme_cells_are_the_extremes_of_the_sweep_csv() {
         view.form.metric = form::metric_index(metric);
         let scale = view.form.metric_row().scale;
         // The map's cells, as the drawing takes them.
-        let cells: Vec<(usize, f64)> = view
-            .map_values()
-            .iter()
-            .enumerate()
-            .filter_map(|(i, v)| v.map(|v| (i, v)))
+        let cells: Vec<(usize, f64)> = (0..view.sweep().unwrap().len())
+            .filter_map(|i| view.map_value(i).map(|v| (i, v)))
             .collect();
         assert_eq!(cells.len(), 63);
         let lo = cells
@@ -362,7 +364,7 @@ fn the_maps_extreme_cells_are_the_extremes_of_the_sweep_csv() {
     let exported = crate::sweep::csv(
         view.sweep().unwrap(),
         &SweepOptions::default(),
-        view.results(),
+        &view.results().iter().cloned().collect::<Vec<_>>(),
     );
     assert_eq!(exported, csv);
 }
@@ -469,5 +471,163 @@ fn with_ascii_the_map_is_ascii_shades_even_with_colour_on() {
     assert!(text.contains('.') && text.contains('%'), "{text}");
     for cell in buffer.content() {
         assert!(![ratatui::style::Color::Blue, ratatui::style::Color::Magenta].contains(&cell.bg));
+    }
+}
+
+/// A study of the sweep's own limit (10⁹ designs) is refused at the form with the reason
+/// and what the screen holds, and nothing starts; so is one key of more values than that.
+#[test]
+fn a_study_too_big_to_hold_is_refused_at_the_form_with_what_it_holds() {
+    let params = Parameters::default();
+    let mut view = StudyView::new(&params);
+    view.form.first.text = "100:5000:1000000".into();
+    view.form.second.as_mut().unwrap().text = "100:5000:1000".into();
+    view.form.validate();
+    let reason = view.form.error().expect("refused").to_string();
+    assert_eq!(
+        reason,
+        "1000000 × 1000 = 1000000000 designs; this screen holds 160000 (400 × 400): \
+         narrow a range, or use `halfcar sweep`"
+    );
+    // At both ranges' fields, which draw in the error style.
+    assert_eq!(view.form.first.error.as_ref(), Some(&reason));
+    assert_eq!(
+        view.form.second.as_ref().unwrap().error.as_ref(),
+        Some(&reason)
+    );
+    assert!(view.start(&params).is_none());
+    assert_eq!(view.status.as_deref(), Some(reason.as_str()));
+    assert!(view.sweep().is_none() && !view.is_running());
+    let text = screen(&view, &params, plain(), (120, 40));
+    assert!(
+        text.contains("1000000000 designs; this screen holds 160000"),
+        "{text}"
+    );
+    // Enter in the form keeps it open, with the reason.
+    view.editing = Some(Field::FirstRange);
+    assert_eq!(view.act(Action::Confirm, None, &params), StudyAction::None);
+    assert!(view.is_editing());
+    // One key alone, before its million values are made.
+    view.form.second = None;
+    view.form.first.text = "100:5000:1000000".into();
+    view.form.validate();
+    assert!(
+        view.form
+            .error()
+            .is_some_and(|e| e.starts_with("1000000 values = 1000000 designs")),
+        "{:?}",
+        view.form.error()
+    );
+    // The largest it holds runs.
+    view.form.first.text = "100:5000:400".into();
+    view.form.second = Some(KeyRange::new("rear.damping", &params));
+    view.form.second.as_mut().unwrap().text = "100:5000:400".into();
+    view.form.validate();
+    assert_eq!(view.form.error(), None);
+}
+
+/// Bytes allocated on this thread, for the test of what a redraw allocates (other tests'
+/// threads do not count).
+mod counting {
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::cell::Cell;
+
+    thread_local! {
+        static ALLOCATED: Cell<usize> = const { Cell::new(0) };
+    }
+
+    struct Counting;
+
+    fn count(bytes: usize) {
+        // After the thread's end its counter is gone: nothing to count then.
+        let _ = ALLOCATED.try_with(|a| a.set(a.get() + bytes));
+    }
+
+    // SAFETY: every call is passed on to the system allocator unchanged.
+    unsafe impl GlobalAlloc for Counting {
+        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+            count(layout.size());
+            unsafe { System.alloc(layout) }
+        }
+
+        unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+            count(layout.size());
+            unsafe { System.alloc_zeroed(layout) }
+        }
+
+        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+            unsafe { System.dealloc(ptr, layout) }
+        }
+
+        unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+            count(new_size.saturating_sub(layout.size()));
+            unsafe { System.realloc(ptr, layout, new_size) }
+        }
+    }
+
+    #[global_allocator]
+    static COUNTING: Counting = Counting;
+
+    /// The bytes `run` allocates on this thread.
+    pub fn allocated_by(run: impl FnOnce()) -> usize {
+        let before = ALLOCATED.with(Cell::get);
+        run();
+        ALLOCATED.with(Cell::get) - before
+    }
+}
+
+/// A view holding a whole `n` × `n` study, its designs made from one analysed design with
+/// scattered metrics (analysing thousands of designs would take the test minutes).
+fn held_study(n: usize) -> (StudyView, Parameters) {
+    let params = Parameters::default();
+    let mut view = StudyView::new(&params);
+    view.form.first.text = format!("500:2500:{n}");
+    view.form.second.as_mut().unwrap().text = format!("500:2500:{n}");
+    // The run is never started: the designs are handed over here.
+    drop(view.start(&params).expect("the study is valid"));
+    let sweep = view.sweep().unwrap().clone();
+    let template = sweep.evaluate(0, &Profiles::new(), &SweepOptions::default());
+    let designs = (0..n * n)
+        .map(|index| {
+            let mut design = template.clone();
+            design.index = index;
+            let Ok(Ok(Some(m))) = design.ride.as_mut().map(|r| r.spectral_metrics.as_mut()) else {
+                panic!("the template has spectral metrics");
+            };
+            m.weighted_acceleration_rms = 0.5 + ((index * 7919) % 1000) as f64 / 1000.0;
+            m.front_relative_tire_load = 0.1 + ((index * 104_729) % 997) as f64 / 997.0;
+            design
+        })
+        .collect();
+    view.take(designs);
+    (view, params)
+}
+
+/// A redraw draws from what is held and builds no list of every design: drawing a study
+/// of four times the designs allocates no more (less than a byte per design more, where a
+/// list of the map's cells alone takes 16), on the map and on the Pareto chart.
+#[test]
+fn a_redraw_of_a_big_study_allocates_nothing_per_design() {
+    let (small, params) = held_study(60);
+    let (big, _) = held_study(120);
+    assert_eq!(big.results().len(), 14_400);
+    for chart in [View::Map, View::Pareto] {
+        let drawn = |view: &StudyView| {
+            let mut view = view.clone();
+            view.view = chart;
+            // Once before measuring, so that one-time set-ups do not count.
+            screen(&view, &params, plain(), (120, 40));
+            counting::allocated_by(|| {
+                screen(&view, &params, plain(), (120, 40));
+            })
+        };
+        let (small_bytes, big_bytes) = (drawn(&small), drawn(&big));
+        let more_designs = big.results().len() - small.results().len();
+        assert!(
+            big_bytes.saturating_sub(small_bytes) < more_designs,
+            "{chart:?}: {small_bytes} bytes for {} designs, {big_bytes} for {}",
+            small.results().len(),
+            big.results().len()
+        );
     }
 }

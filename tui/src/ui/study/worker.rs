@@ -7,22 +7,25 @@
 //! with the panic's message, so that the screen says the study failed (not that it was
 //! cancelled) while the designs that arrived stay shown.
 //!
+//! [`Worker::new`] makes the receiving end and the [`StudyRun`] that feeds it; the run
+//! starts only when the event loop performs it ([`StudyRun::spawn`], through the app's
+//! `Effect::Study`), so that the app's update starts no thread itself.
+//!
 //! The worker never touches the terminal and holds no UI state.
 
 use std::any::Any;
 use std::panic::AssertUnwindSafe;
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::{self, Receiver, TryRecvError};
+use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
+use std::sync::{Arc, Mutex};
 
 use halfcar_core::sweep::{Completion, DesignResult, Profiles, Sweep, SweepOptions};
+
+use super::super::test_hooks::Hooks;
 
 /// The name of the worker's thread (the terminal's panic hook leaves a panic there alone:
 /// the worker catches it and the UI goes on).
 pub const STUDY_THREAD: &str = "study";
-
-/// The panic message of the test hook (`panic_mass` of [`Worker::start`]).
-pub const TEST_PANIC_MESSAGE: &str = "HALFCAR_TEST_PANIC_MASS: test panic of a study design";
 
 /// How a run ended, as the UI tells it. The core's [`Completion`] knows nothing of threads;
 /// a panic is the worker's to report.
@@ -58,70 +61,135 @@ pub struct Worker {
     ended: Option<Ended>,
 }
 
+/// What a run needs on its thread: the study, and the ends of the worker's channel and
+/// counters.
+struct Run {
+    sweep: Sweep,
+    profiles: Profiles,
+    options: SweepOptions,
+    cancel: Arc<AtomicBool>,
+    done: Arc<AtomicUsize>,
+    send: Sender<Message>,
+    hooks: Hooks,
+}
+
+/// A study run not started yet: the request the app hands the event loop. Clones share
+/// the one run, so that it starts once however often it is performed.
+#[derive(Clone)]
+pub struct StudyRun(Arc<Mutex<Option<Run>>>);
+
+impl StudyRun {
+    /// Starts the run on a thread of its own (once; later calls do nothing). Its results
+    /// reach the [`Worker`] it was made with.
+    pub fn spawn(&self) {
+        let run = self.0.lock().ok().and_then(|mut run| run.take());
+        let Some(run) = run else {
+            return;
+        };
+        let report = run.send.clone();
+        let started = std::thread::Builder::new()
+            .name(STUDY_THREAD.into())
+            .spawn(move || run.run());
+        if let Err(e) = started {
+            let _ = report.send(Message::Panicked(format!(
+                "cannot start the study's thread: {e}"
+            )));
+        }
+    }
+}
+
+impl PartialEq for StudyRun {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl std::fmt::Debug for StudyRun {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let pending = self.0.lock().is_ok_and(|run| run.is_some());
+        f.debug_struct("StudyRun")
+            .field("pending", &pending)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Run {
+    fn run(self) {
+        let Self {
+            sweep,
+            profiles,
+            options,
+            cancel,
+            done,
+            send,
+            hooks,
+        } = self;
+        // The closure's state (a sender, the sweep) is not used again after a panic except
+        // to report it, so no broken invariant can be seen.
+        let run = std::panic::catch_unwind(AssertUnwindSafe(|| {
+            sweep.run(
+                0..sweep.len(),
+                &profiles,
+                &options,
+                &cancel,
+                &done,
+                |result| {
+                    if let Ok(ride) = &result.ride {
+                        hooks.check_mass(ride.parameters.vehicle.body_mass);
+                    }
+                    // Nobody listens any more (the view started another study): stop.
+                    if send.send(Message::Design(Box::new(result))).is_err() {
+                        cancel.store(true, Ordering::Relaxed);
+                    }
+                },
+            )
+        }));
+        let _ = send.send(match run {
+            Ok(completion) => Message::Completed(completion),
+            Err(panic) => Message::Panicked(panic_message(panic.as_ref())),
+        });
+    }
+}
+
 impl Worker {
-    /// Starts analysing every design of `sweep`. `panic_mass` is the test hook of the
-    /// failure path (the `HALFCAR_TEST_PANIC_MASS` of `ui::io`, None in use): the hand-over
-    /// of a design analysed with exactly that sprung mass panics with
-    /// [`TEST_PANIC_MESSAGE`]. No input is known that makes a design panic, and without it
-    /// the path could not be exercised; otherwise it costs one comparison per design.
-    pub fn start(
+    /// The worker of a run of every design of `sweep`, and the run, which analyses nothing
+    /// until [`StudyRun::spawn`]. `hooks` are the tests' (none in the shipped binary).
+    pub fn new(
         sweep: Sweep,
         profiles: Profiles,
         options: SweepOptions,
-        panic_mass: Option<f64>,
-    ) -> Self {
+        hooks: Hooks,
+    ) -> (Self, StudyRun) {
         let cancel = Arc::new(AtomicBool::new(false));
         let done = Arc::new(AtomicUsize::new(0));
         let (send, receive) = mpsc::channel();
         let total = sweep.len();
-        let (thread_cancel, thread_done) = (Arc::clone(&cancel), Arc::clone(&done));
-        let started = std::thread::Builder::new()
-            .name(STUDY_THREAD.into())
-            .spawn(move || {
-                // The closure's state (a sender, the sweep) is not used again after a
-                // panic except to report it, so no broken invariant can be seen.
-                let run = std::panic::catch_unwind(AssertUnwindSafe(|| {
-                    sweep.run(
-                        0..sweep.len(),
-                        &profiles,
-                        &options,
-                        &thread_cancel,
-                        &thread_done,
-                        |result| {
-                            let mass = result
-                                .ride
-                                .as_ref()
-                                .ok()
-                                .map(|r| r.parameters.vehicle.body_mass);
-                            assert!(
-                                panic_mass.is_none() || mass != panic_mass,
-                                "{TEST_PANIC_MESSAGE}"
-                            );
-                            // Nobody listens any more (the view started another study):
-                            // stop.
-                            if send.send(Message::Design(Box::new(result))).is_err() {
-                                thread_cancel.store(true, Ordering::Relaxed);
-                            }
-                        },
-                    )
-                }));
-                let _ = send.send(match run {
-                    Ok(completion) => Message::Completed(completion),
-                    Err(panic) => Message::Panicked(panic_message(panic.as_ref())),
-                });
-            });
-        let ended = started.err().map(|e| Ended::Failed {
-            handed: 0,
-            message: format!("cannot start the study's thread: {e}"),
-        });
-        Self {
+        let run = Run {
+            sweep,
+            profiles,
+            options,
+            cancel: Arc::clone(&cancel),
+            done: Arc::clone(&done),
+            send,
+            hooks,
+        };
+        let worker = Self {
             cancel,
             done,
             total,
             receive,
             received: 0,
-            ended,
-        }
+            ended: None,
+        };
+        (worker, StudyRun(Arc::new(Mutex::new(Some(run)))))
+    }
+
+    /// A worker whose run has started (tests).
+    #[cfg(test)]
+    pub fn started(sweep: Sweep, profiles: Profiles, options: SweepOptions, hooks: Hooks) -> Self {
+        let (worker, run) = Self::new(sweep, profiles, options, hooks);
+        run.spawn();
+        worker
     }
 
     /// Asks the run to stop; designs in flight finish.
@@ -171,8 +239,8 @@ impl Worker {
         }
     }
 
-    /// The thread ended without its last word, which only a panic past the catch (one in
-    /// dropping the panic's payload) can do: a failure all the same, never a cancel.
+    /// The run ended without its last word, which only a run dropped unstarted or a panic
+    /// past the catch (one in dropping the panic's payload) can do: a failure all the same, never a cancel.
     fn lost(&mut self) {
         self.ended = Some(Ended::Failed {
             handed: self.received,
@@ -231,7 +299,12 @@ mod tests {
     #[test]
     fn every_design_arrives_in_order_and_the_run_ends_complete() {
         let sweep = Sweep::parse(Parameters::default(), &["front.damping=500:2000:7"]).unwrap();
-        let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default(), None);
+        let mut worker = Worker::started(
+            sweep,
+            Profiles::new(),
+            SweepOptions::default(),
+            Hooks::default(),
+        );
         let mut results = worker.poll();
         results.extend(worker.wait());
         assert_eq!(
@@ -246,7 +319,12 @@ mod tests {
     #[test]
     fn a_cancelled_run_ends_early_with_a_prefix() {
         let sweep = Sweep::parse(Parameters::default(), &["front.damping=500:2000:5000"]).unwrap();
-        let mut worker = Worker::start(sweep, Profiles::new(), SweepOptions::default(), None);
+        let mut worker = Worker::started(
+            sweep,
+            Profiles::new(),
+            SweepOptions::default(),
+            Hooks::default(),
+        );
         worker.cancel();
         let results = worker.wait();
         let Some(Ended::Completed(Completion::Cancelled { handed })) = worker.ended() else {
@@ -264,11 +342,11 @@ mod tests {
         let varied = ["body.mass=1000:1234:2", "front.damping=500:2000:3"];
         let sweep = Sweep::parse(Parameters::default(), &varied).unwrap();
         // The designs of 1234 kg are the last three.
-        let mut worker = Worker::start(
+        let mut worker = Worker::started(
             sweep,
             Profiles::new(),
             SweepOptions::default(),
-            Some(1234.0),
+            Hooks::panicking_at_mass(1234.0),
         );
         let mut results = worker.poll();
         results.extend(worker.wait());
@@ -276,7 +354,7 @@ mod tests {
             worker.ended(),
             Some(&Ended::Failed {
                 handed: 3,
-                message: TEST_PANIC_MESSAGE.into(),
+                message: super::super::super::test_hooks::PANIC_MASS_MESSAGE.into(),
             })
         );
         let indices: Vec<usize> = results.iter().map(|r| r.index).collect();
