@@ -155,8 +155,12 @@ fn run(cli: &Cli) -> Result<String, String> {
     }
 }
 
-/// Opens the terminal UI; the terminal is restored on every way out, a panic included.
+/// Opens the terminal UI; the terminal is restored on every way out, a panic included,
+/// and, through the guarding parent process (`ui::guard`), an abort or a signal too.
 fn interactive(cli: &Cli) -> ExitCode {
+    if let Some(code) = ui::guard::run_guarded() {
+        return code;
+    }
     let loaded = load::parameters(&cli.parameters).and_then(|params| {
         let profile = load::profile(&params)?;
         Ok((params, profile))

@@ -18,6 +18,7 @@ mod fields;
 mod fit;
 mod form;
 mod frequency;
+pub mod guard;
 mod help;
 mod io;
 mod keys;

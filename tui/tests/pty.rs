@@ -610,7 +610,11 @@ fn the_test_hooks_live_only_in_their_feature_gated_module() {
     }
     let text = std::fs::read_to_string(&hooks).unwrap();
     // Each name of a variable is declared under the feature alone.
-    for name in ["HALFCAR_TEST_PANIC_KEY\";", "HALFCAR_TEST_PANIC_MASS\";"] {
+    for name in [
+        "HALFCAR_TEST_PANIC_KEY\";",
+        "HALFCAR_TEST_ABORT_KEY\";",
+        "HALFCAR_TEST_PANIC_MASS\";",
+    ] {
         let at = text.find(name).unwrap_or_else(|| panic!("{name} declared"));
         let declaration = &text[..at];
         let line_before = declaration.lines().rev().nth(1).unwrap_or_default();
@@ -633,6 +637,53 @@ fn the_test_hooks_live_only_in_their_feature_gated_module() {
         assert!(
             body.contains("#[cfg(any(test, feature = \"test-hooks\"))]\n        assert!"),
             "{check} panics without the feature: {body}"
+        );
+    }
+}
+
+/// An abort (what a failed allocation does: no destructor, no panic hook) still gives the
+/// terminal back: the guarding parent process leaves the alternate screen, shows the
+/// cursor and puts the terminal's settings back (stty, run after halfcar in the same
+/// terminal, sees canonical mode and echo), and says what ended the UI.
+#[test]
+fn an_abort_of_the_ui_gives_the_terminal_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut command = CommandBuilder::new("sh");
+    command.args([
+        "-c",
+        "\"$0\"; echo \"exit status $?\"; stty -a",
+        env!("CARGO_BIN_EXE_halfcar"),
+    ]);
+    command.env("TERM", "xterm");
+    command.env("NO_COLOR", "1");
+    command.env("HALFCAR_TEST_ABORT_KEY", "A");
+    command.cwd(dir.path());
+    let (mut child, mut screen, mut keys) = spawn(command);
+    let wait = Duration::from_secs(20);
+    screen.wait_for("sprung mass", wait);
+    let before = screen.raw.len();
+    keys.write_all(b"A").unwrap();
+    keys.flush().unwrap();
+    screen.wait_for("exit status 134", wait);
+    screen.wait_for("icanon", wait);
+    assert!(exit_status(&mut child, wait).success());
+    let after = String::from_utf8_lossy(&screen.raw[before..]).into_owned();
+    assert!(
+        after.contains("\x1b[?1049l"),
+        "the alternate screen is left: {after:?}"
+    );
+    assert!(
+        after.contains("\x1b[?25h"),
+        "the cursor is shown: {after:?}"
+    );
+    let message = after
+        .find("ended by signal 6")
+        .expect("what ended the UI is said");
+    let stty: Vec<&str> = after[message..].split_whitespace().collect();
+    for mode in ["icanon", "echo", "isig"] {
+        assert!(
+            stty.contains(&mode) && !stty.contains(&format!("-{mode}").as_str()),
+            "{mode} is not back on: {after}"
         );
     }
 }

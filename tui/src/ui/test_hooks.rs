@@ -14,6 +14,11 @@ use ratatui::crossterm::event::KeyCode;
 #[cfg(feature = "test-hooks")]
 pub const PANIC_KEY: &str = "HALFCAR_TEST_PANIC_KEY";
 
+/// The environment variable of the test of an abort (what a failed allocation does): when
+/// it holds a character, that key aborts the UI's process.
+#[cfg(feature = "test-hooks")]
+pub const ABORT_KEY: &str = "HALFCAR_TEST_ABORT_KEY";
+
 /// The environment variable of the tests of the analysis's and the study's panic: when it
 /// holds a sprung mass in kg, the analysis of a set, or the hand-over of a study's design,
 /// of exactly that body mass panics.
@@ -30,6 +35,8 @@ pub struct Hooks {
     #[cfg(any(test, feature = "test-hooks"))]
     panic_key: Option<char>,
     #[cfg(any(test, feature = "test-hooks"))]
+    abort_key: Option<char>,
+    #[cfg(any(test, feature = "test-hooks"))]
     panic_mass: Option<f64>,
 }
 
@@ -40,6 +47,7 @@ impl Hooks {
         {
             Self {
                 panic_key: std::env::var(PANIC_KEY).ok().and_then(|k| k.chars().next()),
+                abort_key: std::env::var(ABORT_KEY).ok().and_then(|k| k.chars().next()),
                 panic_mass: std::env::var(PANIC_MASS)
                     .ok()
                     .and_then(|text| text.trim().parse::<f64>().ok())
@@ -59,9 +67,13 @@ impl Hooks {
         }
     }
 
-    /// Panics when `key` is the hook's key.
+    /// Panics when `key` is the panic hook's key; aborts when it is the abort hook's.
     #[cfg_attr(not(any(test, feature = "test-hooks")), allow(clippy::unused_self))]
     pub fn check_key(self, key: KeyCode) {
+        #[cfg(any(test, feature = "test-hooks"))]
+        if self.abort_key.is_some_and(|c| key == KeyCode::Char(c)) {
+            std::process::abort();
+        }
         #[cfg(any(test, feature = "test-hooks"))]
         assert!(
             !self.panic_key.is_some_and(|c| key == KeyCode::Char(c)),
