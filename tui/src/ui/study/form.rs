@@ -14,9 +14,10 @@ use halfcar_core::vocabulary::{RIDE_ROWS, RideRow};
 pub const DEFAULT_COUNT: usize = 25;
 
 /// Most designs a study of this screen holds: a 400 × 400 map. The screen keeps every
-/// design's whole analysis (for the cursor's numbers, adoption and the export), a few
-/// kilobytes each, so a study of the sweep's own limit (10⁹ designs) would not fit in
-/// memory; `halfcar sweep` streams larger ones.
+/// design's whole analysis (for the cursor's numbers, adoption and the export), about
+/// 1.6 kB each (measured for the default car: 250 MB at this limit), so a study of the
+/// sweep's own limit (10⁹ designs) would not fit in memory; `halfcar sweep` streams
+/// larger ones.
 pub const MAX_STUDY_DESIGNS: usize = 160_000;
 
 /// The count of values a range text declares, without building them: N of `FROM:TO:N`
