@@ -316,10 +316,9 @@ impl Results {
         }
         let controlled = params.control.law != ControlLaw::Passive;
         if let Road::Harmonic(h) = &road {
-            // Every step sums every harmonic: about 2 ns each, so 1e9 is two seconds (twice
-            // the steps with a controller: the passive car runs too).
+            // Twice the steps with a controller: the passive car runs too.
             let runs = if controlled { 2.0 } else { 1.0 };
-            let work = h.wavenumbers.len() as f64 * samples * runs;
+            let work = road.harmonic_work(samples) * runs;
             if work > MAX_HARMONIC_WORK {
                 return Err(format!(
                     "{} harmonics over {samples:.0} time steps{} is {work:.1e} terms, more \

@@ -74,7 +74,7 @@ fn step(c: &mut Criterion) {
         b.iter(|| Discretization::new(black_box(&model), dt).unwrap());
     });
     let step = Discretization::new(&model, dt).unwrap();
-    let inputs = road.tyre_inputs(speed, wheelbase, dt, samples as usize);
+    let inputs = road.tyre_inputs(road.start(), speed * dt, samples as usize, wheelbase);
     group.bench_function("state_update_only", |b| {
         b.iter(|| {
             let mut x = State::zeros();
@@ -305,7 +305,7 @@ fn count(spec: &str) {
     match scenario {
         "frozen" => {
             let columns = frozen_update_columns(&model, dt);
-            let inputs = road.tyre_inputs(speed, wheelbase, dt, n + 1);
+            let inputs = road.tyre_inputs(road.start(), speed * dt, n + 1, wheelbase);
             let mut x = [0.0; 8];
             for w in black_box(&inputs).windows(2) {
                 x = frozen_update(&columns, &x, &w[0], &w[1]);
@@ -314,7 +314,7 @@ fn count(spec: &str) {
         }
         "update" => {
             let step = Discretization::new(&model, dt).unwrap();
-            let inputs = road.tyre_inputs(speed, wheelbase, dt, n + 1);
+            let inputs = road.tyre_inputs(road.start(), speed * dt, n + 1, wheelbase);
             let mut x = State::zeros();
             for w in black_box(&inputs).windows(2) {
                 x = step.advance(&x, &w[0], &w[1], None);

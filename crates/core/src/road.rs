@@ -46,8 +46,9 @@ impl fmt::Display for RoadError {
 
 impl std::error::Error for RoadError {}
 
-/// Most harmonic terms (harmonics × road evaluations) one request may sum: about 2 ns each,
-/// so about two seconds. The CLI refuses a larger road, the UI an edit that asks for more.
+/// Most harmonic terms (harmonics × road evaluations, [`Road::harmonic_work`]) one request
+/// may sum: about 2 ns each, so about two seconds. The CLI refuses a larger road, the UI an
+/// edit that asks for more, the stepper a longer advance.
 pub const MAX_HARMONIC_WORK: f64 = 1e9;
 
 /// Most road samples one request may hold (8 bytes each: 80 MB), as many as the rows of
@@ -138,19 +139,34 @@ impl Road {
         }
     }
 
-    /// Road under the front and rear tyre at times t_k = k·dt, k = 0..n, for a car whose
-    /// front axle is at the road's start at t = 0 and moves at `speed`; the rear tyre is
-    /// `wheelbase` behind.
-    pub fn tyre_inputs(&self, speed: f64, wheelbase: f64, dt: f64, n: usize) -> Vec<RoadInput> {
-        let start = self.start();
+    /// Road under the front and rear tyre with the front one at x_k = `first` + k·`spacing`,
+    /// k = 0..n, the rear one `wheelbase` behind: the one sampling of the road under a car
+    /// (the stepper's, a chunk at a time, and the benches').
+    pub fn tyre_inputs(
+        &self,
+        first: f64,
+        spacing: f64,
+        n: usize,
+        wheelbase: f64,
+    ) -> Vec<RoadInput> {
         match self {
-            Road::Harmonic(r) => r.sample_pair(start, speed * dt, n, wheelbase),
+            Road::Harmonic(r) => r.sample_pair(first, spacing, n, wheelbase),
             _ => (0..n)
                 .map(|k| {
-                    let x = start + speed * dt * k as f64;
+                    let x = first + spacing * k as f64;
                     RoadInput::from([self.elevation(x), self.elevation(x - wheelbase)])
                 })
                 .collect(),
+        }
+    }
+
+    /// Harmonic evaluations it takes to sample this road `samples` times: harmonics ×
+    /// samples for a random road, none for every other (the work [`MAX_HARMONIC_WORK`]
+    /// bounds).
+    pub fn harmonic_work(&self, samples: f64) -> f64 {
+        match self {
+            Road::Harmonic(h) => h.wavenumbers.len() as f64 * samples,
+            _ => 0.0,
         }
     }
 }

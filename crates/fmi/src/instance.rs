@@ -162,6 +162,9 @@ pub struct Instance<M: Model> {
     /// across fmi2Reset and restored states.)
     checked_reals: RefCell<ReadPlan>,
     model: M,
+    /// The model as it was before the call now changing it, to put back if that call
+    /// fails ([`Instance::on_copy`]); kept between calls so that its copy reuses it.
+    spare: Option<M>,
     /// The saved states this instance handed out and has not freed, by the address the
     /// importer holds as its handle; handles are looked up here, never dereferenced.
     saved: HashMap<usize, Box<SavedState<M>>>,
@@ -326,6 +329,7 @@ impl<M: Model> Instance<M> {
             checked_reals: RefCell::new(ReadPlan::default()),
             description,
             model: Self::fresh_model(interface, variant),
+            spare: None,
             saved: HashMap::new(),
         }
     }
@@ -352,6 +356,25 @@ impl<M: Model> Instance<M> {
     /// The model (for tests and benchmarks).
     pub fn model(&self) -> &M {
         &self.model
+    }
+
+    /// Runs a call that changes the model, with a copy of the model as it was kept in
+    /// `spare`, put back if the call fails: a failed call changes nothing, whatever the
+    /// model had changed before it failed, for every model and without an undo record of
+    /// its own. The copy is the model's [`Clone::clone_from`] into the same spare at every
+    /// call, so a model keeps what is large and fixed (tables, matrices) behind an `Arc`
+    /// and may make `clone_from` leave what is already shared alone.
+    #[inline]
+    fn on_copy<T>(&mut self, call: impl FnOnce(&mut M) -> Result<T, String>) -> Result<T, Failure> {
+        match &mut self.spare {
+            Some(spare) => spare.clone_from(&self.model),
+            None => self.spare = Some(self.model.clone()),
+        }
+        call(&mut self.model).map_err(|why| {
+            let spare = self.spare.as_mut().expect("filled just above");
+            std::mem::swap(&mut self.model, spare);
+            Failure::error(why)
+        })
     }
 
     /// Fails unless the instance is in one of the `allowed` modes.
@@ -497,7 +520,7 @@ impl<M: Model> Instance<M> {
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<(), Failure> {
         self.require("fmi2ExitInitializationMode", allowed::INITIALIZATION)?;
-        self.model.exit_initialization().map_err(Failure::error)?;
+        self.on_copy(M::exit_initialization)?;
         self.mode = match self.interface {
             Interface::ModelExchange => Mode::EventMode,
             Interface::CoSimulation => Mode::StepComplete,
@@ -636,10 +659,8 @@ impl<M: Model> Instance<M> {
 
     /// One fmi2Set* call, all or nothing: first every element is checked against the
     /// table (the value reference names a variable of `base` that may be set in the
-    /// current state), then the model sets them. One element goes straight to the model,
-    /// whose setter refuses an invalid value without changing anything; several go
-    /// through [`Model::all_or_nothing`], so that a value the model refuses leaves the
-    /// elements before it unchanged too.
+    /// current state), then the model sets them on a copy ([`Instance::on_copy`]), so that
+    /// a value the model refuses leaves the elements before it unchanged too.
     fn set_values<T: Copy + std::fmt::Display>(
         &mut self,
         function: &str,
@@ -654,19 +675,17 @@ impl<M: Model> Instance<M> {
             let v = self.lookup(base, *vr)?;
             self.check_settable(v, &value.to_string())?;
         }
-        match (vrs, values) {
-            ([], _) | (_, []) => Ok(()),
-            ([vr], [value]) => set(&mut self.model, *vr, *value),
-            _ => self.model.all_or_nothing(&mut |model| {
-                vrs.iter()
-                    .zip(values)
-                    .try_for_each(|(vr, value)| set(model, *vr, *value))
-            }),
+        if vrs.is_empty() || values.is_empty() {
+            return Ok(());
         }
-        .map_err(Failure::error)
+        self.on_copy(|model| {
+            vrs.iter()
+                .zip(values)
+                .try_for_each(|(vr, value)| set(model, *vr, *value))
+        })
     }
 
-    /// fmi2SetReal, all or nothing (see [`Model::all_or_nothing`]).
+    /// fmi2SetReal, all or nothing.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         self.set_values(
             "fmi2SetReal",
@@ -878,7 +897,7 @@ impl<M: Model> Instance<M> {
                 "communicationStepSize {step} from {current} overflows"
             )));
         }
-        self.model.do_step(current, step).map_err(Failure::error)?;
+        self.on_copy(|model| model.do_step(current, step))?;
         if self.logger.is_enabled(Category::All) {
             self.logger.log(
                 fmi2Status::fmi2OK,
@@ -908,21 +927,18 @@ impl<M: Model> Instance<M> {
             }
         }
         // All or nothing, as the other setters: a derivative the model refuses leaves the
-        // ones before it unset too (found by halfcar-fuzz, issue 10).
-        let mut apply = |model: &mut M| {
+        // ones before it unset too.
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        self.on_copy(|model| {
             vrs.iter()
                 .zip(orders)
                 .zip(values)
                 .try_for_each(|((vr, order), value)| {
                     model.set_input_derivative(*vr, *order, *value)
                 })
-        };
-        match vrs {
-            [] => Ok(()),
-            [_] => apply(&mut self.model),
-            _ => self.model.all_or_nothing(&mut apply),
-        }
-        .map_err(Failure::error)
+        })
     }
 
     /// fmi2GetRealOutputDerivatives.

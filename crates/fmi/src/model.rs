@@ -12,20 +12,14 @@
 //!   importer may pass NULL with nx = 0) and its state methods may do nothing.
 //! - [`Model::do_step`] gets a finite step > 0 and a `current_time` within rounding of
 //!   [`Model::time`].
+//! - Every call that changes the model (a set, fmi2DoStep, fmi2SetRealInputDerivatives,
+//!   fmi2ExitInitializationMode) runs on a clone of it, which replaces the model only when
+//!   the call succeeds: a failed call changes nothing, and a call with several values is
+//!   all or nothing, whatever the model changed before it failed. A model keeps what is
+//!   large and fixed behind an `Arc`, so that the clone is cheap.
 //!
 //! # What a model promises the layer
-//! - A setter that refuses a value leaves the model as it was.
 //! - A block lent by [`Model::with_real_block`] holds finite values only.
-//! - A call with several values (fmi2SetReal, fmi2SetInteger, fmi2SetBoolean with nvr > 1)
-//!   is all or nothing. The layer checks every element's value reference, type and
-//!   settability first, so those refusals never reach the model; the model's own value
-//!   rules are applied through [`Model::all_or_nothing`], whose default sets the values on a
-//!   clone and swaps it in only when every element succeeded. That needs nothing from the
-//!   model but `Clone` (which saved states need too) and costs one clone per multi-value
-//!   call: for HalfCar 0.2 µs with an external road, 4 µs with a random road, against
-//!   12–260 µs for setting one parameter. (The alternative, a `check_real`-style validation
-//!   before any set, cannot see rules that span elements of the same call and doubles every
-//!   rule.) A model whose clone is expensive overrides [`Model::all_or_nothing`].
 //! - A panic is a bug: the layer catches it, returns fmi2Fatal and logs it, and the
 //!   instance accepts only fmi2FreeInstance afterwards.
 
@@ -145,24 +139,6 @@ pub trait Model: Clone + Send + 'static {
         Err(not_implemented("Boolean", "Model::set_boolean", vr))
     }
 
-    /// Runs `apply` (the elements of one fmi2SetReal/Integer/Boolean/String call with more
-    /// than one value reference) all or nothing: if it fails, the model must be exactly as
-    /// before the call.
-    ///
-    /// The default applies the elements to a clone and keeps the clone only if every one
-    /// succeeded; that costs one clone per multi-value set call. A model whose clone is
-    /// expensive (large tables not behind an `Arc`) can override it, with its own undo
-    /// record, as long as a failure leaves no trace.
-    fn all_or_nothing(
-        &mut self,
-        apply: &mut dyn FnMut(&mut Self) -> Result<(), String>,
-    ) -> Result<(), String> {
-        let mut copy = self.clone();
-        apply(&mut copy)?;
-        *self = copy;
-        Ok(())
-    }
-
     /// Current time, s.
     fn time(&self) -> f64;
 
@@ -185,7 +161,7 @@ pub trait Model: Clone + Send + 'static {
 
     /// Co-simulation: advances from `time()` to `current_time + step` (the layer has
     /// checked that `current_time` is the model's time up to rounding and that `step` is
-    /// finite and positive). On error nothing changes.
+    /// finite and positive).
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), String>;
 
     /// Co-simulation: the `order`-th time derivative of a Real input over the next step.

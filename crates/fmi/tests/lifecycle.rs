@@ -151,6 +151,10 @@ impl Model for Toy {
         } else {
             self.k = value;
         }
+        // A model that finds a bad value only after storing it: the layer undoes it.
+        if self.k < 0.0 {
+            return Err(format!("k = {value} must not be negative"));
+        }
         Ok(())
     }
     fn integer(&self, _: u32) -> i32 {
@@ -179,6 +183,10 @@ impl Model for Toy {
         assert!(step < 100.0, "toy model refuses to step {step} s");
         self.x *= (-self.k * step).exp();
         self.time = current + step;
+        // A model that finds it cannot step only after it has moved on: the layer undoes it.
+        if step > 10.0 {
+            return Err(format!("toy model cannot step {step} s"));
+        }
         Ok(())
     }
     fn set_input_derivative(&mut self, _: u32, _: i32, _: f64) -> Result<(), String> {
@@ -604,4 +612,37 @@ fn a_state_of_the_other_interface_is_refused() {
             abi::free_instance::<Toy>(c);
         }
     }
+}
+
+/// A call that fails after the model had changed itself leaves no trace, with one value or
+/// several, and a step too: the layer runs every call that changes the model on a copy.
+#[test]
+fn a_call_that_fails_after_changing_the_model_changes_nothing() {
+    use fmi2_export::instance::Instance;
+    use fmi2_export::logging::Logger;
+    let log = Host::new();
+    let callbacks = log.callbacks();
+    let logger = Logger::new(
+        callbacks.logger,
+        callbacks.componentEnvironment,
+        "toy",
+        false,
+    );
+    let mut toy = Instance::<Toy>::new(Interface::CoSimulation, logger, false, None);
+    let read = |toy: &Instance<Toy>| {
+        let mut values = [0.0; 2];
+        toy.get_real(&[1, 3], &mut values).unwrap();
+        values
+    };
+    toy.setup_experiment(0.0, None).unwrap();
+    toy.enter_initialization_mode().unwrap();
+    assert!(toy.set_real(&[3], &[-1.0]).is_err());
+    assert_eq!(read(&toy), [1.0, 1.0]);
+    assert!(toy.set_real(&[1, 3], &[5.0, -1.0]).is_err());
+    assert_eq!(read(&toy), [1.0, 1.0]);
+    toy.exit_initialization_mode().unwrap();
+    assert!(toy.do_step(0.0, 50.0).is_err());
+    assert_eq!((toy.time(), read(&toy)), (0.0, [1.0, 1.0]));
+    toy.do_step(0.0, 0.5).unwrap();
+    assert_eq!(toy.time(), 0.5);
 }

@@ -10,13 +10,14 @@
 //! fmi2SetRealInputDerivatives (zero if none), integrated exactly.
 
 use std::cell::RefCell;
+use std::sync::Arc;
 
 use fmi2_export::instance::Reader;
 use fmi2_export::{Interface, Model, ModelDescription};
 use halfcar_core::model::{INPUTS, InputKind, STATES, State};
 use halfcar_core::params::{Parameters, Value, spec};
 use halfcar_core::road::Road;
-use halfcar_core::stepper::{Line, Stepper};
+use halfcar_core::stepper::{Checkpoint, HeldForce, Known, Line, Stepper, Unknown};
 
 use crate::variables::{
     DEFAULT_SAMPLE_INTERVAL, FmuParameter, Kind, MAX_SAMPLE_INTERVAL, SAMPLE_INTERVAL, Variable,
@@ -28,10 +29,11 @@ const FORMAT: u32 = 2;
 const TAG: &[u8; 8] = b"HALFCAR\0";
 
 /// The half car as an FMU model.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct HalfCar {
-    /// The parameters as set.
-    params: Parameters,
+    /// The parameters as set, shared with the spare copy the FMI layer keeps until one is
+    /// set (a copy then counts nothing up and copies nothing).
+    params: Arc<Parameters>,
     sample_interval: f64,
     start_time: f64,
     /// Start values of the states (before the stepper exists).
@@ -41,6 +43,50 @@ pub struct HalfCar {
     /// Built from the fields above when initialization ends (or on a read before that);
     /// dropped when a parameter changes before then.
     stepper: RefCell<Option<Stepper>>,
+}
+
+/// Written out (each field named, so that a new one cannot be forgotten) for
+/// [`Clone::clone_from`]: the FMI layer copies the model into a spare before every call
+/// that changes it, to put it back if the call fails, and the stepper's copy leaves what
+/// it shares alone.
+impl Clone for HalfCar {
+    fn clone(&self) -> Self {
+        let Self {
+            params,
+            sample_interval,
+            start_time,
+            start_state,
+            inputs,
+            stepper,
+        } = self;
+        Self {
+            params: Arc::clone(params),
+            sample_interval: *sample_interval,
+            start_time: *start_time,
+            start_state: *start_state,
+            inputs: *inputs,
+            stepper: stepper.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        let Self {
+            params,
+            sample_interval,
+            start_time,
+            start_state,
+            inputs,
+            stepper,
+        } = source;
+        if !Arc::ptr_eq(&self.params, params) {
+            self.params = Arc::clone(params);
+        }
+        self.sample_interval = *sample_interval;
+        self.start_time = *start_time;
+        self.start_state = *start_state;
+        self.inputs = *inputs;
+        self.stepper.clone_from(stepper);
+    }
 }
 
 /// Checks a value of `road.sampleInterval`.
@@ -106,7 +152,7 @@ impl HalfCar {
         if let Some(spec) = p.spec {
             // One value alone; the combination is checked when initialization ends.
             let checked = spec.check(value).map_err(|e| e.to_string())?;
-            self.params
+            Arc::make_mut(&mut self.params)
                 .set(spec.key, &checked)
                 .map_err(|e| e.to_string())?;
         } else {
@@ -141,24 +187,12 @@ fn read_text(reader: &mut Reader<'_>) -> Result<String, String> {
     String::from_utf8(reader.take(n)?.to_vec()).map_err(|_| "a key is not UTF-8".to_string())
 }
 
-/// What a multi-value set may change, kept so that a failed set can be undone without
-/// copying the stepper's road table.
-struct Undo {
-    params: Parameters,
-    sample_interval: f64,
-    start_state: State,
-    inputs: [Line; INPUTS],
-    stepper_lines: Option<[Line; INPUTS]>,
-    stepper_state: Option<State>,
-    stepper_held: Option<(i64, [f64; 2])>,
-}
-
 impl HalfCar {
     /// A new instance whose parameters start at `params` (the model description's start
     /// values of HalfCar or of a variant).
     fn starting_from(params: Parameters) -> Self {
         Self {
-            params,
+            params: Arc::new(params),
             sample_interval: DEFAULT_SAMPLE_INTERVAL,
             start_time: 0.0,
             start_state: State::zeros(),
@@ -392,73 +426,6 @@ impl Model for HalfCar {
         self.set_parameter(i, &Value::Boolean(value))
     }
 
-    fn all_or_nothing(
-        &mut self,
-        apply: &mut dyn FnMut(&mut Self) -> Result<(), String>,
-    ) -> Result<(), String> {
-        let undo = Undo {
-            params: self.params.clone(),
-            sample_interval: self.sample_interval,
-            start_state: self.start_state,
-            inputs: self.inputs,
-            stepper_lines: self
-                .stepper
-                .get_mut()
-                .as_ref()
-                .map(|s| InputKind::ALL.map(|k| s.input_line(k))),
-            stepper_state: self.stepper.get_mut().as_ref().map(|s| *s.state()),
-            stepper_held: self
-                .stepper
-                .get_mut()
-                .as_ref()
-                .and_then(Stepper::held_forces_now),
-        };
-        let result = apply(self);
-        if result.is_err() {
-            let changed =
-                self.params != undo.params || self.sample_interval != undo.sample_interval;
-            self.params = undo.params;
-            self.sample_interval = undo.sample_interval;
-            self.start_state = undo.start_state;
-            self.inputs = undo.inputs;
-            // A stepper that existed and that the failed call changed or dropped (any
-            // parameter set drops it, even to the same value) is rebuilt from the restored
-            // values at once: parameters are set only before initialization ends, where
-            // the stepper stands at the start. Leaving it dropped made the saved state say
-            // "not built", so a failed call changed the serialized state (found by
-            // halfcar-fuzz, issue 10).
-            let dropped = undo.stepper_state.is_some() && self.stepper.get_mut().is_none();
-            let rebuilt =
-                (changed || dropped).then(|| undo.stepper_state.and_then(|_| self.build().ok()));
-            let stepper = self.stepper.get_mut();
-            if let Some(rebuilt) = rebuilt {
-                *stepper = rebuilt;
-            }
-            if let Some(s) = stepper {
-                if let Some(lines) = undo.stepper_lines {
-                    for (kind, line) in InputKind::ALL.iter().zip(lines) {
-                        s.restore_input_line(*kind, line);
-                    }
-                }
-                if let Some(x) = undo.stepper_state
-                    && x != *s.state()
-                {
-                    s.set_state(x);
-                }
-                // Setting a state, or rebuilding, drops the semi-active force held over the
-                // interval (a read had computed it); the state is back, so the force is
-                // too, or the failed call changed the serialized state (found by
-                // halfcar-fuzz, seed 11).
-                if let Some(held) = undo.stepper_held
-                    && s.held_forces_now() != Some(held)
-                {
-                    s.restore_held_forces(held);
-                }
-            }
-        }
-        result
-    }
-
     fn time(&self) -> f64 {
         self.time_now()
     }
@@ -541,13 +508,7 @@ impl Model for HalfCar {
                 signal.key()
             ));
         }
-        let i = signal.index();
-        self.with_stepper(|s| {
-            let xdot = s.derivatives();
-            let udot = s.input_slope_now();
-            let m = s.model();
-            (m.c.row(i) * xdot)[0] + (m.d.row(i) * udot)[0]
-        })
+        self.with_stepper(|s| s.output_derivative(signal))
     }
 
     fn partial_derivative(&self, unknown: u32, known: u32) -> Result<f64, String> {
@@ -561,28 +522,17 @@ impl Model for HalfCar {
         let (Some(unknown), Some(known)) = (Variable::of(unknown), Variable::of(known)) else {
             return Err(refuse());
         };
-        self.with_stepper(|s| {
-            // The road inputs reach the model only with the External source.
-            let gain = |kind: InputKind| {
-                if kind.is_force() || s.external_road() {
-                    1.0
-                } else {
-                    0.0
-                }
-            };
-            let m = s.model();
-            match (unknown, known.state(), known) {
-                (Variable::Derivative(i), Some(j), _) => Ok(m.a[(i, j)]),
-                (Variable::Derivative(i), None, Variable::Input(k)) => {
-                    Ok(m.b[(i, k.index())] * gain(k))
-                }
-                (Variable::Signal(y), Some(j), _) => Ok(m.c[(y.index(), j)]),
-                (Variable::Signal(y), None, Variable::Input(k)) => {
-                    Ok(m.d[(y.index(), k.index())] * gain(k))
-                }
-                _ => Err(refuse()),
-            }
-        })?
+        let unknown = match unknown {
+            Variable::Derivative(i) => Unknown::Derivative(i),
+            Variable::Signal(signal) => Unknown::Signal(signal),
+            _ => return Err(refuse()),
+        };
+        let known = match (known.state(), known) {
+            (Some(j), _) => Known::State(j),
+            (None, Variable::Input(kind)) => Known::Input(kind),
+            _ => return Err(refuse()),
+        };
+        self.with_stepper(|s| s.partial_derivative(unknown, known))
     }
 
     fn serialize(&self, out: &mut Vec<u8>) {
@@ -631,10 +581,13 @@ impl Model for HalfCar {
         }
         // The semi-active force held over the current interval, so that a restored state
         // continues exactly as the saved one would have.
-        match built.and_then(Stepper::held_forces_now) {
-            Some((k, [front, rear])) => {
+        match built.and_then(|s| s.checkpoint().held_force) {
+            Some(HeldForce {
+                knot,
+                forces: [front, rear],
+            }) => {
                 out.push(1);
-                out.extend_from_slice(&k.to_le_bytes());
+                out.extend_from_slice(&knot.to_le_bytes());
                 write_f64(out, front);
                 write_f64(out, rear);
             }
@@ -684,7 +637,10 @@ impl Model for HalfCar {
             None
         } else {
             let k = r.u64()?.cast_signed();
-            Some((k, [r.f64()?, r.f64()?]))
+            Some(HeldForce {
+                knot: k,
+                forces: [r.f64()?, r.f64()?],
+            })
         };
         if !r.is_done() {
             return Err("bytes follow the end of the model state".into());
@@ -692,7 +648,7 @@ impl Model for HalfCar {
         if values
             .iter()
             .chain([start_time, time].iter())
-            .chain(held.iter().flat_map(|(_, f)| f.iter()))
+            .chain(held.iter().flat_map(|h| h.forces.iter()))
             .any(|v| !v.is_finite())
         {
             return Err("a time, state, input or force is not finite".into());
@@ -707,7 +663,7 @@ impl Model for HalfCar {
             };
         }
         let mut model = Self {
-            params,
+            params: Arc::new(params),
             sample_interval,
             start_time,
             start_state: State::from_column_slice(&values[..STATES]),
@@ -726,14 +682,12 @@ impl Model for HalfCar {
                 ));
             }
             let mut stepper = model.build()?;
-            stepper.set_time(time);
-            stepper.set_state(State::from_column_slice(&values[STATES..2 * STATES]));
-            for (kind, line) in InputKind::ALL.iter().zip(&model.inputs) {
-                stepper.restore_input_line(*kind, *line);
-            }
-            if let Some(held) = held {
-                stepper.restore_held_forces(held);
-            }
+            stepper.resume(&Checkpoint {
+                time,
+                state: State::from_column_slice(&values[STATES..2 * STATES]),
+                inputs: model.inputs,
+                held_force: held,
+            });
             *model.stepper.get_mut() = Some(stepper);
         }
         Ok(model)

@@ -250,6 +250,28 @@ fn a_failed_set_of_eight_values_changes_nothing() {
     assert_eq!(f.set_reals(&vrs, &values), fmi2OK);
 }
 
+/// A set of inputs after initialization whose second value is refused leaves the first
+/// unset, and the state as it was.
+#[test]
+fn a_failed_set_of_inputs_changes_nothing() {
+    use halfcar_core::model::InputKind;
+    use halfcar_fmu::variables::Variable;
+    let mut f = Fmu::new(1, "hostile");
+    assert_eq!(f.exit_initialization(), fmi2OK, "{}", f.last());
+    assert_eq!(f.do_step(0.0, 0.01), fmi2OK, "{}", f.last());
+    let vr = |kind| Variable::Input(kind).value_reference().expect("an input");
+    let force = vr(InputKind::FrontActuatorForce);
+    let pitch = vr(InputKind::BodyPitchMoment);
+    let before = f.serialized_state();
+    assert_eq!(f.set_reals(&[force, pitch], &[250.0, f64::NAN]), fmi2Error);
+    assert!(f.last().contains("body.pitchMoment"), "{}", f.last());
+    assert_eq!(f.real(force), (fmi2OK, 0.0));
+    assert!(
+        f.serialized_state() == before,
+        "a failed set of inputs changed it"
+    );
+}
+
 /// Found by `cargo xtask fuzz --seconds 30 --seed 11` (calls-halfcar, case 35697): with a
 /// semi-active skyhook damper, a read in initialization mode computes the force held over the
 /// first interval; a set of two states and a refused value then put the states back but

@@ -238,29 +238,6 @@ fn the_road_floor_is_a_parameter_checked_when_initialization_ends() {
     }
 }
 
-#[test]
-fn a_failed_multi_value_set_changes_nothing() {
-    let mut m = HalfCar::new(Interface::CoSimulation);
-    let (mass, damping) = (parameter("body.mass"), parameter("front.damping"));
-    let result = m.all_or_nothing(&mut |m: &mut HalfCar| {
-        m.set_real(mass, 1700.0)?;
-        m.set_real(damping, -1.0)
-    });
-    assert!(result.is_err());
-    assert_eq!(m.real(mass).unwrap(), 1500.0);
-    m.setup_experiment(0.0, None);
-    m.exit_initialization().unwrap();
-    let force = vr(Variable::Input(InputKind::FrontActuatorForce));
-    let pitch = vr(Variable::Input(InputKind::BodyPitchMoment));
-    let result = m.all_or_nothing(&mut |m: &mut HalfCar| {
-        m.set_real(force, 250.0)?;
-        m.set_real(pitch, f64::NAN)
-    });
-    let error = result.unwrap_err();
-    assert!(error.contains("body.pitchMoment"), "{error}");
-    assert_eq!(m.real(force).unwrap(), 0.0);
-}
-
 /// A master that adds up its time (t += h) drifts off the grid t = k·h by rounding (1.7e-5
 /// of an interval after 10^6 steps of 1 ms); it must still take the fixed-step path and give
 /// the results of a master that computes t = k·h, bit for bit.

@@ -1,0 +1,54 @@
+//! How much work one advance may start: a longer one is refused at once, with the reason,
+//! rather than computed for minutes. The harmonic work is bounded by the core's one
+//! budget, [`MAX_HARMONIC_WORK`].
+
+use super::Stepper;
+use crate::discretize::StepError;
+use crate::params::short_number;
+use crate::road::MAX_HARMONIC_WORK;
+
+/// Most road samples one call of [`Stepper::advance_to`] or [`Stepper::advance_step`] may
+/// cross.
+pub const MAX_SAMPLES_PER_ADVANCE: f64 = 1.0e7;
+
+impl Stepper {
+    /// Refuses an advance to `end` over `samples` road samples when it is more work than
+    /// one call may start. A random road whose period the sample grid does not divide
+    /// costs its harmonics per sample: with 100,000 harmonics a call may cross about
+    /// 10,000 samples (10 s at 1 ms). A road kept as a table costs nothing per sample.
+    pub(super) fn check_work(&self, end: f64, samples: f64) -> Result<(), StepError> {
+        let interval = self.fixed.grid.interval;
+        if samples > MAX_SAMPLES_PER_ADVANCE {
+            return Err(StepError(format!(
+                "advancing to {} s crosses {} road samples of {} s; one advance may cross \
+                 at most {MAX_SAMPLES_PER_ADVANCE:e} (take shorter steps or a longer sample \
+                 interval)",
+                short_number(end),
+                short_number(samples),
+                short_number(interval)
+            )));
+        }
+        let harmonics = self.road.harmonics_per_sample();
+        // The samples crossed, and at most one chunk filled beyond them.
+        let samples = if harmonics > 0 {
+            samples + self.road.chunk_len() as f64
+        } else {
+            samples
+        };
+        if samples * harmonics as f64 > MAX_HARMONIC_WORK {
+            return Err(StepError(format!(
+                "advancing from {} s to {} s computes {} road samples of {harmonics} \
+                 harmonics each ({:.2e} harmonic evaluations); one advance may start at most \
+                 {MAX_HARMONIC_WORK:e} (take steps of at most {:.3} s, fewer \
+                 road.harmonics, or a speed and road.sampleInterval whose sample spacing \
+                 divides road.length, which makes the road a table)",
+                short_number(self.time),
+                short_number(end),
+                short_number(samples),
+                samples * harmonics as f64,
+                MAX_HARMONIC_WORK / harmonics as f64 * interval
+            )));
+        }
+        Ok(())
+    }
+}
