@@ -6,11 +6,11 @@
 
 use std::fmt;
 
+use crate::format::short_number;
 use crate::frequency::{Excitation, FrequencyResponse, log_grid};
 use crate::metrics::{RideMetrics, spectral_metrics, time_metrics};
 use crate::model::HalfCarModel;
 use crate::modes::{ModalError, Mode, ModeLabel, modes};
-use crate::params::short_number;
 use crate::params::{ParameterError, Parameters};
 use crate::road::{MAX_HARMONIC_WORK, MAX_ROAD_SAMPLES, ProfileRoad, Road, RoadError, iri};
 use crate::simulation::{InitialState, SimulationError, TimeResponse, simulate};

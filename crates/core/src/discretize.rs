@@ -4,7 +4,7 @@
 //! One matrix exponential of the augmented matrix [[A·h, B·h, 0], [0, 0, I], [0, 0, 0]]
 //! gives all three blocks: its third block row is the input slope, its second the input.
 
-use crate::params::short_number;
+use crate::format::short_number;
 use nalgebra::{DMatrix, SMatrix};
 
 /// The discrete-time matrices of one step of length `step`.

@@ -3,8 +3,8 @@
 
 use nalgebra::{Complex, SMatrix, SVD, SVector, Schur};
 
+use crate::format::short_number;
 use crate::model::{DOF, HalfCarModel, STATES};
-use crate::params::short_number;
 
 /// Which motion a mode is mostly made of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

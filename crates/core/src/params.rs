@@ -11,7 +11,8 @@ use std::fmt;
 pub use toml_file::TomlError;
 
 use crate::control::{Control, ControlLaw};
-use crate::road::synthesis::{harmonic_wavenumber, is_above_floor};
+use crate::format::short_number;
+use crate::road::lines::{harmonic_wavenumber, is_above_floor};
 
 /// Standard gravity used for every static quantity, m/s².
 pub const GRAVITY: f64 = 9.81;
@@ -332,25 +333,6 @@ impl Limits {
     /// Whether the magnitude of `x` lies within the limits.
     fn admits(&self, x: f64) -> bool {
         (self.min..=self.max).contains(&x.abs())
-    }
-}
-
-/// A number in short form for messages: as Rust writes it when that is short and from
-/// 0.001 to 1e6 (`1500`, `-0.1`), else in scientific form with at most six significant digits (`1e308`, not 309
-/// digits).
-pub fn short_number(x: f64) -> String {
-    let plain = format!("{x}");
-    let moderate = x == 0.0 || (1e-3..1e6).contains(&x.abs());
-    if moderate && plain.len() <= 12 {
-        return plain;
-    }
-    let scientific = format!("{x:.5e}");
-    match scientific.split_once('e') {
-        Some((mantissa, exponent)) if mantissa.contains('.') => {
-            let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
-            format!("{mantissa}e{exponent}")
-        }
-        _ => scientific,
     }
 }
 

@@ -3,6 +3,7 @@
 
 pub mod events;
 pub mod iri;
+pub mod lines;
 pub mod profile;
 pub mod psd;
 pub mod spectrum;

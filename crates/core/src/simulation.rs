@@ -6,10 +6,10 @@
 use nalgebra::Complex;
 
 use crate::discretize::StepError;
+use crate::format::short_number;
 use crate::frequency::{Excitation, state_response};
 use crate::inputs::InputSeries;
 use crate::model::{HalfCarModel, SIGNALS, Signal, State};
-use crate::params::short_number;
 use crate::params::{Parameters, RoadSource};
 use crate::road::Road;
 use crate::stepper::Stepper;

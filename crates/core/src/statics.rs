@@ -3,7 +3,8 @@
 
 use std::fmt;
 
-use crate::params::{GRAVITY, Vehicle, short_number};
+use crate::format::short_number;
+use crate::params::{GRAVITY, Vehicle};
 
 /// The static pitch past which the small-angle model is taken to fail: at 10° the tangent
 /// and the angle differ by 1 %.

@@ -14,11 +14,12 @@
 
 use crate::control::Control;
 use crate::discretize::{FirstOrderHold, MAX_STEP_NORM, StepError, stiffest_row};
+use crate::format::short_number;
 use crate::model::{
     ForceInput, HalfCarModel, INPUTS, Input, InputKind, ROAD_INPUTS, RoadInput, SIGNALS, STATES,
     State, StateMatrix,
 };
-use crate::params::{Parameters, RoadSource, short_number};
+use crate::params::{Parameters, RoadSource};
 use crate::road::Road;
 
 /// Most road samples one call of [`Stepper::advance_to`] may cross: a longer advance is

@@ -15,6 +15,7 @@ use rand_chacha::rand_core::{Rng, SeedableRng};
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 
+use super::lines::{harmonic_wavenumber, is_above_floor};
 use super::psd::RoadPsd;
 use crate::model::RoadInput;
 
@@ -40,20 +41,6 @@ pub struct HarmonicRoad {
 /// that it can never change with a library's sampling code.
 fn unit_interval(rng: &mut ChaCha20Rng) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-}
-
-/// ν_i = i/L, cycles/m, as every part of the synthesis computes it (the spacing 1/L rounded
-/// once, then multiplied), so that the floor test of [`is_above_floor`] sees the same number
-/// in the synthesis and in `Parameters::validate`.
-pub fn harmonic_wavenumber(i: usize, length: f64) -> f64 {
-    i as f64 * (1.0 / length)
-}
-
-/// Whether a harmonic line `nu` lies at or above the lowest wavenumber `floor`. A line that
-/// equals the floor in exact arithmetic may round to a few ulps below it (3·(1/300) is not
-/// 0.01): 1e-12 relative keeps it, since the user who writes 0.01 means that line.
-pub fn is_above_floor(nu: f64, floor: f64) -> bool {
-    nu >= floor * (1.0 - 1e-12)
 }
 
 impl HarmonicRoad {
