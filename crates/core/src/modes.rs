@@ -70,13 +70,64 @@ pub struct Mode {
     pub energy_fraction: [f64; DOF],
 }
 
-/// Why the modes could not be found.
+/// Why the modes could not be found. Every case but the first two means parameters that
+/// make the model numerically degenerate.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ModalError(pub String);
+pub enum ModalError {
+    /// A holds an infinity or NaN: the parameters overflow the model.
+    MatrixNotFinite,
+    /// The Schur decomposition did not converge in [`MAX_SCHUR_ITERATIONS`].
+    NotConverged,
+    /// An eigenvalue of A is not finite.
+    EigenvaluesNotFinite,
+    /// An eigenvalue of A has a positive real part.
+    Unstable(Complex<f64>),
+    /// No mode shape could be found at this eigenvalue.
+    ShapeNotFound(Complex<f64>),
+    /// The real eigenvalues do not pair up into overdamped coordinates.
+    OddRealEigenvalues,
+    /// Not one mode per degree of freedom (how many were found).
+    ModeCount(usize),
+    /// This mode's frequency, damping or shape is not finite.
+    DegenerateMode(ModeLabel),
+}
 
 impl std::fmt::Display for ModalError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "modal analysis failed: {}", self.0)
+        f.write_str("modal analysis failed: ")?;
+        let degenerate = "(the parameters make the model numerically degenerate)";
+        match self {
+            ModalError::MatrixNotFinite => {
+                f.write_str("the matrix A is not finite (the parameters overflow the model)")
+            }
+            ModalError::NotConverged => write!(
+                f,
+                "the eigenvalues of A did not converge in {MAX_SCHUR_ITERATIONS} iterations \
+                 {degenerate}"
+            ),
+            ModalError::EigenvaluesNotFinite => f.write_str("the eigenvalues of A are not finite"),
+            ModalError::Unstable(l) => write!(
+                f,
+                "the model is unstable: the eigenvalue {} {:+}i 1/s of A has a positive real \
+                 part {degenerate}",
+                short_number(l.re),
+                short_number(l.im)
+            ),
+            ModalError::ShapeNotFound(l) => write!(
+                f,
+                "the mode shape at λ = {} {:+}i 1/s could not be found {degenerate}",
+                short_number(l.re),
+                short_number(l.im)
+            ),
+            ModalError::OddRealEigenvalues => f.write_str("an odd number of real eigenvalues"),
+            ModalError::ModeCount(found) => write!(f, "expected {DOF} modes, found {found}"),
+            ModalError::DegenerateMode(label) => write!(
+                f,
+                "the {} mode is degenerate: its frequency, damping or shape is not a finite \
+                 number {degenerate}",
+                label.key()
+            ),
+        }
     }
 }
 
@@ -104,22 +155,16 @@ pub const MAX_SVD_ITERATIONS: usize = 1_000;
 /// solver does not converge.
 pub fn eigenvalues(model: &HalfCarModel) -> Result<SVector<Complex<f64>, STATES>, ModalError> {
     if model.a.iter().any(|v| !v.is_finite()) {
-        return Err(ModalError(
-            "the matrix A is not finite (the parameters overflow the model)".into(),
-        ));
+        return Err(ModalError::MatrixNotFinite);
     }
-    let schur = Schur::try_new(model.a, f64::EPSILON, MAX_SCHUR_ITERATIONS).ok_or_else(|| {
-        ModalError(format!(
-            "the eigenvalues of A did not converge in {MAX_SCHUR_ITERATIONS} iterations \
-             (the parameters make the model numerically degenerate)"
-        ))
-    })?;
+    let schur = Schur::try_new(model.a, f64::EPSILON, MAX_SCHUR_ITERATIONS)
+        .ok_or(ModalError::NotConverged)?;
     let eigenvalues = schur.complex_eigenvalues();
     if eigenvalues
         .iter()
         .any(|l| !l.re.is_finite() || !l.im.is_finite())
     {
-        return Err(ModalError("the eigenvalues of A are not finite".into()));
+        return Err(ModalError::EigenvaluesNotFinite);
     }
     Ok(eigenvalues)
 }
@@ -131,14 +176,7 @@ fn null_vector(
     lambda: Complex<f64>,
 ) -> Result<SVector<Complex<f64>, DOF>, ModalError> {
     let pencil = dynamic_stiffness(model, lambda);
-    let degenerate = || {
-        ModalError(format!(
-            "the mode shape at λ = {} {:+}i 1/s could not be found (the parameters make \
-             the model numerically degenerate)",
-            short_number(lambda.re),
-            short_number(lambda.im)
-        ))
-    };
+    let degenerate = || ModalError::ShapeNotFound(lambda);
     if pencil
         .iter()
         .any(|v| !v.re.is_finite() || !v.im.is_finite())
@@ -177,12 +215,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
     // A passive car with positive masses and stiffnesses is stable: Re λ ≤ 0, and 0 only
     // without damping (to rounding, a few ε·|λ|max). Anything else is not a ride model.
     if let Some(l) = eigenvalues.iter().find(|l| l.re > 1e-9 * scale) {
-        return Err(ModalError(format!(
-            "the model is unstable: the eigenvalue {} {:+}i 1/s of A has a positive real \
-             part (the parameters make the model numerically degenerate)",
-            short_number(l.re),
-            short_number(l.im)
-        )));
+        return Err(ModalError::Unstable(*l));
     }
     // Real roots come from overdamped coordinates; complex ones in conjugate pairs.
     let is_real = |l: &Complex<f64>| l.im.abs() <= 1e-9 * scale;
@@ -214,7 +247,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
     real_roots.sort_by(|a, b| (a.1, b.0).partial_cmp(&(b.1, a.0)).expect("finite"));
     for pair in real_roots.chunks(2) {
         let [(l1, _, shape), (l2, _, _)] = pair else {
-            return Err(ModalError("an odd number of real eigenvalues".into()));
+            return Err(ModalError::OddRealEigenvalues);
         };
         let omega = (l1 * l2).sqrt();
         raw.push(RawMode {
@@ -226,10 +259,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
         });
     }
     if raw.len() != DOF {
-        return Err(ModalError(format!(
-            "expected {DOF} modes, found {}",
-            raw.len()
-        )));
+        return Err(ModalError::ModeCount(raw.len()));
     }
     let labels = assign_labels(&raw);
     let mut modes: Vec<Mode> = raw
@@ -258,11 +288,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
                 .iter()
                 .any(|c| !c.re.is_finite() || !c.im.is_finite())
     }) {
-        return Err(ModalError(format!(
-            "the {} mode is degenerate: its frequency, damping or shape is not a finite \
-             number (the parameters make the model numerically degenerate)",
-            m.label.key()
-        )));
+        return Err(ModalError::DegenerateMode(m.label));
     }
     modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     Ok(modes)
@@ -636,5 +662,35 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A caller can tell a model that overflowed from an unstable one, and each message
+    /// says which it is.
+    #[test]
+    fn an_overflowed_and_an_unstable_model_are_different_errors() {
+        let mut overflowed = HalfCarModel::passive(&Vehicle::default());
+        overflowed.a[(4, 0)] = f64::INFINITY;
+        let e = modes(&overflowed).unwrap_err();
+        assert_eq!(e, ModalError::MatrixNotFinite);
+        assert_eq!(
+            e.to_string(),
+            "modal analysis failed: the matrix A is not finite (the parameters overflow the model)"
+        );
+        let mut unstable = HalfCarModel::passive(&Vehicle::default());
+        unstable.a = -unstable.a;
+        let e = modes(&unstable).unwrap_err();
+        let ModalError::Unstable(eigenvalue) = e else {
+            panic!("{e:?}");
+        };
+        assert!(eigenvalue.re > 0.0);
+        let message = e.to_string();
+        assert!(
+            message.starts_with("modal analysis failed: the model is unstable: the eigenvalue ")
+                && message.ends_with(
+                    "1/s of A has a positive real part (the parameters make the model \
+                     numerically degenerate)"
+                ),
+            "{message}"
+        );
     }
 }

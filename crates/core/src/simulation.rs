@@ -9,7 +9,7 @@ use crate::discretize::StepError;
 use crate::format::short_number;
 use crate::frequency::{Excitation, state_response};
 use crate::inputs::InputSeries;
-use crate::model::{HalfCarModel, SIGNALS, Signal, State};
+use crate::model::{HalfCarModel, InputKind, SIGNALS, Signal, State};
 use crate::params::{Parameters, RoadSource};
 use crate::road::Road;
 use crate::stepper::Stepper;
@@ -40,19 +40,71 @@ impl InitialState {
 
 /// Why a simulation could not run.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SimulationError(pub String);
+pub enum SimulationError {
+    /// The stepper refused the step or could not take it.
+    Step(StepError),
+    /// The duration is not a finite number of seconds ≥ 0.
+    Duration(f64),
+    /// More steps than [`MAX_STEPS`].
+    TooManySteps {
+        /// ⌊duration/dt⌋.
+        steps: f64,
+        /// The step, s.
+        dt: f64,
+    },
+    /// An input of the road under a tyre while the road is not taken from the inputs.
+    RoadInputWithoutExternalRoad {
+        /// The road input given.
+        input: InputKind,
+        /// The road source in force.
+        source: RoadSource,
+    },
+    /// A steady-state start on a road that is not random (which has no steady state).
+    SteadyStateWithoutRandomRoad,
+}
 
 impl std::fmt::Display for SimulationError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            SimulationError::Step(e) => write!(f, "{e}"),
+            SimulationError::Duration(duration) => write!(
+                f,
+                "the duration must be a finite number of seconds ≥ 0, not {}",
+                short_number(*duration)
+            ),
+            SimulationError::TooManySteps { steps, dt } => write!(
+                f,
+                "{} steps of {} s is more than the {MAX_STEPS:e} a run may take; \
+                 use a larger step or a shorter duration",
+                short_number(*steps),
+                short_number(*dt)
+            ),
+            SimulationError::RoadInputWithoutExternalRoad { input, source } => write!(
+                f,
+                "the input `{}` is the road under a tyre: it needs road.source = \
+                 external (the road is now {})",
+                input.key(),
+                source.key()
+            ),
+            SimulationError::SteadyStateWithoutRandomRoad => f.write_str(
+                "a steady-state start needs a random road (road.source = gillespie or iso8608)",
+            ),
+        }
     }
 }
 
-impl std::error::Error for SimulationError {}
+impl std::error::Error for SimulationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            SimulationError::Step(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
 impl From<StepError> for SimulationError {
     fn from(e: StepError) -> Self {
-        SimulationError(e.0)
+        SimulationError::Step(e)
     }
 }
 
@@ -119,29 +171,19 @@ pub fn simulate(
 ) -> Result<TimeResponse, SimulationError> {
     let mut stepper = Stepper::new(params, road.clone(), dt, 0.0)?;
     if !(duration.is_finite() && duration >= 0.0) {
-        return Err(SimulationError(format!(
-            "the duration must be a finite number of seconds ≥ 0, not {}",
-            short_number(duration)
-        )));
+        return Err(SimulationError::Duration(duration));
     }
     let steps = (duration / dt * (1.0 + 1e-12)).floor();
     if steps > MAX_STEPS {
-        return Err(SimulationError(format!(
-            "{} steps of {} s is more than the {MAX_STEPS:e} a run may take; \
-             use a larger step or a shorter duration",
-            short_number(steps),
-            short_number(dt)
-        )));
+        return Err(SimulationError::TooManySteps { steps, dt });
     }
     if let Some(series) = inputs {
         for (kind, _) in &series.columns {
             if !kind.is_force() && params.road.source != RoadSource::External {
-                return Err(SimulationError(format!(
-                    "the input `{}` is the road under a tyre: it needs road.source = \
-                     external (the road is now {})",
-                    kind.key(),
-                    params.road.source.key()
-                )));
+                return Err(SimulationError::RoadInputWithoutExternalRoad {
+                    input: *kind,
+                    source: params.road.source,
+                });
             }
         }
     }
@@ -149,10 +191,7 @@ pub fn simulate(
         InitialState::Rest => {}
         InitialState::SteadyState => {
             if !matches!(road, Road::Harmonic(_)) {
-                return Err(SimulationError(
-                    "a steady-state start needs a random road (road.source = gillespie or iso8608)"
-                        .into(),
-                ));
+                return Err(SimulationError::SteadyStateWithoutRandomRoad);
             }
             let x0 = steady_state(
                 stepper.model(),
@@ -337,5 +376,57 @@ mod tests {
                 "{dt} {duration}"
             );
         }
+    }
+
+    /// Each refusal is its own case, so that a caller can tell a duration from a road
+    /// that cannot take the input, and each still says what was wrong and what is allowed.
+    #[test]
+    fn each_refusal_is_its_own_case_with_its_message() {
+        let (p, road) = default_case();
+        let run = |p: &Parameters, road: &Road, duration, start, inputs| {
+            simulate(p, road, 1e-3, duration, start, inputs).unwrap_err()
+        };
+        let rest = InitialState::Rest;
+        let e = run(&p, &road, -2.0, rest, None);
+        assert_eq!(e, SimulationError::Duration(-2.0));
+        assert_eq!(
+            e.to_string(),
+            "the duration must be a finite number of seconds ≥ 0, not -2"
+        );
+        let e = simulate(&p, &road, 1e-9, 1e3, rest, None).unwrap_err();
+        assert!(matches!(e, SimulationError::TooManySteps { .. }), "{e:?}");
+        assert!(
+            e.to_string()
+                .contains("is more than the 5e7 a run may take"),
+            "{e}"
+        );
+        let front_road = InputSeries::from_csv_str(&format!(
+            "time,{}\n0,0\n1,0.01\n",
+            InputKind::FrontRoad.key()
+        ))
+        .unwrap();
+        let e = run(&p, &road, 1.0, rest, Some(&front_road));
+        assert_eq!(
+            e,
+            SimulationError::RoadInputWithoutExternalRoad {
+                input: InputKind::FrontRoad,
+                source: p.road.source,
+            }
+        );
+        assert!(
+            e.to_string().contains("it needs road.source = external"),
+            "{e}"
+        );
+        let mut step = p.clone();
+        step.road.source = RoadSource::Step;
+        let step_road = Road::from_parameters(&step.road, None).unwrap();
+        let e = run(&step, &step_road, 1.0, InitialState::SteadyState, None);
+        assert_eq!(e, SimulationError::SteadyStateWithoutRandomRoad);
+        assert!(
+            e.to_string()
+                .starts_with("a steady-state start needs a random road")
+        );
+        let e = simulate(&p, &road, 0.0, 1.0, rest, None).unwrap_err();
+        assert!(matches!(e, SimulationError::Step(_)), "{e:?}");
     }
 }
