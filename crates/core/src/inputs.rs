@@ -206,8 +206,8 @@ impl InputSeries {
 /// The value at `x` of the line through `(x0, y0)` and `(x1, y1)`, for `x0 < x < x1` and
 /// finite numbers, without overflow: within `[min(y0, y1), max(y0, y1)]` however far apart
 /// the points are. The plain formula `y0 + (y1 − y0)·(x − x0)/(x1 − x0)` overflows when a
-/// difference or the product exceeds f64 (rows at t = −1e308 and 0.5 gave −inf, issue 10's
-/// fuzzing); the readers use it first, for its rounding, and this only when it overflowed.
+/// difference or the product exceeds f64 (rows at t = −1e308 and 0.5 give −inf); the
+/// readers use it first, for its rounding, and this only when it overflowed.
 pub(crate) fn interpolate_without_overflow(x0: f64, x1: f64, y0: f64, y1: f64, x: f64) -> f64 {
     let dx = x1 - x0;
     // Halves: the difference of two finite halves is finite.

@@ -417,7 +417,7 @@ fn knot_tolerance(position: f64) -> f64 {
 /// The rounding of a time near `start_time`, in sample intervals: with a start far from 0
 /// the time t = t_0 + k·h carries ulps of t_0 that the position alone does not show (with
 /// t_0 = 1e7 s and h = 1 ms, 1.9e-6 of an interval, so that a knot was never recognised
-/// and a partial step looped for ever, found by halfcar-fuzz, issue 10). 0 for t_0 = 0.
+/// and a partial step would loop for ever). 0 for t_0 = 0.
 fn start_tolerance(start_time: f64, interval: f64) -> f64 {
     8.0 * f64::EPSILON * start_time.abs() / interval
 }
