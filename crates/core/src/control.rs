@@ -148,6 +148,39 @@ impl Control {
             demand
         }
     }
+
+    /// ∂F/∂(v_b, v_w) of [`Control::force`] at `v`: the gains of the law when the loop is
+    /// linear; for a semi-active damper the slope of the linear piece the force lies on (the
+    /// demand itself where the damping is within its limits, −c·v_r at c_min or c_max). At
+    /// a kink (a limit reached exactly, or the damper at rest, v_r = 0) it is the slope of
+    /// one of the pieces that meet there: the demand's where it is one of them, else
+    /// c_min's.
+    pub fn force_gradient(&self, v: AxleVelocities) -> (f64, f64) {
+        let (sky, ground) = self.gains();
+        if self.is_linear() {
+            return (-sky, ground);
+        }
+        let force = self.force(v);
+        let relative = v.body - v.wheel;
+        let pieces = [
+            (self.demand(v), (-sky, ground)),
+            (
+                -self.min_damping * relative,
+                (-self.min_damping, self.min_damping),
+            ),
+            (
+                -self.max_damping * relative,
+                (-self.max_damping, self.max_damping),
+            ),
+        ];
+        let mut best = pieces[0];
+        for piece in &pieces[1..] {
+            if (piece.0 - force).abs() < (best.0 - force).abs() {
+                best = *piece;
+            }
+        }
+        best.1
+    }
 }
 
 /// The force of a controllable damper that tries to deliver `demand` at the rate of
@@ -257,5 +290,50 @@ mod tests {
         }
         assert_eq!(ControlLaw::from_key("SkyHook"), Some(ControlLaw::Skyhook));
         assert_eq!(ControlLaw::from_key("lqr"), None);
+    }
+
+    /// Away from the kinks the gradient is the force's own slope: central differences of
+    /// `force` over a grid of velocities, for every law, active and semi-active.
+    #[test]
+    fn the_force_gradient_is_the_slope_of_the_force() {
+        let h = 1e-7;
+        for law in ControlLaw::ALL {
+            for semi_active in [false, true] {
+                let control = Control {
+                    law,
+                    semi_active,
+                    ..Control::default()
+                };
+                for body in [-0.7, -0.2, -0.013, 0.04, 0.3, 0.9] {
+                    for wheel in [-0.8, -0.05, 0.021, 0.25, 1.1] {
+                        let v = AxleVelocities { body, wheel };
+                        let at = |body, wheel| control.force(AxleVelocities { body, wheel });
+                        let d_body = (at(body + h, wheel) - at(body - h, wheel)) / (2.0 * h);
+                        let d_wheel = (at(body, wheel + h) - at(body, wheel - h)) / (2.0 * h);
+                        let (g_body, g_wheel) = control.force_gradient(v);
+                        for (numeric, analytic) in [(d_body, g_body), (d_wheel, g_wheel)] {
+                            assert!(
+                                (numeric - analytic).abs() < 1e-5 * (1.0 + analytic.abs()),
+                                "{law} semi-active {semi_active} at {v:?}: \
+                                 {analytic} vs {numeric}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// On the clamped pieces the slopes are the limit dampings', and at the kinks the
+    /// pieces named by the documentation.
+    #[test]
+    fn clamped_pieces_and_kinks_take_their_documented_slopes() {
+        let control = skyhook(true);
+        let v = |body, wheel| AxleVelocities { body, wheel };
+        assert_eq!(control.force_gradient(v(0.01, -0.99)), (-100.0, 100.0));
+        assert_eq!(control.force_gradient(v(0.2, 0.15)), (-5000.0, 5000.0));
+        assert_eq!(control.force_gradient(v(-0.1, 0.0)), (-2500.0, 0.0));
+        assert_eq!(control.force_gradient(v(0.3, 0.3)), (-100.0, 100.0));
+        assert_eq!(control.force_gradient(v(0.0, 0.0)), (-2500.0, 0.0));
     }
 }

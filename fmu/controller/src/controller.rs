@@ -102,38 +102,6 @@ impl SuspensionController {
     }
 }
 
-/// ∂F/∂(v_b, v_w) of `control` at `v`: the gains of the law when the loop is linear; for a
-/// semi-active damper the slope of the linear piece that the core's force lies on (the
-/// demand itself where the damping is within its limits, −c·v_r at c_min or c_max). At a
-/// kink (a limit reached exactly, or the damper at rest, v_r = 0) it is the slope of one of
-/// the pieces that meet there: the demand's where it is one of them, else c_min's.
-pub fn force_gradient(control: &Control, v: AxleVelocities) -> (f64, f64) {
-    let (sky, ground) = control.gains();
-    if control.is_linear() {
-        return (-sky, ground);
-    }
-    let force = control.force(v);
-    let relative = v.body - v.wheel;
-    let pieces = [
-        (control.demand(v), (-sky, ground)),
-        (
-            -control.min_damping * relative,
-            (-control.min_damping, control.min_damping),
-        ),
-        (
-            -control.max_damping * relative,
-            (-control.max_damping, control.max_damping),
-        ),
-    ];
-    let mut best = pieces[0];
-    for piece in &pieces[1..] {
-        if (piece.0 - force).abs() < (best.0 - force).abs() {
-            best = *piece;
-        }
-    }
-    best.1
-}
-
 fn write_f64(out: &mut Vec<u8>, v: f64) {
     out.extend_from_slice(&v.to_bits().to_le_bytes());
 }
@@ -284,7 +252,7 @@ impl Model for SuspensionController {
             ));
         }
         let (body, wheel) = axle_inputs(axle);
-        let (d_body, d_wheel) = force_gradient(&self.control(), self.velocities(axle));
+        let (d_body, d_wheel) = self.control().force_gradient(self.velocities(axle));
         Ok(if known == body {
             d_body
         } else if known == wheel {

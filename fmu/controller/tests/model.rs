@@ -6,7 +6,6 @@
 use fmi2_export::{Interface, Model};
 use halfcar_core::control::{AxleVelocities, Control, ControlLaw};
 use suspension_controller_fmu::SuspensionController;
-use suspension_controller_fmu::controller::force_gradient;
 use suspension_controller_fmu::variables::{
     FIRST_INPUT, FIRST_OUTPUT, law_value, parameter_reference,
 };
@@ -280,13 +279,13 @@ fn clamped_pieces_have_the_dampings_slopes() {
         semi_active: true,
         ..Control::default()
     };
-    assert_eq!(force_gradient(&control, v(0.01, -0.99)), (-100.0, 100.0));
-    assert_eq!(force_gradient(&control, v(0.2, 0.15)), (-5000.0, 5000.0));
-    assert_eq!(force_gradient(&control, v(-0.1, 0.0)), (-2500.0, 0.0));
+    assert_eq!(control.force_gradient(v(0.01, -0.99)), (-100.0, 100.0));
+    assert_eq!(control.force_gradient(v(0.2, 0.15)), (-5000.0, 5000.0));
+    assert_eq!(control.force_gradient(v(-0.1, 0.0)), (-2500.0, 0.0));
     // At rest with a demand: one of the one-sided slopes, c_min's.
-    assert_eq!(force_gradient(&control, v(0.3, 0.3)), (-100.0, 100.0));
+    assert_eq!(control.force_gradient(v(0.3, 0.3)), (-100.0, 100.0));
     // At the origin the demand's piece touches: the law's.
-    assert_eq!(force_gradient(&control, v(0.0, 0.0)), (-2500.0, 0.0));
+    assert_eq!(control.force_gradient(v(0.0, 0.0)), (-2500.0, 0.0));
 }
 
 #[test]
