@@ -5,6 +5,7 @@ use nalgebra::{Complex, SMatrix, SVD, SVector, Schur};
 
 use crate::format::short_number;
 use crate::model::{DOF, HalfCarModel, STATES};
+use crate::params::Vehicle;
 
 /// Which motion a mode is mostly made of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -68,6 +69,57 @@ pub struct Mode {
     pub shape: [Complex<f64>; DOF],
     /// Share of each coordinate in the mode's kinetic energy, Σ = 1.
     pub energy_fraction: [f64; DOF],
+}
+
+/// Where a mode moves the body at its struts and the wheels, at one phase of its
+/// oscillation, each as a share of the largest amplitude of the four (so within [−1, 1]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeMotion {
+    /// Body at the rear strut, y_v − b·θ.
+    pub body_rear: f64,
+    /// Body at the front strut, y_v + a·θ.
+    pub body_front: f64,
+    /// Rear wheel, y_rt.
+    pub rear_wheel: f64,
+    /// Front wheel, y_rd.
+    pub front_wheel: f64,
+}
+
+impl Mode {
+    /// The complex amplitudes of the vertical displacement of the body at the rear and the
+    /// front strut (y_v + x·θ for small angles, x from C: −b at the rear, +a at the front)
+    /// and of the rear and front wheels, in that order, per unit of the shape.
+    pub fn point_amplitudes(&self, vehicle: &Vehicle) -> [Complex<f64>; 4] {
+        let [bounce, pitch, front_wheel, rear_wheel] = self.shape;
+        [
+            bounce - pitch * vehicle.rear_distance,
+            bounce + pitch * vehicle.front_distance,
+            rear_wheel,
+            front_wheel,
+        ]
+    }
+
+    /// The motion at `phase` (rad) of the oscillation: Re(amplitude·e^(i·phase)) of each
+    /// point over the largest amplitude (all zero for a shape of zeros).
+    pub fn motion_at(&self, vehicle: &Vehicle, phase: f64) -> ModeMotion {
+        let amplitudes = self.point_amplitudes(vehicle);
+        let largest = amplitudes.iter().map(|c| c.norm()).fold(0.0, f64::max);
+        let rotation = Complex::from_polar(1.0, phase);
+        let at = |c: Complex<f64>| {
+            if largest > 0.0 {
+                (c * rotation).re / largest
+            } else {
+                0.0
+            }
+        };
+        let [body_rear, body_front, rear_wheel, front_wheel] = amplitudes.map(at);
+        ModeMotion {
+            body_rear,
+            body_front,
+            rear_wheel,
+            front_wheel,
+        }
+    }
 }
 
 /// Why the modes could not be found. Every case but the first two means parameters that
@@ -336,7 +388,6 @@ fn permute(p: &mut [usize; DOF], k: usize, visit: &mut impl FnMut(&[usize; DOF])
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Vehicle;
     use std::f64::consts::TAU;
 
     /// The modes of `vehicle`, or None when they take more than 10 s (a hang); a panic
@@ -692,5 +743,42 @@ mod tests {
                 ),
             "{message}"
         );
+    }
+
+    /// The body's two points lie on the line of a rigid body: at C (x = 0) it passes through
+    /// the bounce, its slope is the pitch; the wheels follow their own coordinates; and
+    /// over a cycle the largest point reaches ±1 and none goes beyond.
+    #[test]
+    fn the_motion_of_a_mode_is_the_rigid_body_and_the_wheels_of_its_shape() {
+        let vehicle = Vehicle::default();
+        let (a, b) = (vehicle.front_distance, vehicle.rear_distance);
+        for mode in modes(&HalfCarModel::passive(&vehicle)).unwrap() {
+            let largest = mode
+                .point_amplitudes(&vehicle)
+                .iter()
+                .map(|c| c.norm())
+                .fold(0.0, f64::max);
+            let mut peak = 0.0f64;
+            for step in 0..64 {
+                let phase = TAU * f64::from(step) / 64.0;
+                let m = mode.motion_at(&vehicle, phase);
+                let rotation = Complex::from_polar(1.0, phase);
+                let (bounce, pitch) = (
+                    (mode.shape[0] * rotation).re / largest,
+                    (mode.shape[1] * rotation).re / largest,
+                );
+                let at_c = (m.body_rear * a + m.body_front * b) / (a + b);
+                let slope = (m.body_front - m.body_rear) / (a + b);
+                assert!((at_c - bounce).abs() < 1e-12, "{:?}", mode.label);
+                assert!((slope - pitch).abs() < 1e-12, "{:?}", mode.label);
+                assert!((m.front_wheel - (mode.shape[2] * rotation).re / largest).abs() < 1e-12);
+                assert!((m.rear_wheel - (mode.shape[3] * rotation).re / largest).abs() < 1e-12);
+                for v in [m.body_rear, m.body_front, m.rear_wheel, m.front_wheel] {
+                    assert!(v.abs() <= 1.0 + 1e-12);
+                    peak = peak.max(v.abs());
+                }
+            }
+            assert!(peak > 0.99, "{:?}: {peak}", mode.label);
+        }
     }
 }

@@ -232,22 +232,15 @@ pub fn shape_plot(app: &App) -> Option<Plot> {
     let phase = app.animation.map_or(0.0, |step| {
         std::f64::consts::TAU * f64::from(step) / f64::from(ANIMATION_STEPS)
     });
-    let rotation = nalgebra::Complex::from_polar(1.0, phase);
     let (rear_x, front_x) = (-v.rear_distance, v.front_distance);
-    // Complex displacements of the body ends and the wheels, m (or m per unit shape).
-    let body_rear = m.shape[0] + m.shape[1] * rear_x;
-    let body_front = m.shape[0] + m.shape[1] * front_x;
-    let largest = [body_rear, body_front, m.shape[2], m.shape[3]]
-        .iter()
-        .map(|c| c.norm())
-        .fold(0.0, f64::max);
-    let scale = if largest > 0.0 { 0.4 / largest } else { 0.0 };
-    let now = |c: nalgebra::Complex<f64>| (c * rotation).re * scale;
+    // The core's motion is a share of the largest amplitude; 0.4 of the plot's height.
+    let motion = m.motion_at(v, phase);
+    let screen = |share: f64| share * 0.4;
     let (br, bf, wf, wr) = (
-        now(body_rear),
-        now(body_front),
-        now(m.shape[2]),
-        now(m.shape[3]),
+        screen(motion.body_rear),
+        screen(motion.body_front),
+        screen(motion.front_wheel),
+        screen(motion.rear_wheel),
     );
     let wheel = 1.0;
     let half = 0.2;
