@@ -6,12 +6,13 @@
 use std::fmt::Write as _;
 
 use halfcar_core::analysis::{NotLinear, RoadSummary, WheelHopOutOfReach};
+use halfcar_core::format::short_number;
 use halfcar_core::frequency::{Excitation, FrequencyResponse, log_grid};
 use halfcar_core::inputs::InputSeries;
 use halfcar_core::metrics::{RideMetrics, response_psd, road_psd_in_time, spectral_metrics};
 use halfcar_core::model::{DOF, INPUTS, SIGNALS, STATES};
 use halfcar_core::modes::{COORDINATE_KEYS, Mode, modes};
-use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value, short_number};
+use halfcar_core::params::{PARAMETERS, RoadSource, Rule, Value};
 use halfcar_core::road::Road;
 use halfcar_core::simulation::{InitialState, simulate};
 use halfcar_core::statics::StaticEquilibrium;

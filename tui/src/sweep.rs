@@ -16,8 +16,9 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
+use halfcar_core::format::short_number;
 use halfcar_core::modes::ModeLabel;
-use halfcar_core::params::{RoadSource, Value, short_number};
+use halfcar_core::params::{RoadSource, Value};
 use halfcar_core::sweep::{
     Completion, DesignResult, Level, Profiles, Shard, Sweep, SweepOptions, non_dominated,
 };

@@ -3,8 +3,9 @@
 
 use nalgebra::{Complex, SMatrix, SVD, SVector, Schur};
 
+use crate::format::short_number;
 use crate::model::{DOF, HalfCarModel, STATES};
-use crate::params::short_number;
+use crate::params::Vehicle;
 
 /// Which motion a mode is mostly made of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -70,13 +71,115 @@ pub struct Mode {
     pub energy_fraction: [f64; DOF],
 }
 
-/// Why the modes could not be found.
+/// Where a mode moves the body at its struts and the wheels, at one phase of its
+/// oscillation, each as a share of the largest amplitude of the four (so within [−1, 1]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeMotion {
+    /// Body at the rear strut, y_v − b·θ.
+    pub body_rear: f64,
+    /// Body at the front strut, y_v + a·θ.
+    pub body_front: f64,
+    /// Rear wheel, y_rt.
+    pub rear_wheel: f64,
+    /// Front wheel, y_rd.
+    pub front_wheel: f64,
+}
+
+impl Mode {
+    /// The complex amplitudes of the vertical displacement of the body at the rear and the
+    /// front strut (y_v + x·θ for small angles, x from C: −b at the rear, +a at the front)
+    /// and of the rear and front wheels, in that order, per unit of the shape.
+    pub fn point_amplitudes(&self, vehicle: &Vehicle) -> [Complex<f64>; 4] {
+        let [bounce, pitch, front_wheel, rear_wheel] = self.shape;
+        [
+            bounce - pitch * vehicle.rear_distance,
+            bounce + pitch * vehicle.front_distance,
+            rear_wheel,
+            front_wheel,
+        ]
+    }
+
+    /// The motion at `phase` (rad) of the oscillation: Re(amplitude·e^(i·phase)) of each
+    /// point over the largest amplitude (all zero for a shape of zeros).
+    pub fn motion_at(&self, vehicle: &Vehicle, phase: f64) -> ModeMotion {
+        let amplitudes = self.point_amplitudes(vehicle);
+        let largest = amplitudes.iter().map(|c| c.norm()).fold(0.0, f64::max);
+        let rotation = Complex::from_polar(1.0, phase);
+        let at = |c: Complex<f64>| {
+            if largest > 0.0 {
+                (c * rotation).re / largest
+            } else {
+                0.0
+            }
+        };
+        let [body_rear, body_front, rear_wheel, front_wheel] = amplitudes.map(at);
+        ModeMotion {
+            body_rear,
+            body_front,
+            rear_wheel,
+            front_wheel,
+        }
+    }
+}
+
+/// Why the modes could not be found. Every case but the first two means parameters that
+/// make the model numerically degenerate.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ModalError(pub String);
+pub enum ModalError {
+    /// A holds an infinity or NaN: the parameters overflow the model.
+    MatrixNotFinite,
+    /// The Schur decomposition did not converge in [`MAX_SCHUR_ITERATIONS`].
+    NotConverged,
+    /// An eigenvalue of A is not finite.
+    EigenvaluesNotFinite,
+    /// An eigenvalue of A has a positive real part.
+    Unstable(Complex<f64>),
+    /// No mode shape could be found at this eigenvalue.
+    ShapeNotFound(Complex<f64>),
+    /// The real eigenvalues do not pair up into overdamped coordinates.
+    OddRealEigenvalues,
+    /// Not one mode per degree of freedom (how many were found).
+    ModeCount(usize),
+    /// This mode's frequency, damping or shape is not finite.
+    DegenerateMode(ModeLabel),
+}
 
 impl std::fmt::Display for ModalError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "modal analysis failed: {}", self.0)
+        f.write_str("modal analysis failed: ")?;
+        let degenerate = "(the parameters make the model numerically degenerate)";
+        match self {
+            ModalError::MatrixNotFinite => {
+                f.write_str("the matrix A is not finite (the parameters overflow the model)")
+            }
+            ModalError::NotConverged => write!(
+                f,
+                "the eigenvalues of A did not converge in {MAX_SCHUR_ITERATIONS} iterations \
+                 {degenerate}"
+            ),
+            ModalError::EigenvaluesNotFinite => f.write_str("the eigenvalues of A are not finite"),
+            ModalError::Unstable(l) => write!(
+                f,
+                "the model is unstable: the eigenvalue {} {:+}i 1/s of A has a positive real \
+                 part {degenerate}",
+                short_number(l.re),
+                short_number(l.im)
+            ),
+            ModalError::ShapeNotFound(l) => write!(
+                f,
+                "the mode shape at λ = {} {:+}i 1/s could not be found {degenerate}",
+                short_number(l.re),
+                short_number(l.im)
+            ),
+            ModalError::OddRealEigenvalues => f.write_str("an odd number of real eigenvalues"),
+            ModalError::ModeCount(found) => write!(f, "expected {DOF} modes, found {found}"),
+            ModalError::DegenerateMode(label) => write!(
+                f,
+                "the {} mode is degenerate: its frequency, damping or shape is not a finite \
+                 number {degenerate}",
+                label.key()
+            ),
+        }
     }
 }
 
@@ -104,22 +207,16 @@ pub const MAX_SVD_ITERATIONS: usize = 1_000;
 /// solver does not converge.
 pub fn eigenvalues(model: &HalfCarModel) -> Result<SVector<Complex<f64>, STATES>, ModalError> {
     if model.a.iter().any(|v| !v.is_finite()) {
-        return Err(ModalError(
-            "the matrix A is not finite (the parameters overflow the model)".into(),
-        ));
+        return Err(ModalError::MatrixNotFinite);
     }
-    let schur = Schur::try_new(model.a, f64::EPSILON, MAX_SCHUR_ITERATIONS).ok_or_else(|| {
-        ModalError(format!(
-            "the eigenvalues of A did not converge in {MAX_SCHUR_ITERATIONS} iterations \
-             (the parameters make the model numerically degenerate)"
-        ))
-    })?;
+    let schur = Schur::try_new(model.a, f64::EPSILON, MAX_SCHUR_ITERATIONS)
+        .ok_or(ModalError::NotConverged)?;
     let eigenvalues = schur.complex_eigenvalues();
     if eigenvalues
         .iter()
         .any(|l| !l.re.is_finite() || !l.im.is_finite())
     {
-        return Err(ModalError("the eigenvalues of A are not finite".into()));
+        return Err(ModalError::EigenvaluesNotFinite);
     }
     Ok(eigenvalues)
 }
@@ -131,14 +228,7 @@ fn null_vector(
     lambda: Complex<f64>,
 ) -> Result<SVector<Complex<f64>, DOF>, ModalError> {
     let pencil = dynamic_stiffness(model, lambda);
-    let degenerate = || {
-        ModalError(format!(
-            "the mode shape at λ = {} {:+}i 1/s could not be found (the parameters make \
-             the model numerically degenerate)",
-            short_number(lambda.re),
-            short_number(lambda.im)
-        ))
-    };
+    let degenerate = || ModalError::ShapeNotFound(lambda);
     if pencil
         .iter()
         .any(|v| !v.re.is_finite() || !v.im.is_finite())
@@ -177,12 +267,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
     // A passive car with positive masses and stiffnesses is stable: Re λ ≤ 0, and 0 only
     // without damping (to rounding, a few ε·|λ|max). Anything else is not a ride model.
     if let Some(l) = eigenvalues.iter().find(|l| l.re > 1e-9 * scale) {
-        return Err(ModalError(format!(
-            "the model is unstable: the eigenvalue {} {:+}i 1/s of A has a positive real \
-             part (the parameters make the model numerically degenerate)",
-            short_number(l.re),
-            short_number(l.im)
-        )));
+        return Err(ModalError::Unstable(*l));
     }
     // Real roots come from overdamped coordinates; complex ones in conjugate pairs.
     let is_real = |l: &Complex<f64>| l.im.abs() <= 1e-9 * scale;
@@ -214,7 +299,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
     real_roots.sort_by(|a, b| (a.1, b.0).partial_cmp(&(b.1, a.0)).expect("finite"));
     for pair in real_roots.chunks(2) {
         let [(l1, _, shape), (l2, _, _)] = pair else {
-            return Err(ModalError("an odd number of real eigenvalues".into()));
+            return Err(ModalError::OddRealEigenvalues);
         };
         let omega = (l1 * l2).sqrt();
         raw.push(RawMode {
@@ -226,10 +311,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
         });
     }
     if raw.len() != DOF {
-        return Err(ModalError(format!(
-            "expected {DOF} modes, found {}",
-            raw.len()
-        )));
+        return Err(ModalError::ModeCount(raw.len()));
     }
     let labels = assign_labels(&raw);
     let mut modes: Vec<Mode> = raw
@@ -258,11 +340,7 @@ pub fn modes(model: &HalfCarModel) -> Result<Vec<Mode>, ModalError> {
                 .iter()
                 .any(|c| !c.re.is_finite() || !c.im.is_finite())
     }) {
-        return Err(ModalError(format!(
-            "the {} mode is degenerate: its frequency, damping or shape is not a finite \
-             number (the parameters make the model numerically degenerate)",
-            m.label.key()
-        )));
+        return Err(ModalError::DegenerateMode(m.label));
     }
     modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     Ok(modes)
@@ -310,7 +388,6 @@ fn permute(p: &mut [usize; DOF], k: usize, visit: &mut impl FnMut(&[usize; DOF])
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Vehicle;
     use std::f64::consts::TAU;
 
     /// The modes of `vehicle`, or None when they take more than 10 s (a hang); a panic
@@ -635,6 +712,73 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// A caller can tell a model that overflowed from an unstable one, and each message
+    /// says which it is.
+    #[test]
+    fn an_overflowed_and_an_unstable_model_are_different_errors() {
+        let mut overflowed = HalfCarModel::passive(&Vehicle::default());
+        overflowed.a[(4, 0)] = f64::INFINITY;
+        let e = modes(&overflowed).unwrap_err();
+        assert_eq!(e, ModalError::MatrixNotFinite);
+        assert_eq!(
+            e.to_string(),
+            "modal analysis failed: the matrix A is not finite (the parameters overflow the model)"
+        );
+        let mut unstable = HalfCarModel::passive(&Vehicle::default());
+        unstable.a = -unstable.a;
+        let e = modes(&unstable).unwrap_err();
+        let ModalError::Unstable(eigenvalue) = e else {
+            panic!("{e:?}");
+        };
+        assert!(eigenvalue.re > 0.0);
+        let message = e.to_string();
+        assert!(
+            message.starts_with("modal analysis failed: the model is unstable: the eigenvalue ")
+                && message.ends_with(
+                    "1/s of A has a positive real part (the parameters make the model \
+                     numerically degenerate)"
+                ),
+            "{message}"
+        );
+    }
+
+    /// The body's two points lie on the line of a rigid body: at C (x = 0) it passes through
+    /// the bounce, its slope is the pitch; the wheels follow their own coordinates; and
+    /// over a cycle the largest point reaches ±1 and none goes beyond.
+    #[test]
+    fn the_motion_of_a_mode_is_the_rigid_body_and_the_wheels_of_its_shape() {
+        let vehicle = Vehicle::default();
+        let (a, b) = (vehicle.front_distance, vehicle.rear_distance);
+        for mode in modes(&HalfCarModel::passive(&vehicle)).unwrap() {
+            let largest = mode
+                .point_amplitudes(&vehicle)
+                .iter()
+                .map(|c| c.norm())
+                .fold(0.0, f64::max);
+            let mut peak = 0.0f64;
+            for step in 0..64 {
+                let phase = TAU * f64::from(step) / 64.0;
+                let m = mode.motion_at(&vehicle, phase);
+                let rotation = Complex::from_polar(1.0, phase);
+                let (bounce, pitch) = (
+                    (mode.shape[0] * rotation).re / largest,
+                    (mode.shape[1] * rotation).re / largest,
+                );
+                let at_c = (m.body_rear * a + m.body_front * b) / (a + b);
+                let slope = (m.body_front - m.body_rear) / (a + b);
+                assert!((at_c - bounce).abs() < 1e-12, "{:?}", mode.label);
+                assert!((slope - pitch).abs() < 1e-12, "{:?}", mode.label);
+                assert!((m.front_wheel - (mode.shape[2] * rotation).re / largest).abs() < 1e-12);
+                assert!((m.rear_wheel - (mode.shape[3] * rotation).re / largest).abs() < 1e-12);
+                for v in [m.body_rear, m.body_front, m.rear_wheel, m.front_wheel] {
+                    assert!(v.abs() <= 1.0 + 1e-12);
+                    peak = peak.max(v.abs());
+                }
+            }
+            assert!(peak > 0.99, "{:?}: {peak}", mode.label);
         }
     }
 }

@@ -37,10 +37,11 @@ pub use discretization::Discretization;
 use crate::Signal;
 use crate::control::Control;
 use crate::discretize::StepError;
+use crate::format::short_number;
 use crate::model::{
     ForceInput, HalfCarModel, INPUTS, Input, InputKind, ROAD_INPUTS, RoadInput, SIGNALS, State,
 };
-use crate::params::{Parameters, RoadSource, short_number};
+use crate::params::{Parameters, RoadSource};
 use crate::road::Road;
 use discretization::PartialSteps;
 use grid::{Grid, start_tolerance};

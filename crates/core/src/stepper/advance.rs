@@ -5,8 +5,8 @@
 
 use super::{Stepper, columns::all_finite};
 use crate::discretize::StepError;
+use crate::format::short_number;
 use crate::model::{ForceInput, RoadInput, State};
-use crate::params::short_number;
 
 impl Stepper {
     /// Advances from the current time to `end`, exactly for the inputs described in the

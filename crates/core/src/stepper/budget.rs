@@ -4,7 +4,7 @@
 
 use super::Stepper;
 use crate::discretize::StepError;
-use crate::params::short_number;
+use crate::format::short_number;
 use crate::road::MAX_HARMONIC_WORK;
 
 /// Most road samples one call of [`Stepper::advance_to`] or [`Stepper::advance_step`] may

@@ -4,10 +4,10 @@ use std::sync::Arc;
 
 use super::columns::{Lanes, columns_times};
 use crate::discretize::{FirstOrderHold, MAX_STEP_NORM, StepError, stiffest_row};
+use crate::format::short_number;
 use crate::model::{
     ForceInput, HalfCarModel, INPUTS, ROAD_INPUTS, RoadInput, STATES, State, StateMatrix,
 };
-use crate::params::short_number;
 
 /// How many step lengths of partial segments are kept discretised.
 const PARTIAL_CACHE: usize = 8;
