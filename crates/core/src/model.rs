@@ -408,6 +408,27 @@ impl HalfCarModel {
         Self::new(vehicle, &Control::passive())
     }
 
+    /// The passive car of a vehicle whose every parameter is distinct, so that no entry of
+    /// A, B, C or D is zero by coincidence: its non-zero pattern is the model's structure,
+    /// which an interface declares (an FMU's ModelStructure: which unknown depends on
+    /// which state and input).
+    pub fn structural() -> Self {
+        Self::passive(&Vehicle {
+            body_mass: 1321.0,
+            pitch_inertia: 1913.0,
+            front_distance: 1.07,
+            rear_distance: 1.53,
+            front_unsprung_mass: 87.0,
+            rear_unsprung_mass: 71.0,
+            front_tire_stiffness: 211_000.0,
+            rear_tire_stiffness: 187_000.0,
+            front_spring_stiffness: 24_300.0,
+            rear_spring_stiffness: 19_100.0,
+            front_damping: 1_410.0,
+            rear_damping: 1_130.0,
+        })
+    }
+
     /// Builds every matrix of the model for `vehicle` with `control` (both assumed
     /// valid): the closed loop when the controller is active, the plant otherwise.
     #[allow(clippy::too_many_lines)] // every matrix from one set of connection rows

@@ -105,6 +105,67 @@ pub fn fmi_display_unit(si: &str) -> Option<&'static str> {
     UNITS.iter().find(|u| u.0 == si).and_then(|u| u.3)
 }
 
+/// An SI unit as an interface declares it: its exponents of the base units and the display
+/// units offered beside it (each with its factor from the SI value), for the FMUs' unit
+/// definitions. The angle is a base of its own, as FMI counts it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UnitDefinition {
+    /// The core's ASCII spelling, e.g. `m/s2`.
+    pub si: &'static str,
+    /// Exponents of kg, m, s and rad.
+    pub kg: i32,
+    /// Exponent of m.
+    pub m: i32,
+    /// Exponent of s.
+    pub s: i32,
+    /// Exponent of rad.
+    pub rad: i32,
+    /// The display units: name and factor from the SI value.
+    pub display: &'static [(&'static str, f64)],
+}
+
+const fn definition(
+    si: &'static str,
+    [kg, m, s, rad]: [i32; 4],
+    display: &'static [(&'static str, f64)],
+) -> UnitDefinition {
+    UnitDefinition {
+        si,
+        kg,
+        m,
+        s,
+        rad,
+        display,
+    }
+}
+
+/// Every SI unit of a parameter, signal or input, with the display units an importer may
+/// offer: the shown unit of [`display_unit`] first where there is one, then ms, km/h and
+/// deg/s for a user's plots.
+pub const UNIT_DEFINITIONS: [UnitDefinition; 15] = [
+    definition("s", [0, 0, 1, 0], &[("ms", 1e3)]),
+    definition("m", [0, 1, 0, 0], &[("mm", 1e3)]),
+    definition("rad", [0, 0, 0, 1], &[("deg", DEGREES)]),
+    definition("m/s", [0, 1, -1, 0], &[("km/h", 3.6)]),
+    definition("rad/s", [0, 0, -1, 1], &[("deg/s", DEGREES)]),
+    definition("m/s2", [0, 1, -2, 0], &[]),
+    definition("rad/s2", [0, 0, -2, 1], &[("deg/s2", DEGREES)]),
+    definition("N", [1, 1, -2, 0], &[("kN", 1e-3)]),
+    definition("N.m", [1, 2, -2, 0], &[]),
+    definition("kg", [1, 0, 0, 0], &[]),
+    definition("kg.m2", [1, 2, 0, 0], &[]),
+    definition("N/m", [1, 0, -2, 0], &[("kN/m", 1e-3)]),
+    definition("N.s/m", [1, 0, -1, 0], &[]),
+    // G_0 is in m per cycle: a cycle is a pure number.
+    definition("m/cycle", [0, 1, 0, 0], &[]),
+    definition("1/m", [0, -1, 0, 0], &[]),
+];
+
+/// The definition of the SI unit `si`, if it is one of [`UNIT_DEFINITIONS`].
+pub fn unit_definition(si: &str) -> Option<&'static UnitDefinition> {
+    UNIT_DEFINITIONS.iter().find(|u| u.si == si)
+}
+
 /// The display unit of a signal.
 pub fn signal_unit(signal: Signal) -> DisplayUnit {
     display_unit(signal.unit())
@@ -248,6 +309,26 @@ pub const RIDE_ROWS: [RideRow; 8] = [
 
 #[cfg(test)]
 mod tests {
+    /// The unit definitions and the shown units agree: a unit shown scaled offers its
+    /// shown unit, with the same factor, and a quantity's SI unit has a definition.
+    #[test]
+    fn every_shown_unit_is_offered_by_its_definition() {
+        for &(si, shown, factor, fmi) in &UNITS {
+            let definition = unit_definition(si).expect("a definition for every shown unit");
+            if let Some(name) = fmi {
+                assert_eq!(definition.display.first(), Some(&(name, factor)), "{si}");
+            } else {
+                assert_eq!(shown, si_symbol(si), "{si} is shown unscaled");
+            }
+        }
+        for signal in Signal::ALL {
+            assert!(unit_definition(signal.unit()).is_some(), "{}", signal.key());
+        }
+        for p in crate::params::PARAMETERS.iter().filter(|p| p.unit != "-") {
+            assert!(unit_definition(p.unit).is_some(), "{}: {}", p.key, p.unit);
+        }
+    }
+
     use super::*;
 
     #[test]
