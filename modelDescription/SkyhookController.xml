@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SkyhookController" guid="{ae22ec83-5cff-1642-b967-e4662799e991}" description="Active and semi-active suspension control of a half car (skyhook, groundhook, hybrid), the same law on both axles; no states. Variant SkyhookController: control.law = skyhook, an active force -c_sky*v_b on each axle from the start" version="0.1.0" generationTool="suspension-controller-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SkyhookController" guid="{9df01afd-0548-5f0a-fe21-a3f4d2d6df86}" description="Active and semi-active suspension control of a half car (skyhook, groundhook, hybrid), the same law on both axles; no states. Variant SkyhookController: control.law = skyhook, an active force -c_sky*v_b on each axle from the start" version="0.1.0" generationTool="suspension-controller-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SkyhookController" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="SkyhookController" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>

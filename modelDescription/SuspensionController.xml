@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SuspensionController" guid="{a9411316-a244-6c13-fd41-1c6a1d655b3a}" description="Active and semi-active suspension control of a half car (skyhook, groundhook, hybrid), the same law on both axles; no states" version="0.1.0" generationTool="suspension-controller-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SuspensionController" guid="{97e36296-e251-1561-5a02-94b2a4ea0d29}" description="Active and semi-active suspension control of a half car (skyhook, groundhook, hybrid), the same law on both axles; no states" version="0.1.0" generationTool="suspension-controller-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SuspensionController" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" completedIntegratorStepNotNeeded="true"/>
   <CoSimulation modelIdentifier="SuspensionController" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>

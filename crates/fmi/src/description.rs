@@ -245,6 +245,30 @@ pub struct Unit {
     pub display_units: Vec<DisplayUnit>,
 }
 
+impl Unit {
+    /// A unit that is a product of powers of the SI base units (`factor` 1), with its
+    /// display units as (name, factor from the unit's value) pairs.
+    pub fn of_base_units(name: &str, [kg, m, s, rad]: [i32; 4], display: &[(&str, f64)]) -> Self {
+        Self {
+            name: name.into(),
+            base: BaseUnit {
+                kg,
+                m,
+                s,
+                rad,
+                factor: 1.0,
+            },
+            display_units: display
+                .iter()
+                .map(|&(name, factor)| DisplayUnit {
+                    name: name.into(),
+                    factor,
+                })
+                .collect(),
+        }
+    }
+}
+
 /// An enumeration `SimpleType`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnumerationType {

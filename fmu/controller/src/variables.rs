@@ -7,12 +7,12 @@
 //! core's order: law, semiActive, skyhook, groundhook, min and max damping).
 
 use fmi2_export::description::{
-    BaseUnit, Capabilities, Causality, DefaultExperiment, DependencyKind, DisplayUnit,
-    EnumerationType, Generator, ModelDescription, ScalarVariable, Unit, Unknown, Variability,
-    VariableType,
+    Capabilities, Causality, DefaultExperiment, DependencyKind, EnumerationType, Generator,
+    ModelDescription, ScalarVariable, Unit, Unknown, Variability, VariableType,
 };
 use halfcar_core::control::ControlLaw;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value};
+use halfcar_core::vocabulary::unit_definition;
 
 /// Value reference of the first input (the others follow in [`INPUT_NAMES`] order).
 pub const FIRST_INPUT: u32 = 1;
@@ -120,29 +120,15 @@ fn real(unit: &str, start: Option<f64>, min: Option<f64>) -> VariableType {
     }
 }
 
+/// The units of the controller's variables, as the core's vocabulary defines them.
 fn units() -> Vec<Unit> {
-    let unit = |name: &str, kg: i32, m: i32, s: i32, display: &[(&str, f64)]| Unit {
-        name: name.into(),
-        base: BaseUnit {
-            kg,
-            m,
-            s,
-            rad: 0,
-            factor: 1.0,
-        },
-        display_units: display
-            .iter()
-            .map(|(n, f)| DisplayUnit {
-                name: (*n).into(),
-                factor: *f,
-            })
-            .collect(),
-    };
-    vec![
-        unit("m/s", 0, 1, -1, &[]),
-        unit("N", 1, 1, -2, &[("kN", 1e-3)]),
-        unit("N.s/m", 1, 0, -1, &[]),
-    ]
+    ["m/s", "N", "N.s/m"]
+        .into_iter()
+        .map(|si| {
+            let u = unit_definition(si).expect("the core defines every unit it uses");
+            Unit::of_base_units(u.si, [u.kg, u.m, u.s, u.rad], u.display)
+        })
+        .collect()
 }
 
 /// The scalar variables: inputs, outputs, parameters starting at `defaults`.

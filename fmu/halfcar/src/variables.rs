@@ -10,12 +10,12 @@
 //! FMU's inputs. [`Variable::of`] resolves a value reference once into what it means.
 
 use fmi2_export::description::{
-    BaseUnit, Capabilities, Causality, DefaultExperiment, DependencyKind, DisplayUnit,
-    EnumerationType, Generator, Initial, ModelDescription, ScalarVariable, Unit, Unknown,
-    Variability, VariableType,
+    Capabilities, Causality, DefaultExperiment, DependencyKind, EnumerationType, Generator,
+    Initial, ModelDescription, ScalarVariable, Unit, Unknown, Variability, VariableType,
 };
 use halfcar_core::model::{DOF, HalfCarModel, InputKind, STATES, Signal};
-use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value, Vehicle};
+use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value};
+use halfcar_core::vocabulary::UNIT_DEFINITIONS;
 
 /// Value reference of time.
 pub const TIME: u32 = 0;
@@ -360,43 +360,12 @@ fn display_unit_of(unit: &str) -> Option<String> {
     halfcar_core::vocabulary::fmi_display_unit(unit).map(str::to_string)
 }
 
+/// Every unit of the core's vocabulary, with the display units it offers.
 fn units() -> Vec<Unit> {
-    let unit = |name: &str, kg: i32, m: i32, s: i32, rad: i32, display: &[(&str, f64)]| Unit {
-        name: name.into(),
-        base: BaseUnit {
-            kg,
-            m,
-            s,
-            rad,
-            factor: 1.0,
-        },
-        display_units: display
-            .iter()
-            .map(|(n, f)| DisplayUnit {
-                name: (*n).into(),
-                factor: *f,
-            })
-            .collect(),
-    };
-    let degrees = 180.0 / std::f64::consts::PI;
-    vec![
-        unit("s", 0, 0, 1, 0, &[("ms", 1000.0)]),
-        unit("m", 0, 1, 0, 0, &[("mm", 1000.0)]),
-        unit("rad", 0, 0, 0, 1, &[("deg", degrees)]),
-        unit("m/s", 0, 1, -1, 0, &[("km/h", 3.6)]),
-        unit("rad/s", 0, 0, -1, 1, &[("deg/s", degrees)]),
-        unit("m/s2", 0, 1, -2, 0, &[]),
-        unit("rad/s2", 0, 0, -2, 1, &[("deg/s2", degrees)]),
-        unit("N", 1, 1, -2, 0, &[("kN", 1e-3)]),
-        unit("N.m", 1, 2, -2, 0, &[]),
-        unit("kg", 1, 0, 0, 0, &[]),
-        unit("kg.m2", 1, 2, 0, 0, &[]),
-        unit("N/m", 1, 0, -2, 0, &[("kN/m", 1e-3)]),
-        unit("N.s/m", 1, 0, -1, 0, &[]),
-        // G_0 is in m per cycle: a cycle is a pure number.
-        unit("m/cycle", 0, 1, 0, 0, &[]),
-        unit("1/m", 0, -1, 0, 0, &[]),
-    ]
+    UNIT_DEFINITIONS
+        .iter()
+        .map(|u| Unit::of_base_units(u.si, [u.kg, u.m, u.s, u.rad], u.display))
+        .collect()
 }
 
 fn real(
@@ -414,25 +383,6 @@ fn real(
         min,
         max: None,
         derivative,
-    }
-}
-
-/// A vehicle whose every parameter is distinct, so that no entry of A, B, C, D is zero by
-/// coincidence: its non-zero pattern is the model's structure.
-fn generic_vehicle() -> Vehicle {
-    Vehicle {
-        body_mass: 1321.0,
-        pitch_inertia: 1913.0,
-        front_distance: 1.07,
-        rear_distance: 1.53,
-        front_unsprung_mass: 87.0,
-        rear_unsprung_mass: 71.0,
-        front_tire_stiffness: 211_000.0,
-        rear_tire_stiffness: 187_000.0,
-        front_spring_stiffness: 24_300.0,
-        rear_spring_stiffness: 19_100.0,
-        front_damping: 1_410.0,
-        rear_damping: 1_130.0,
     }
 }
 
@@ -649,7 +599,7 @@ pub fn model_description_of(
         });
     }
 
-    let model = HalfCarModel::passive(&generic_vehicle());
+    let model = HalfCarModel::structural();
     // One row of [state matrix | input matrix] gives what an unknown depends on.
     let unknown =
         |value_reference: u32, states: Vec<f64>, inputs: Vec<f64>, accelerating| Unknown {
