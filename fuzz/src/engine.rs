@@ -691,12 +691,14 @@ mod tests {
             seconds: None,
             seed: 5,
             only: None,
-            case_limit: Duration::from_millis(200),
+            // Long enough that a panicking case is never taken for a hang, even when the
+            // panic captures a backtrace (RUST_BACKTRACE=1) on a loaded machine.
+            case_limit: Duration::from_secs(2),
             findings_dir: dir,
         };
         let started = Instant::now();
         let report = run(Arc::new(Sleeper), &budget);
-        assert!(started.elapsed() < Duration::from_secs(5), "{report:?}");
+        assert!(started.elapsed() < Duration::from_secs(20), "{report:?}");
         assert_eq!(report.hangs, 1, "{}", report.summary());
         assert!(!report.is_clean());
         // The cases before the sleeping one ran; each `1` among them is a crash.

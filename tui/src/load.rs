@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use halfcar_core::Parameters;
 use halfcar_core::inputs::InputSeries;
-use halfcar_core::params::RoadSource;
+use halfcar_core::params::{RoadSource, Value};
 use halfcar_core::road::ProfileRoad;
 
 use crate::cli::ParameterArgs;
@@ -67,7 +67,10 @@ pub fn parameters_from_file(path: &Path) -> Result<Parameters, String> {
         && !params.road.profile_file.is_empty()
         && profile.is_relative()
     {
-        params.road.profile_file = folder.join(profile).to_string_lossy().into_owned();
+        let beside_the_file = folder.join(profile).to_string_lossy().into_owned();
+        params
+            .set("road.profileFile", &Value::Text(beside_the_file))
+            .map_err(|e| format!("{}: {e}", path.display()))?;
     }
     Ok(params)
 }

@@ -860,7 +860,9 @@ fn profiles(sweep: &Sweep) -> Result<Profiles, String> {
         // A design may take the base's file with a varied source too.
         let mut params = base.clone();
         if varies("road.source") {
-            params.road.source = RoadSource::Profile;
+            params
+                .set_from_text("road.source", "profile")
+                .map_err(|e| e.to_string())?;
         }
         if let Some(samples) = load::profile(&params)? {
             profiles.insert(base.road.profile_file.clone(), samples);
@@ -880,8 +882,12 @@ fn profiles(sweep: &Sweep) -> Result<Profiles, String> {
                 continue;
             }
             let mut params = Parameters::default();
-            params.road.source = RoadSource::Profile;
-            params.road.profile_file.clone_from(&file);
+            params
+                .set_from_text("road.source", "profile")
+                .map_err(|e| e.to_string())?;
+            params
+                .set("road.profileFile", &Value::Text(file.clone()))
+                .map_err(|e| e.to_string())?;
             if let Some(samples) = load::profile(&params)? {
                 profiles.insert(file, samples);
             }

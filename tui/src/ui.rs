@@ -40,7 +40,7 @@ use halfcar_core::analysis::NotLinear;
 use halfcar_core::analysis::RoadSummary;
 use halfcar_core::frequency::{Excitation, FrequencyResponse};
 use halfcar_core::metrics::spectral_metrics;
-use halfcar_core::params::RoadSource;
+use halfcar_core::params::{RoadSource, Value};
 use halfcar_core::road::spectrum::{Spectrum, welch};
 use halfcar_core::road::{ProfileRoad, Road};
 use halfcar_core::sweep::Profiles;
@@ -353,7 +353,9 @@ impl Results {
             Analysis::run(params, profile.clone(), &options).map_err(|e| e.to_string())?;
         let passive = if controlled {
             let mut plant = params.clone();
-            plant.control.law = ControlLaw::Passive;
+            plant
+                .set_from_text("control.law", ControlLaw::Passive.key())
+                .map_err(|e| e.to_string())?;
             Some(Box::new(
                 Analysis::run(&plant, profile, &options).map_err(|e| e.to_string())?,
             ))
@@ -831,9 +833,15 @@ impl App {
             }
             Action::NewSeed => {
                 let mut candidate = self.params.clone();
-                candidate.road.seed = next_seed(candidate.road.seed);
-                let seed = candidate.road.seed;
-                self.apply(candidate, Some(format!("new road seed {seed}")))
+                let seed = next_seed(candidate.road.seed);
+                // Seeds below 10^6 are within the rule of road.seed.
+                let seed_value = Value::Integer(i64::try_from(seed).unwrap_or(i64::MAX));
+                if let Err(e) = candidate.set("road.seed", &seed_value) {
+                    self.info(e.to_string(), StatusKind::Error);
+                    None
+                } else {
+                    self.apply(candidate, Some(format!("new road seed {seed}")))
+                }
             }
             _ => return Outcome::Ignored,
         };

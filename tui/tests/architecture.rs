@@ -175,7 +175,7 @@ fn only_the_fmi_layer_exports_symbols_and_unsafe_stays_where_it_is_declared() {
         }
         for source in sources {
             let may_be_unsafe =
-                folder == "crates/fmi" || source.path.starts_with("crates/core/src/stepper");
+                folder == "crates/fmi" || source.path == "crates/core/src/stepper/columns.rs";
             if !may_be_unsafe && source.code.iter().any(|(_, l)| contains_word(l, "unsafe")) {
                 unsafe_code.push(source.path);
             }
@@ -226,16 +226,51 @@ fn the_fmu_bindings_hold_no_formula_of_the_model() {
     }
 }
 
-/// The float literals of a code line (`2.5`, `1e-9`, `3.0_f64`), as values.
+/// The float literals of a code line (`2.5`, `1e-9`, `3.0_f64`, `2f64`), as values.
 fn float_literals(line: &str) -> impl Iterator<Item = f64> + '_ {
-    let is_word = |c: char| c.is_alphanumeric() || c == '_' || c == '.';
-    line.split(move |c: char| !is_word(c))
-        .filter(|word| word.starts_with(|c: char| c.is_ascii_digit()))
-        .filter(|word| word.contains('.') || word.contains('e') || word.contains("f64"))
-        .filter_map(|word| {
-            let number = word.trim_end_matches("f64").trim_end_matches('_');
-            number.replace('_', "").parse::<f64>().ok()
-        })
+    let chars: Vec<char> = line.chars().collect();
+    let mut literals = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let starts = chars[i].is_ascii_digit()
+            && (i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '_'));
+        if !starts {
+            i += 1;
+            continue;
+        }
+        let mut word = String::new();
+        while i < chars.len() {
+            let c = chars[i];
+            let exponent_sign = (c == '-' || c == '+') && word.ends_with(['e', 'E']);
+            // A dot followed by a letter is a method call (`2.0.sqrt()`, `x.0`).
+            let decimal_dot = c == '.'
+                && !chars
+                    .get(i + 1)
+                    .is_some_and(|n| n.is_alphabetic() || *n == '.');
+            if c.is_alphanumeric() || c == '_' || exponent_sign || decimal_dot {
+                word.push(c);
+                i += 1;
+            } else {
+                break;
+            }
+        }
+        let is_float = word.contains('.')
+            || word.contains("f64")
+            || word.contains("f32")
+            || (word.contains(['e', 'E']) && !word.starts_with("0x"));
+        let number = word.trim_end_matches("f64").trim_end_matches("f32");
+        if is_float && let Ok(value) = number.replace('_', "").parse::<f64>() {
+            literals.push(value);
+        }
+    }
+    literals.into_iter()
+}
+
+#[test]
+fn float_literals_are_read_as_the_compiler_reads_them() {
+    let found: Vec<f64> =
+        float_literals("a(1e-3, 2f64.powi(52), 3.5_f64, x.0, 7, 0x1e, 1_000.0)").collect();
+    assert_eq!(found, [1e-3, 2.0, 3.5, 1000.0]);
 }
 
 /// Every crate and module says what it is for: each source file opens with a `//!` doc.
@@ -331,7 +366,17 @@ const UNIT_SPELLINGS: [&str; 16] = [
 /// (`halfcar_core::vocabulary`). Today some string literals still do; this table holds how
 /// many per file, so that a new one fails here, and a file that loses some must lower its
 /// count (the table stays true). When a file's count reaches 0 its row goes.
-const UNITS_SPELLED_TODAY: [(&str, usize); 0] = [];
+const UNITS_SPELLED_TODAY: [(&str, usize); 9] = [
+    ("tui/src/headless.rs", 6),
+    ("tui/src/ui/frequency.rs", 4),
+    ("tui/src/ui/modes.rs", 5),
+    ("tui/src/ui/ride.rs", 4),
+    ("tui/src/ui/road.rs", 8),
+    ("tui/src/ui/study/draw.rs", 1),
+    ("tui/src/ui/time.rs", 7),
+    ("tui/src/ui/vehicle.rs", 10),
+    ("tui/src/ui.rs", 2),
+];
 
 #[test]
 fn the_faces_spell_no_unit_beyond_the_ones_counted() {

@@ -19,6 +19,9 @@ use crate::params::Vehicle;
 pub const DOF: usize = 4;
 /// Number of states (coordinates and their velocities).
 pub const STATES: usize = 8;
+/// The size each state typically has, for a solver's error scaling (FMI's nominal values):
+/// displacements of millimetres and angles of milliradians, their rates ten times more.
+pub const STATE_NOMINALS: [f64; STATES] = [1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-2];
 /// Number of road inputs (front, rear).
 pub const ROAD_INPUTS: usize = 2;
 /// Number of force inputs (front and rear actuator, body force, body moment).

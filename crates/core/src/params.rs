@@ -219,6 +219,14 @@ pub struct RoadParameters {
     pub event_shape: EventShape,
 }
 
+impl RoadParameters {
+    /// The time of one pass over the road at its speed, L_r / V, s: the run a default
+    /// experiment covers.
+    pub fn pass_duration(&self) -> f64 {
+        self.length / self.speed
+    }
+}
+
 impl Default for RoadParameters {
     fn default() -> Self {
         Self {

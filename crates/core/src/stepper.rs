@@ -33,6 +33,9 @@ use std::sync::Arc;
 
 pub use budget::MAX_SAMPLES_PER_ADVANCE;
 pub use discretization::Discretization;
+pub use grid::{
+    DEFAULT_SAMPLE_INTERVAL, MAX_SAMPLE_INTERVAL, check_resumable, check_sample_interval,
+};
 
 use crate::Signal;
 use crate::control::Control;

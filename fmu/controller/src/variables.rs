@@ -12,6 +12,7 @@ use fmi2_export::description::{
 };
 use halfcar_core::control::ControlLaw;
 use halfcar_core::params::{PARAMETERS, ParameterSpec, Parameters, Rule, Value};
+use halfcar_core::stepper::DEFAULT_SAMPLE_INTERVAL;
 use halfcar_core::vocabulary::unit_definition;
 
 /// Value reference of the first input (the others follow in [`INPUT_NAMES`] order).
@@ -258,8 +259,9 @@ pub fn model_description_of(
         }],
         default_experiment: DefaultExperiment {
             start_time: 0.0,
-            stop_time: 5.0,
-            step_size: 1e-3,
+            // The car's default experiment, so that the two run side by side.
+            stop_time: defaults.road.pass_duration(),
+            step_size: DEFAULT_SAMPLE_INTERVAL,
         },
         variables: variables(defaults),
         outputs,

@@ -89,17 +89,9 @@ impl Clone for HalfCar {
     }
 }
 
-/// Checks a value of `road.sampleInterval`.
+/// Checks a value of `road.sampleInterval` by the stepper's rule.
 fn check_sample_interval(v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() && v > 0.0 && v <= MAX_SAMPLE_INTERVAL {
-        Ok(v)
-    } else {
-        Err(format!(
-            "invalid value {v} for `{SAMPLE_INTERVAL}`: must be a finite number greater than 0 \
-             and at most {MAX_SAMPLE_INTERVAL} s"
-        )
-        .into())
-    }
+    halfcar_core::stepper::check_sample_interval(SAMPLE_INTERVAL, v).map_err(ModelError::error)
 }
 
 impl HalfCar {
@@ -442,8 +434,7 @@ impl Model for HalfCar {
     }
 
     fn nominals(&self, out: &mut [f64]) {
-        // Displacements of millimetres, angles of milliradians, their rates ten times more.
-        out.copy_from_slice(&[1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-2]);
+        out.copy_from_slice(&halfcar_core::model::STATE_NOMINALS);
     }
 
     fn do_step(&mut self, current_time: f64, step: f64) -> Result<(), ModelError> {
@@ -658,17 +649,7 @@ impl Model for HalfCar {
             stepper: RefCell::new(None),
         };
         if built {
-            // The stepper counts sample intervals from the start time in f64: a saved time
-            // beyond 2^52 intervals of it cannot be stepped (with a start of -4e274 s and
-            // the time at 0.01 s, fmi2DoStep would loop for ever).
-            let intervals = (time - start_time) / sample_interval;
-            if !(intervals.abs() < 2f64.powi(52)) {
-                return Err(format!(
-                    "the time {time:e} s is more than 2^52 sample intervals of {sample_interval} s \
-                     from the start time {start_time:e} s"
-                )
-                .into());
-            }
+            halfcar_core::stepper::check_resumable(start_time, time, sample_interval)?;
             let mut stepper = model.build()?;
             stepper.resume(&Checkpoint {
                 time,

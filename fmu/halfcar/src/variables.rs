@@ -149,10 +149,8 @@ const OUTPUT_INDEX: [u8; FIRST_FORCE_INPUT as usize] = {
 
 /// The road-sample interval parameter, which exists only in the FMU.
 pub const SAMPLE_INTERVAL: &str = "road.sampleInterval";
-/// Default road-sample interval, s (the `--dt` of `halfcar simulate`).
-pub const DEFAULT_SAMPLE_INTERVAL: f64 = 1e-3;
-/// Largest road-sample interval, s.
-pub const MAX_SAMPLE_INTERVAL: f64 = 0.1;
+/// The stepper's default and largest road-sample intervals, s.
+pub use halfcar_core::stepper::{DEFAULT_SAMPLE_INTERVAL, MAX_SAMPLE_INTERVAL};
 
 /// An enumeration parameter: the FMI type name and its items (FMI name, core key).
 #[derive(Debug, Clone, Copy)]
@@ -682,7 +680,7 @@ pub fn model_description_of(
         enumerations,
         default_experiment: DefaultExperiment {
             start_time: 0.0,
-            stop_time: defaults.road.length / defaults.road.speed,
+            stop_time: defaults.road.pass_duration(),
             step_size: DEFAULT_SAMPLE_INTERVAL,
         },
         variables,

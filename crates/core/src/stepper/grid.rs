@@ -1,6 +1,48 @@
 //! The road-sample grid t_k = t_0 + k·h: where a time is on it, and how close to a knot
 //! counts as on it.
 
+use crate::format::short_number;
+
+/// The road-sample interval h a co-simulation takes unless told otherwise, s (the `--dt`
+/// of `halfcar simulate`).
+pub const DEFAULT_SAMPLE_INTERVAL: f64 = 1e-3;
+/// The longest road-sample interval, s: a tenth of a second already passes over the wheel
+/// hop at 9 Hz, and a longer one would sample the road too coarsely to mean anything.
+pub const MAX_SAMPLE_INTERVAL: f64 = 0.1;
+
+/// Checks a road-sample interval h: finite, positive, at most [`MAX_SAMPLE_INTERVAL`];
+/// `name` is what the caller calls it, for the message.
+pub fn check_sample_interval(name: &str, interval: f64) -> Result<f64, String> {
+    if interval.is_finite() && interval > 0.0 && interval <= MAX_SAMPLE_INTERVAL {
+        Ok(interval)
+    } else {
+        Err(format!(
+            "invalid value {} for `{name}`: must be a finite number greater than 0 and at \
+             most {MAX_SAMPLE_INTERVAL} s",
+            short_number(interval)
+        ))
+    }
+}
+
+/// Intervals from the start that the grid counts exactly in f64: 2^52.
+const COUNTED_INTERVALS: f64 = 4_503_599_627_370_496.0;
+
+/// Checks that a stepper can stand at `time` on the grid from `start_time` by `interval`:
+/// the knots are counted in f64, so a time more than 2^52 intervals away could never be
+/// stepped from (with a start of -4e274 s and the time at 0.01 s, a step would loop for
+/// ever).
+pub fn check_resumable(start_time: f64, time: f64, interval: f64) -> Result<(), String> {
+    let intervals = (time - start_time) / interval;
+    if intervals.abs() < COUNTED_INTERVALS {
+        Ok(())
+    } else {
+        Err(format!(
+            "the time {time:e} s is more than 2^52 sample intervals of {interval} s from the \
+             start time {start_time:e} s"
+        ))
+    }
+}
+
 /// The knots t_k = `start_time` + k·`interval`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Grid {
@@ -22,6 +64,24 @@ fn knot_tolerance(position: f64) -> f64 {
 /// recognised and a partial step would loop for ever). 0 for t_0 = 0.
 pub(super) fn start_tolerance(start_time: f64, interval: f64) -> f64 {
     8.0 * f64::EPSILON * start_time.abs() / interval
+}
+
+#[cfg(test)]
+mod rules {
+    use super::*;
+
+    #[test]
+    fn the_sample_interval_rule_takes_what_it_says() {
+        assert_eq!(check_sample_interval("h", 0.1), Ok(0.1));
+        for bad in [0.0, -1e-3, 0.100_000_1, f64::NAN, f64::INFINITY] {
+            let message = check_sample_interval("h", bad).unwrap_err();
+            assert!(message.contains("at most 0.1 s"), "{message}");
+        }
+        assert_eq!(COUNTED_INTERVALS, 2f64.powi(52));
+        assert!(check_resumable(0.0, 1e3, 1e-3).is_ok());
+        assert!(check_resumable(-4e274, 0.01, 0.01).is_err());
+        assert!(check_resumable(0.0, f64::NAN, 0.01).is_err());
+    }
 }
 
 impl Grid {
