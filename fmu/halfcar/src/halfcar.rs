@@ -20,8 +20,7 @@ use halfcar_core::road::Road;
 use halfcar_core::stepper::{Checkpoint, HeldForce, Known, Line, Stepper, Unknown};
 
 use crate::variables::{
-    DEFAULT_SAMPLE_INTERVAL, FmuParameter, MAX_SAMPLE_INTERVAL, ParameterType, SAMPLE_INTERVAL,
-    Variable, fmu_parameters,
+    DEFAULT_SAMPLE_INTERVAL, FmuParameter, ParameterType, SAMPLE_INTERVAL, Variable, fmu_parameters,
 };
 
 /// Layout version of the serialized model state.

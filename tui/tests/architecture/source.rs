@@ -196,7 +196,10 @@ fn char_literal_length(chars: &[char], i: usize) -> Option<usize> {
 
 /// The production lines and strings of a file: every item after a `#[cfg(test)]` line is
 /// left out, up to its closing brace (or its semicolon).
-fn production(text: &str) -> (Vec<(usize, String)>, Vec<(usize, String)>) {
+/// Lines or literals of a file, each with its line number.
+type Numbered = Vec<(usize, String)>;
+
+fn production(text: &str) -> (Numbered, Numbered) {
     let (code, strings) = blank(text);
     let mut kept = Vec::new();
     let mut skipped_lines = Vec::new();
@@ -241,7 +244,7 @@ pub fn contains_word(text: &str, word: &str) -> bool {
         let after = text[at + word.len()..].chars().next();
         let starts_word = word.chars().next().is_some_and(is_word);
         let ends_word = word.chars().next_back().is_some_and(is_word);
-        !(starts_word && before.is_some_and(is_word)) && !(ends_word && after.is_some_and(is_word))
+        !(starts_word && before.is_some_and(is_word) || ends_word && after.is_some_and(is_word))
     })
 }
 
@@ -251,7 +254,7 @@ fn the_reader_blanks_comments_and_literals_and_leaves_out_test_items() {
                 /* block\n unsafe */ let c = '\"'; let r = r#\"raw \"q\" \"#;\n\
                 #[cfg(test)]\nmod tests {\n    fn t() { let x = \"kg\"; }\n}\nfn b<'a>() {}\n";
     let (code, strings) = production(text);
-    let code: String = code.iter().map(|(_, l)| format!("{l}\n")).collect();
+    let code: String = code.iter().map(|(_, l)| l.clone() + "\n").collect();
     assert!(!code.contains("unsafe"), "{code}");
     assert!(!code.contains("comment"), "{code}");
     assert!(code.contains("fn b<'a>()"), "{code}");

@@ -66,24 +66,6 @@ pub(super) fn start_tolerance(start_time: f64, interval: f64) -> f64 {
     8.0 * f64::EPSILON * start_time.abs() / interval
 }
 
-#[cfg(test)]
-mod rules {
-    use super::*;
-
-    #[test]
-    fn the_sample_interval_rule_takes_what_it_says() {
-        assert_eq!(check_sample_interval("h", 0.1), Ok(0.1));
-        for bad in [0.0, -1e-3, 0.100_000_1, f64::NAN, f64::INFINITY] {
-            let message = check_sample_interval("h", bad).unwrap_err();
-            assert!(message.contains("at most 0.1 s"), "{message}");
-        }
-        assert_eq!(COUNTED_INTERVALS, 2f64.powi(52));
-        assert!(check_resumable(0.0, 1e3, 1e-3).is_ok());
-        assert!(check_resumable(-4e274, 0.01, 0.01).is_err());
-        assert!(check_resumable(0.0, f64::NAN, 0.01).is_err());
-    }
-}
-
 impl Grid {
     /// The time of knot k.
     #[inline]
@@ -108,5 +90,23 @@ impl Grid {
             let k = s.floor();
             (k as i64, s - k, false)
         }
+    }
+}
+
+#[cfg(test)]
+mod rules {
+    use super::*;
+
+    #[test]
+    fn the_sample_interval_rule_takes_what_it_says() {
+        assert_eq!(check_sample_interval("h", 0.1), Ok(0.1));
+        for bad in [0.0, -1e-3, 0.100_000_1, f64::NAN, f64::INFINITY] {
+            let message = check_sample_interval("h", bad).unwrap_err();
+            assert!(message.contains("at most 0.1 s"), "{message}");
+        }
+        assert_eq!(COUNTED_INTERVALS, 2f64.powi(52));
+        assert!(check_resumable(0.0, 1e3, 1e-3).is_ok());
+        assert!(check_resumable(-4e274, 0.01, 0.01).is_err());
+        assert!(check_resumable(0.0, f64::NAN, 0.01).is_err());
     }
 }
