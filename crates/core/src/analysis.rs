@@ -153,23 +153,12 @@ impl RoadSummary {
         let length = road.length();
         let samples = (length / road.natural_spacing()).ceil() + (length / IRI_SPACING).round();
         if !(samples <= MAX_ROAD_SAMPLES) {
-            return Err(RoadError(format!(
-                "the road summary needs {} samples (road length {} m), more than the \
-                 {MAX_ROAD_SAMPLES:.0e} allowed: shorten road.length",
-                short_number(samples),
-                short_number(length)
-            )));
+            return Err(RoadError::SummaryTooLong { samples, length });
         }
         if let Road::Harmonic(h) = road {
-            let work = h.wavenumbers.len() as f64 * samples;
-            if work > MAX_HARMONIC_WORK {
-                return Err(RoadError(format!(
-                    "{} harmonics over {} road samples is {work:.1e} terms, more than the \
-                     {MAX_HARMONIC_WORK:.0e} allowed (about 2 s): lower road.harmonics or \
-                     road.length",
-                    h.wavenumbers.len(),
-                    short_number(samples)
-                )));
+            let harmonics = h.wavenumbers.len();
+            if harmonics as f64 * samples > MAX_HARMONIC_WORK {
+                return Err(RoadError::SummaryTooMuchWork { harmonics, samples });
             }
         }
         Ok(Self::of(road))

@@ -16,6 +16,7 @@ pub use profile::ProfileRoad;
 pub use psd::RoadPsd;
 pub use synthesis::HarmonicRoad;
 
+use crate::format::short_number;
 use crate::model::RoadInput;
 use crate::params::{RoadParameters, RoadSource};
 
@@ -35,13 +36,130 @@ pub enum Road {
     },
 }
 
-/// Why a road could not be built.
+/// Why a road could not be built or summarised.
 #[derive(Debug, Clone, PartialEq)]
-pub struct RoadError(pub String);
+pub enum RoadError {
+    /// road.source = profile without the samples of road.profileFile.
+    ProfileMissing,
+    /// A profile with a different number of elevations than distances.
+    ProfileLengthsDiffer {
+        /// How many distances.
+        distances: usize,
+        /// How many elevations.
+        elevations: usize,
+    },
+    /// A profile of fewer than 2 samples.
+    TooFewSamples,
+    /// This sample (from 1) of a profile is not a finite number.
+    SampleNotFinite(usize),
+    /// A profile's distances do not increase at this sample.
+    DistanceNotIncreasing {
+        /// The sample (from 1) that does not come after the one before.
+        sample: usize,
+        /// Its distance, m.
+        x: f64,
+        /// The distance of the sample before, m.
+        previous: f64,
+    },
+    /// A line of a profile CSV holds two numbers and more columns.
+    ExtraColumns {
+        /// The line, from 1.
+        line: usize,
+        /// How many columns it has.
+        columns: usize,
+        /// The line, trimmed.
+        text: String,
+    },
+    /// A profile CSV has more samples than a profile may (at this line).
+    TooManySamples {
+        /// The first line beyond the limit, from 1.
+        line: usize,
+        /// The most samples a profile may have.
+        limit: usize,
+    },
+    /// A line of a profile CSV that is neither the header nor two numbers.
+    NotTwoNumbers {
+        /// The line, from 1.
+        line: usize,
+        /// The line, trimmed.
+        text: String,
+    },
+    /// The road summary would take more than [`MAX_ROAD_SAMPLES`] samples.
+    SummaryTooLong {
+        /// The samples it needs.
+        samples: f64,
+        /// The road length, m.
+        length: f64,
+    },
+    /// The road summary would sum more than [`MAX_HARMONIC_WORK`] harmonic terms.
+    SummaryTooMuchWork {
+        /// The road's harmonics.
+        harmonics: usize,
+        /// The samples it needs.
+        samples: f64,
+    },
+}
 
 impl fmt::Display for RoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        match self {
+            RoadError::ProfileMissing => f.write_str(
+                "road.source = profile needs the samples of road.profileFile \
+                 (a CSV file with columns x_m,elevation_m)",
+            ),
+            RoadError::ProfileLengthsDiffer {
+                distances,
+                elevations,
+            } => write!(
+                f,
+                "a profile needs as many elevations as distances ({elevations} vs {distances})"
+            ),
+            RoadError::TooFewSamples => f.write_str("a profile needs at least 2 samples"),
+            RoadError::SampleNotFinite(sample) => {
+                write!(f, "sample {sample} is not a finite number")
+            }
+            RoadError::DistanceNotIncreasing {
+                sample,
+                x,
+                previous,
+            } => write!(
+                f,
+                "distances must increase: sample {sample} (x = {x}) does not come after \
+                 x = {previous}"
+            ),
+            RoadError::ExtraColumns {
+                line,
+                columns,
+                text,
+            } => write!(
+                f,
+                "line {line}: expected two numbers `x_m,elevation_m`, found {columns} columns \
+                 in `{text}`"
+            ),
+            RoadError::TooManySamples { line, limit } => write!(
+                f,
+                "line {line}: more than {limit} samples: a profile may have at most that"
+            ),
+            RoadError::NotTwoNumbers { line, text } => write!(
+                f,
+                "line {line}: expected two numbers `x_m,elevation_m`, found `{text}`"
+            ),
+            RoadError::SummaryTooLong { samples, length } => write!(
+                f,
+                "the road summary needs {} samples (road length {} m), more than the \
+                 {MAX_ROAD_SAMPLES:.0e} allowed: shorten road.length",
+                short_number(*samples),
+                short_number(*length)
+            ),
+            RoadError::SummaryTooMuchWork { harmonics, samples } => write!(
+                f,
+                "{harmonics} harmonics over {} road samples is {:.1e} terms, more than the \
+                 {MAX_HARMONIC_WORK:.0e} allowed (about 2 s): lower road.harmonics or \
+                 road.length",
+                short_number(*samples),
+                *harmonics as f64 * samples
+            ),
+        }
     }
 }
 
@@ -74,13 +192,7 @@ impl Road {
                     lowest_wavenumber(params),
                 ))
             }
-            RoadSource::Profile => Road::Profile(profile.ok_or_else(|| {
-                RoadError(
-                    "road.source = profile needs the samples of road.profileFile \
-                     (a CSV file with columns x_m,elevation_m)"
-                        .into(),
-                )
-            })?),
+            RoadSource::Profile => Road::Profile(profile.ok_or(RoadError::ProfileMissing)?),
             RoadSource::Bump | RoadSource::Pothole | RoadSource::Step => {
                 Road::Event(EventRoad::from_parameters(params))
             }
@@ -200,6 +312,121 @@ pub fn psd_of(params: &RoadParameters) -> Option<RoadPsd> {
 mod tests {
     use super::*;
     use crate::analysis::RoadSummary;
+
+    /// Each way a road fails is its own case, with the message the front ends show; the
+    /// profile cases come from real files.
+    #[test]
+    #[allow(clippy::too_many_lines)] // one row per case
+    fn each_road_error_is_its_own_case_with_its_message() {
+        let csv = |text: &str| ProfileRoad::from_csv_str(text).unwrap_err();
+        let cases = [
+            (
+                Road::from_parameters(
+                    &RoadParameters {
+                        source: RoadSource::Profile,
+                        ..RoadParameters::default()
+                    },
+                    None,
+                )
+                .unwrap_err(),
+                RoadError::ProfileMissing,
+                "road.source = profile needs the samples of road.profileFile (a CSV file with \
+                 columns x_m,elevation_m)"
+                    .to_string(),
+            ),
+            (
+                ProfileRoad::new(vec![0.0, 1.0, 2.0], vec![0.0, 0.0]).unwrap_err(),
+                RoadError::ProfileLengthsDiffer {
+                    distances: 3,
+                    elevations: 2,
+                },
+                "a profile needs as many elevations as distances (2 vs 3)".to_string(),
+            ),
+            (
+                csv("0,0\n"),
+                RoadError::TooFewSamples,
+                "a profile needs at least 2 samples".to_string(),
+            ),
+            (
+                ProfileRoad::new(vec![0.0, 1.0], vec![0.0, f64::NAN]).unwrap_err(),
+                RoadError::SampleNotFinite(2),
+                "sample 2 is not a finite number".to_string(),
+            ),
+            (
+                csv("0,0\n2,0\n1.5,0\n"),
+                RoadError::DistanceNotIncreasing {
+                    sample: 3,
+                    x: 1.5,
+                    previous: 2.0,
+                },
+                "distances must increase: sample 3 (x = 1.5) does not come after x = 2".to_string(),
+            ),
+            (
+                csv("x_m,elevation_m\n0,0,7\n"),
+                RoadError::ExtraColumns {
+                    line: 2,
+                    columns: 3,
+                    text: "0,0,7".into(),
+                },
+                "line 2: expected two numbers `x_m,elevation_m`, found 3 columns in `0,0,7`"
+                    .to_string(),
+            ),
+            (
+                RoadError::TooManySamples {
+                    line: 12,
+                    limit: 10,
+                },
+                RoadError::TooManySamples {
+                    line: 12,
+                    limit: 10,
+                },
+                "line 12: more than 10 samples: a profile may have at most that".to_string(),
+            ),
+            (
+                csv("0,0\n1,abc\n"),
+                RoadError::NotTwoNumbers {
+                    line: 2,
+                    text: "1,abc".into(),
+                },
+                "line 2: expected two numbers `x_m,elevation_m`, found `1,abc`".to_string(),
+            ),
+            (
+                RoadError::SummaryTooLong {
+                    samples: 2e7,
+                    length: 5e5,
+                },
+                RoadError::SummaryTooLong {
+                    samples: 2e7,
+                    length: 5e5,
+                },
+                "the road summary needs 2e7 samples (road length 500000 m), more than the 1e7 \
+                 allowed: shorten road.length"
+                    .to_string(),
+            ),
+            (
+                RoadError::SummaryTooMuchWork {
+                    harmonics: 1000,
+                    samples: 2e6,
+                },
+                RoadError::SummaryTooMuchWork {
+                    harmonics: 1000,
+                    samples: 2e6,
+                },
+                "1000 harmonics over 2e6 road samples is 2.0e9 terms, more than the 1e9 \
+                 allowed (about 2 s): lower road.harmonics or road.length"
+                    .to_string(),
+            ),
+        ];
+        let kinds: std::collections::BTreeSet<_> = cases
+            .iter()
+            .map(|(_, e, _)| format!("{:?}", std::mem::discriminant(e)))
+            .collect();
+        assert_eq!(kinds.len(), cases.len());
+        for (got, expected, text) in &cases {
+            assert_eq!(got, expected);
+            assert_eq!(got.to_string(), *text, "{got:?}");
+        }
+    }
 
     /// FNV-1a 64 of the little-endian bytes of each value: one number for a whole profile.
     fn fingerprint(values: impl IntoIterator<Item = f64>) -> u64 {

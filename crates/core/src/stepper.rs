@@ -40,7 +40,6 @@ pub use grid::{
 use crate::Signal;
 use crate::control::Control;
 use crate::discretize::StepError;
-use crate::format::short_number;
 use crate::model::{
     ForceInput, HalfCarModel, INPUTS, Input, InputKind, ROAD_INPUTS, RoadInput, SIGNALS, State,
 };
@@ -233,31 +232,24 @@ impl Stepper {
         let model = HalfCarModel::new(&params.vehicle, &params.control);
         let full = Discretization::new(&model, interval)?;
         if !start_time.is_finite() {
-            return Err(StepError(format!(
-                "the start time must be a finite number of seconds, not {}",
-                short_number(start_time)
-            )));
+            return Err(StepError::StartTimeNotFinite(start_time));
         }
         // The knots t_0 + k·h are rounded to the ulps of t_0: beyond a thousandth of an
         // interval the grid is not a grid any more.
         if start_tolerance(start_time, interval) > 1e-3 {
-            return Err(StepError(format!(
-                "the start time {} s is too far from 0 for road samples every {} s: its \
-                 rounding is more than a thousandth of a sample interval",
-                short_number(start_time),
-                short_number(interval)
-            )));
+            return Err(StepError::StartTimeTooFar {
+                start: start_time,
+                interval,
+            });
         }
         if let Road::Harmonic(h) = &road {
             // Σ|A_i| bounds the elevation: if it overflows, so may every sample.
             let bound: f64 = h.amplitudes.iter().map(|a| a.abs()).sum();
             if !bound.is_finite() {
-                return Err(StepError(format!(
-                    "the random road is not finite (the sum of its {} harmonic amplitudes is \
-                     {bound}): road.G0, road.nu0, road.length and road.harmonics give a road \
-                     outside the range of numbers",
-                    h.amplitudes.len()
-                )));
+                return Err(StepError::RoadNotFinite {
+                    harmonics: h.amplitudes.len(),
+                    bound,
+                });
             }
         }
         let internal = (params.road.source != RoadSource::External).then_some(road);

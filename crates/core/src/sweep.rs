@@ -115,17 +115,45 @@ pub struct Shard {
     pub count: usize,
 }
 
-/// Why a shard text was refused.
+/// Why a shard text was refused. Each case keeps the text as given, which the message
+/// quotes.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ShardError(pub String);
+pub enum ShardError {
+    /// No `/` between K and N.
+    MissingSlash(String),
+    /// K or N is not a whole number ≥ 0.
+    NotWholeNumbers(String),
+    /// K is 0 or more than N.
+    OutOfRange {
+        /// The text as given.
+        text: String,
+        /// K.
+        index: usize,
+        /// N.
+        count: usize,
+    },
+}
+
+impl ShardError {
+    /// The text that was refused.
+    pub fn text(&self) -> &str {
+        match self {
+            ShardError::MissingSlash(text)
+            | ShardError::NotWholeNumbers(text)
+            | ShardError::OutOfRange { text, .. } => text,
+        }
+    }
+}
 
 impl fmt::Display for ShardError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // One message for every case: it says what a shard is, which is what any of them
+        // needs to hear.
         write!(
             f,
             "shard `{}`: write K/N with whole numbers 1 ≤ K ≤ N, e.g. 2/8 for the second of \
              eight slices",
-            self.0
+            self.text()
         )
     }
 }
@@ -135,12 +163,21 @@ impl std::error::Error for ShardError {}
 impl Shard {
     /// Parses `K/N`.
     pub fn parse(text: &str) -> Result<Self, ShardError> {
-        let bad = || ShardError(text.to_string());
-        let (k, n) = text.split_once('/').ok_or_else(bad)?;
-        let index: usize = k.trim().parse().map_err(|_| bad())?;
-        let count: usize = n.trim().parse().map_err(|_| bad())?;
+        let (k, n) = text
+            .split_once('/')
+            .ok_or_else(|| ShardError::MissingSlash(text.to_string()))?;
+        let whole = |part: &str| {
+            part.trim()
+                .parse::<usize>()
+                .map_err(|_| ShardError::NotWholeNumbers(text.to_string()))
+        };
+        let (index, count) = (whole(k)?, whole(n)?);
         if index == 0 || index > count {
-            return Err(bad());
+            return Err(ShardError::OutOfRange {
+                text: text.to_string(),
+                index,
+                count,
+            });
         }
         Ok(Self { index, count })
     }
@@ -432,6 +469,45 @@ mod tests {
 
     use crate::analysis::AnalysisOptions;
     use crate::params::ParameterError;
+
+    /// Each way a shard text fails is its own case; all say what a shard is, quoting the
+    /// text.
+    #[test]
+    fn each_shard_error_is_its_own_case_with_its_message() {
+        let message = |text: &str| {
+            format!(
+                "shard `{text}`: write K/N with whole numbers 1 ≤ K ≤ N, e.g. 2/8 for the \
+                 second of eight slices"
+            )
+        };
+        let cases = [
+            ("3", ShardError::MissingSlash("3".into())),
+            ("a/8", ShardError::NotWholeNumbers("a/8".into())),
+            ("2/-8", ShardError::NotWholeNumbers("2/-8".into())),
+            (
+                "0/8",
+                ShardError::OutOfRange {
+                    text: "0/8".into(),
+                    index: 0,
+                    count: 8,
+                },
+            ),
+            (
+                "9/8",
+                ShardError::OutOfRange {
+                    text: "9/8".into(),
+                    index: 9,
+                    count: 8,
+                },
+            ),
+        ];
+        for (text, expected) in cases {
+            let error = Shard::parse(text).unwrap_err();
+            assert_eq!(error, expected);
+            assert_eq!(error.text(), text);
+            assert_eq!(error.to_string(), message(text));
+        }
+    }
 
     fn sweep(varied: &[&str]) -> Sweep {
         Sweep::parse(Parameters::default(), varied).unwrap()

@@ -14,30 +14,25 @@ impl ProfileRoad {
     /// A profile from distances `x` (m, strictly increasing) and elevations `z` (m).
     pub fn new(x: Vec<f64>, z: Vec<f64>) -> Result<Self, RoadError> {
         if x.len() != z.len() {
-            return Err(RoadError(format!(
-                "a profile needs as many elevations as distances ({} vs {})",
-                z.len(),
-                x.len()
-            )));
+            return Err(RoadError::ProfileLengthsDiffer {
+                distances: x.len(),
+                elevations: z.len(),
+            });
         }
         if x.len() < 2 {
-            return Err(RoadError("a profile needs at least 2 samples".into()));
+            return Err(RoadError::TooFewSamples);
         }
         for (i, (xi, zi)) in x.iter().zip(&z).enumerate() {
             if !xi.is_finite() || !zi.is_finite() {
-                return Err(RoadError(format!(
-                    "sample {} is not a finite number",
-                    i + 1
-                )));
+                return Err(RoadError::SampleNotFinite(i + 1));
             }
         }
         if let Some(i) = x.windows(2).position(|w| w[1] <= w[0]) {
-            return Err(RoadError(format!(
-                "distances must increase: sample {} (x = {}) does not come after x = {}",
-                i + 2,
-                x[i + 1],
-                x[i]
-            )));
+            return Err(RoadError::DistanceNotIncreasing {
+                sample: i + 2,
+                x: x[i + 1],
+                previous: x[i],
+            });
         }
         Ok(Self { x, z })
     }
@@ -58,20 +53,19 @@ impl ProfileRoad {
             let parsed: Option<(f64, f64)> = match fields.as_slice() {
                 [a, b] => a.parse().ok().zip(b.parse().ok()),
                 [a, b, _, ..] if a.parse::<f64>().is_ok() && b.parse::<f64>().is_ok() => {
-                    return Err(RoadError(format!(
-                        "line {}: expected two numbers `x_m,elevation_m`, found {} columns \
-                         in `{line}`",
-                        number + 1,
-                        fields.len()
-                    )));
+                    return Err(RoadError::ExtraColumns {
+                        line: number + 1,
+                        columns: fields.len(),
+                        text: line.to_string(),
+                    });
                 }
                 _ => None,
             };
             if x.len() == MAX_ROWS {
-                return Err(RoadError(format!(
-                    "line {}: more than {MAX_ROWS} samples: a profile may have at most that",
-                    number + 1
-                )));
+                return Err(RoadError::TooManySamples {
+                    line: number + 1,
+                    limit: MAX_ROWS,
+                });
             }
             match parsed {
                 Some((a, b)) => {
@@ -82,10 +76,10 @@ impl ProfileRoad {
                 None if x.is_empty() && !fields.is_empty() && fields[0].parse::<f64>().is_err() => {
                 }
                 None => {
-                    return Err(RoadError(format!(
-                        "line {}: expected two numbers `x_m,elevation_m`, found `{line}`",
-                        number + 1
-                    )));
+                    return Err(RoadError::NotTwoNumbers {
+                        line: number + 1,
+                        text: line.to_string(),
+                    });
                 }
             }
         }
@@ -188,11 +182,15 @@ mod tests {
     #[test]
     fn bad_csv_names_the_line() {
         let err = ProfileRoad::from_csv_str("x_m,elevation_m\n0,0\n1,abc\n").unwrap_err();
-        assert!(err.0.contains("line 3"), "{err}");
+        assert!(
+            matches!(err, RoadError::NotTwoNumbers { line: 3, .. }),
+            "{err:?}"
+        );
+        assert!(err.to_string().contains("line 3"), "{err}");
         let err = ProfileRoad::from_csv_str("0,0\n2,0\n1,0\n").unwrap_err();
-        assert!(err.0.contains("must increase"), "{err}");
+        assert!(err.to_string().contains("must increase"), "{err}");
         let err = ProfileRoad::from_csv_str("0,0\n").unwrap_err();
-        assert!(err.0.contains("at least 2"), "{err}");
+        assert_eq!(err, RoadError::TooFewSamples);
     }
 
     /// Samples far apart (distances or elevations near the f64 limit) interpolate to a

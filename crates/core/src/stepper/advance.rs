@@ -5,7 +5,6 @@
 
 use super::{Stepper, columns::all_finite};
 use crate::discretize::StepError;
-use crate::format::short_number;
 use crate::model::{ForceInput, RoadInput, State};
 
 impl Stepper {
@@ -13,10 +12,7 @@ impl Stepper {
     /// module doc. On error nothing changes.
     pub fn advance_to(&mut self, end: f64) -> Result<(), StepError> {
         if !end.is_finite() {
-            return Err(StepError(format!(
-                "cannot advance to {} s: the time must be finite",
-                short_number(end)
-            )));
+            return Err(StepError::EndNotFinite(end));
         }
         if end <= self.time {
             return Ok(());
@@ -125,11 +121,7 @@ impl Stepper {
     }
 
     fn not_finite(end: f64) -> StepError {
-        StepError(format!(
-            "the state is no longer finite at {} s: the parameters or the inputs drive \
-             the model out of the range where it is meaningful",
-            short_number(end)
-        ))
+        StepError::StateNotFinite(end)
     }
 
     /// With the road inputs set from outside and no held force, every input is a straight
@@ -232,13 +224,11 @@ impl Stepper {
             };
             // Every pass must move on; one that cannot is refused, never repeated.
             if t_next <= t {
-                return Err(StepError(format!(
-                    "cannot advance from {} s to {} s: the time does not move on by the \
-                     sample interval of {} s at this size",
-                    short_number(t),
-                    short_number(end),
-                    short_number(interval)
-                )));
+                return Err(StepError::NoProgress {
+                    from: t,
+                    to: end,
+                    interval,
+                });
             }
             let (road, road_next) = if self.road.external() {
                 (self.road_at(t), self.road_at(t_next))

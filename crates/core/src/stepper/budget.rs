@@ -4,7 +4,6 @@
 
 use super::Stepper;
 use crate::discretize::StepError;
-use crate::format::short_number;
 use crate::road::MAX_HARMONIC_WORK;
 
 /// Most road samples one call of [`Stepper::advance_to`] or [`Stepper::advance_step`] may
@@ -19,14 +18,12 @@ impl Stepper {
     pub(super) fn check_work(&self, end: f64, samples: f64) -> Result<(), StepError> {
         let interval = self.fixed.grid.interval;
         if samples > MAX_SAMPLES_PER_ADVANCE {
-            return Err(StepError(format!(
-                "advancing to {} s crosses {} road samples of {} s; one advance may cross \
-                 at most {MAX_SAMPLES_PER_ADVANCE:e} (take shorter steps or a longer sample \
-                 interval)",
-                short_number(end),
-                short_number(samples),
-                short_number(interval)
-            )));
+            return Err(StepError::TooManySamples {
+                end,
+                samples,
+                interval,
+                limit: MAX_SAMPLES_PER_ADVANCE,
+            });
         }
         let harmonics = self.road.harmonics_per_sample();
         // The samples crossed, and at most one chunk filled beyond them.
@@ -36,18 +33,14 @@ impl Stepper {
             samples
         };
         if samples * harmonics as f64 > MAX_HARMONIC_WORK {
-            return Err(StepError(format!(
-                "advancing from {} s to {} s computes {} road samples of {harmonics} \
-                 harmonics each ({:.2e} harmonic evaluations); one advance may start at most \
-                 {MAX_HARMONIC_WORK:e} (take steps of at most {:.3} s, fewer \
-                 road.harmonics, or a speed and road.sampleInterval whose sample spacing \
-                 divides road.length, which makes the road a table)",
-                short_number(self.time),
-                short_number(end),
-                short_number(samples),
-                samples * harmonics as f64,
-                MAX_HARMONIC_WORK / harmonics as f64 * interval
-            )));
+            return Err(StepError::TooMuchHarmonicWork {
+                from: self.time,
+                end,
+                samples,
+                harmonics,
+                interval,
+                limit: MAX_HARMONIC_WORK,
+            });
         }
         Ok(())
     }

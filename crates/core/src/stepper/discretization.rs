@@ -4,7 +4,6 @@ use std::sync::Arc;
 
 use super::columns::{Lanes, columns_times};
 use crate::discretize::{FirstOrderHold, MAX_STEP_NORM, StepError, stiffest_row};
-use crate::format::short_number;
 use crate::model::{
     ForceInput, HalfCarModel, INPUTS, ROAD_INPUTS, RoadInput, STATES, State, StateMatrix,
 };
@@ -32,15 +31,12 @@ impl Discretization {
     pub fn new(model: &HalfCarModel, step: f64) -> Result<Self, StepError> {
         let (row, norm) = stiffest_row(&model.a, step);
         if !(norm <= MAX_STEP_NORM) {
-            return Err(StepError(format!(
-                "the step size {} s is too large for the stiffest mode, the equation of \
-                 `{}` (row {row} of A): ‖A·h‖ = {norm:.3e}, at most {MAX_STEP_NORM:e} \
-                 (a time scale of {:.3e} s); the parameters are far outside a car's range, \
-                 or the step must be shorter",
-                short_number(step),
-                crate::Signal::ALL[row].key(),
-                step / norm
-            )));
+            return Err(StepError::StiffEquation {
+                step,
+                equation: crate::Signal::ALL[row],
+                row,
+                norm,
+            });
         }
         let hold = FirstOrderHold::<STATES, INPUTS>::new(&model.a, &model.b, step)?;
         Ok(Self {

@@ -142,7 +142,7 @@ fn a_step_of_one_interval_that_blows_up_changes_nothing() {
         let outputs = *s.outputs();
         let (time, held) = (s.time(), s.checkpoint().held_force);
         let error = s.advance_step(1e-3, 1e-3).unwrap_err();
-        assert!(error.0.contains("no longer finite"), "{error}");
+        assert!(matches!(error, StepError::StateNotFinite(_)), "{error:?}");
         assert_eq!(*s.state(), State::from_element(1e308));
         assert_eq!(s.time(), time);
         // Bits: a held force computed from that state is not finite either.
@@ -160,7 +160,7 @@ fn a_step_that_blows_up_is_refused_and_changes_nothing() {
     s.set_state(State::from_element(1e308));
     let before = *s.state();
     let error = s.advance_to(0.2).unwrap_err();
-    assert!(error.0.contains("no longer finite"), "{error}");
+    assert!(matches!(error, StepError::StateNotFinite(_)), "{error:?}");
     assert_eq!(*s.state(), before);
     assert_eq!(s.time(), 0.1);
     assert!(s.advance_to(f64::NAN).is_err());
