@@ -4,11 +4,13 @@
 //! the description checks catch illegal tables; a state saved by one interface is not
 //! restored into the other.
 
+mod common;
+use common::{real, variable};
 use fmi2_export::abi;
 use fmi2_export::abi::Functions;
 use fmi2_export::description::{
-    Capabilities, Causality, DefaultExperiment, Initial, ModelDescription, ScalarVariable, Unknown,
-    Variability, VariableType,
+    Capabilities, Causality, DefaultExperiment, Initial, ModelDescription, Unknown, Variability,
+    VariableType,
 };
 use fmi2_export::types::fmi2Status;
 use fmi2_export::{Interface, Model, ModelError};
@@ -19,37 +21,6 @@ struct Toy {
     x: f64,
     k: f64,
     time: f64,
-}
-
-fn real(start: Option<f64>, derivative: Option<u32>) -> VariableType {
-    VariableType::Real {
-        declared_type: None,
-        unit: None,
-        display_unit: None,
-        start,
-        min: None,
-        max: None,
-        derivative,
-    }
-}
-
-fn variable(
-    name: &str,
-    vr: u32,
-    c: Causality,
-    v: Variability,
-    i: Option<Initial>,
-    kind: VariableType,
-) -> ScalarVariable {
-    ScalarVariable {
-        name: name.into(),
-        value_reference: vr,
-        description: String::new(),
-        causality: c,
-        variability: v,
-        initial: i,
-        kind,
-    }
 }
 
 impl Model for Toy {

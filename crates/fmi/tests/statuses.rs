@@ -3,9 +3,11 @@
 //! exported functions; and the messages the layer logs for failing calls, each prefixed
 //! with its function's name once.
 
+mod common;
+use common::{real, variable};
 use fmi2_export::description::{
-    Capabilities, Causality, DefaultExperiment, DependencyKind, Initial, ModelDescription,
-    ScalarVariable, Unknown, Variability, VariableType,
+    Capabilities, Causality, DefaultExperiment, DependencyKind, Initial, ModelDescription, Unknown,
+    Variability,
 };
 use fmi2_export::state_bytes::{Reader, Writer};
 use fmi2_export::types::fmi2Status::{fmi2Discard, fmi2Error, fmi2OK, fmi2Warning};
@@ -27,37 +29,6 @@ struct Decay {
     x: f64,
     k: f64,
     time: f64,
-}
-
-fn real(start: Option<f64>, derivative: Option<u32>) -> VariableType {
-    VariableType::Real {
-        declared_type: None,
-        unit: None,
-        display_unit: None,
-        start,
-        min: None,
-        max: None,
-        derivative,
-    }
-}
-
-fn variable(
-    name: &str,
-    vr: u32,
-    causality: Causality,
-    variability: Variability,
-    initial: Option<Initial>,
-    kind: VariableType,
-) -> ScalarVariable {
-    ScalarVariable {
-        name: name.into(),
-        value_reference: vr,
-        description: String::new(),
-        causality,
-        variability,
-        initial,
-        kind,
-    }
 }
 
 impl Model for Decay {
