@@ -208,7 +208,7 @@ pub fn simulate(
     for k in 0..samples {
         let t = dt * k as f64;
         if k > 0 {
-            stepper.advance_to(t)?;
+            stepper.advance_to_sample(t)?;
         }
         if let Some(series) = inputs {
             for (column, (kind, _)) in series.columns.iter().enumerate() {
@@ -227,6 +227,7 @@ pub fn simulate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::ControlLaw;
     use crate::frequency::response_at;
     use crate::params::{Parameters, RoadSource};
     use crate::road::psd::RoadPsd;
@@ -338,6 +339,105 @@ mod tests {
         // Second-order convergence: each halving divides the change by about four.
         assert!(d1 < 1e-4 * peak, "{d1} vs peak {peak}");
         assert!(d2 < d1 / 3.0 && d2 > d1 / 5.0, "{d1} then {d2}");
+    }
+
+    /// The run steps from sample to sample without the general search for where it is:
+    /// its numbers must be those of stepping with `advance_to` to every sample time, bit for
+    /// bit, on the stepper's own roads and on the road inputs, passive, active and
+    /// semi-active, with and without input series.
+    #[test]
+    fn the_run_gives_the_numbers_of_advancing_to_every_sample_time() {
+        fn by_advance_to(
+            p: &Parameters,
+            road: &Road,
+            dt: f64,
+            samples: usize,
+            initial: InitialState,
+            inputs: Option<&InputSeries>,
+        ) -> TimeResponse {
+            let mut stepper = Stepper::new(p, road.clone(), dt, 0.0).unwrap();
+            if initial == InitialState::SteadyState {
+                let x0 = steady_state(stepper.model(), road, p.road.speed, p.vehicle.wheelbase());
+                stepper.set_state(x0);
+            }
+            let (mut time, mut values) = (Vec::new(), Vec::new());
+            for k in 0..samples {
+                let t = dt * k as f64;
+                if k > 0 {
+                    stepper.advance_to(t).unwrap();
+                }
+                if let Some(series) = inputs {
+                    for (column, (kind, _)) in series.columns.iter().enumerate() {
+                        let now = series.value_at(column, t);
+                        let slope = (series.value_at(column, t + dt) - now) / dt;
+                        stepper.set_input(*kind, now, slope);
+                    }
+                }
+                time.push(t);
+                values.push(*stepper.outputs());
+            }
+            TimeResponse { time, values }
+        }
+        let forces = InputSeries::from_csv_str(&format!(
+            "time,{},{}\n0,0,0\n0.5,300,-200\n1,-100,50\n",
+            InputKind::FrontActuatorForce.key(),
+            InputKind::BodyPitchMoment.key()
+        ))
+        .unwrap();
+        let roads = InputSeries::from_csv_str(&format!(
+            "time,{},{}\n0,0,0\n0.4,0.02,0\n0.8,0.02,0.02\n",
+            InputKind::FrontRoad.key(),
+            InputKind::RearRoad.key()
+        ))
+        .unwrap();
+        let passive = Parameters::default();
+        let mut active = passive.clone();
+        active.control.law = ControlLaw::Skyhook;
+        let mut semi_active = active.clone();
+        semi_active.control.semi_active = true;
+        let mut bump = passive.clone();
+        bump.road.source = RoadSource::Bump;
+        let mut external = passive.clone();
+        external.road.source = RoadSource::External;
+        let mut external_semi_active = semi_active.clone();
+        external_semi_active.road.source = RoadSource::External;
+        let steady = InitialState::SteadyState;
+        let rest = InitialState::Rest;
+        let cases: [(&str, &Parameters, InitialState, Option<&InputSeries>); 8] = [
+            ("passive", &passive, steady, None),
+            ("passive with forces", &passive, steady, Some(&forces)),
+            ("active", &active, steady, None),
+            ("semi-active", &semi_active, steady, None),
+            ("semi-active with forces", &semi_active, rest, Some(&forces)),
+            ("bump", &bump, rest, None),
+            ("road inputs", &external, rest, Some(&roads)),
+            (
+                "road inputs, semi-active",
+                &external_semi_active,
+                rest,
+                Some(&roads),
+            ),
+        ];
+        for (name, p, initial, inputs) in cases {
+            let road = Road::from_parameters(&p.road, None).unwrap();
+            for dt in [1e-3, 7e-4] {
+                let run = simulate(p, &road, dt, 1.2, initial, inputs).unwrap();
+                let reference = by_advance_to(p, &road, dt, run.time.len(), initial, inputs);
+                assert_eq!(
+                    run.time.len(),
+                    (1.2 / dt * (1.0 + 1e-12)).floor() as usize + 1
+                );
+                // Bit for bit, NaN-free: compare the bits so that -0.0 and 0.0 differ too.
+                let bits = |r: &TimeResponse| -> Vec<u64> {
+                    r.time
+                        .iter()
+                        .chain(r.values.iter().flatten())
+                        .map(|v| v.to_bits())
+                        .collect()
+                };
+                assert!(bits(&run) == bits(&reference), "{name} at dt = {dt}");
+            }
+        }
     }
 
     #[test]

@@ -76,6 +76,33 @@ impl Stepper {
         self.advance_step_of_intervals(current, step)
     }
 
+    /// [`Stepper::advance_to`] for a caller that stops at every knot in turn (`simulate`):
+    /// when `end` is the time of the knot after the current one on the stepper's own road,
+    /// the step is [`Stepper::advance_step`]'s fast path, without the search for the knot
+    /// and the saved copy of the state; the clock is set to `end` itself, so the state,
+    /// the time and the outputs are those of [`Stepper::advance_to`] bit for bit. Any
+    /// other `end` goes through [`Stepper::advance_to`].
+    #[inline]
+    pub(crate) fn advance_to_sample(&mut self, end: f64) -> Result<(), StepError> {
+        if let Some((k, road)) = self.knot
+            && self.fixed.grid.time_of(k + 1) == end
+            && !self.road.external()
+        {
+            let held = self.held;
+            let (next, road_next) = self.state_at_next_knot(k, road);
+            if !all_finite(next.as_slice()) {
+                self.held = held;
+                return Err(Self::not_finite(end));
+            }
+            self.x = next;
+            self.knot = Some((k + 1, road_next));
+            self.time = end;
+            self.outputs_valid = false;
+            return Ok(());
+        }
+        self.advance_to(end)
+    }
+
     /// [`Stepper::advance_step`] for every step but one interval from a knot on the road's
     /// own samples: a whole number of intervals from a knot, knot by knot; anything else
     /// (off the grid, or with the road inputs set from outside) through
