@@ -349,7 +349,8 @@ impl Plan {
                     let stop = match (&mut spool, &self.pareto) {
                         (Some(spool), Some(objectives)) => {
                             // The mark is known only when every design is done: the row
-                            // waits on disk with a placeholder, its objectives in memory.
+                            // waits on disk with its `pareto` field null, to be set then,
+                            // and only its two objectives stay in memory.
                             let point = objectives[0].value(&row).zip(objectives[1].value(&row));
                             row.insert("pareto".into(), Json::Null);
                             spool.push(&self.row_text(row), point).is_err()
@@ -948,7 +949,7 @@ mod tests {
     }
 
     #[test]
-    fn a_pareto_mark_fills_the_placeholder_of_its_row() {
+    fn a_pareto_mark_is_written_into_the_null_field_of_its_row() {
         assert_eq!(marked(Format::Csv, "0,500,", true), "0,500,true");
         let text = r#"{"error":"x \"pareto\":null","pareto":null,"z":1}"#;
         assert_eq!(

@@ -334,11 +334,10 @@ fn esc_and_enter_after_a_long_paste_are_answered_at_once() {
     assert!(exit_status(&mut child, wait).success());
 }
 
-/// A panic inside the UI loop (the test key of HALFCAR_TEST_PANIC_KEY)
-/// leaves the alternate screen, shows the cursor, turns raw mode off (stty, run after
-/// halfcar in the same terminal, sees canonical mode and echo) and prints the message.
-#[test]
-fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
+/// Runs halfcar in a shell that prints its exit status and then `stty -a` in the same
+/// terminal, presses the test key that `variable` names (which ends the UI), waits for
+/// `status` and the terminal settings, and returns what the terminal received after the key.
+fn after_a_fatal_test_key(variable: &str, key: char, status: i32) -> String {
     let dir = tempfile::tempdir().unwrap();
     let mut command = CommandBuilder::new("sh");
     command.args([
@@ -348,18 +347,25 @@ fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
     ]);
     command.env("TERM", "xterm");
     command.env("NO_COLOR", "1");
-    command.env("HALFCAR_TEST_PANIC_KEY", "P");
+    command.env(variable, key.to_string());
     command.cwd(dir.path());
     let (mut child, mut screen, mut keys) = spawn(command);
     let wait = Duration::from_secs(20);
     screen.wait_for("sprung mass", wait);
     let before = screen.raw.len();
-    keys.write_all(b"P").unwrap();
-    keys.flush().unwrap();
-    screen.wait_for("exit status 101", wait);
+    press(&mut keys, key.to_string().as_bytes());
+    screen.wait_for(&format!("exit status {status}"), wait);
     screen.wait_for("icanon", wait);
     assert!(exit_status(&mut child, wait).success());
-    let after = String::from_utf8_lossy(&screen.raw[before..]).into_owned();
+    String::from_utf8_lossy(&screen.raw[before..]).into_owned()
+}
+
+/// A panic inside the UI loop (the test key of HALFCAR_TEST_PANIC_KEY)
+/// leaves the alternate screen, shows the cursor, turns raw mode off (stty, run after
+/// halfcar in the same terminal, sees canonical mode and echo) and prints the message.
+#[test]
+fn a_panic_in_the_ui_gives_the_terminal_back_and_prints_the_message() {
+    let after = after_a_fatal_test_key("HALFCAR_TEST_PANIC_KEY", 'P', 101);
     let left = after
         .find("\x1b[?1049l")
         .expect("the alternate screen is left");
@@ -647,27 +653,7 @@ fn the_test_hooks_live_only_in_their_feature_gated_module() {
 /// terminal, sees canonical mode and echo), and says what ended the UI.
 #[test]
 fn an_abort_of_the_ui_gives_the_terminal_back() {
-    let dir = tempfile::tempdir().unwrap();
-    let mut command = CommandBuilder::new("sh");
-    command.args([
-        "-c",
-        "\"$0\"; echo \"exit status $?\"; stty -a",
-        env!("CARGO_BIN_EXE_halfcar"),
-    ]);
-    command.env("TERM", "xterm");
-    command.env("NO_COLOR", "1");
-    command.env("HALFCAR_TEST_ABORT_KEY", "A");
-    command.cwd(dir.path());
-    let (mut child, mut screen, mut keys) = spawn(command);
-    let wait = Duration::from_secs(20);
-    screen.wait_for("sprung mass", wait);
-    let before = screen.raw.len();
-    keys.write_all(b"A").unwrap();
-    keys.flush().unwrap();
-    screen.wait_for("exit status 134", wait);
-    screen.wait_for("icanon", wait);
-    assert!(exit_status(&mut child, wait).success());
-    let after = String::from_utf8_lossy(&screen.raw[before..]).into_owned();
+    let after = after_a_fatal_test_key("HALFCAR_TEST_ABORT_KEY", 'A', 134);
     assert!(
         after.contains("\x1b[?1049l"),
         "the alternate screen is left: {after:?}"

@@ -433,8 +433,8 @@ mod tests {
         ));
     }
 
-    /// Issue 10 (every iterative step capped): a non-finite A·h is refused before the
-    /// exponential, whose squaring count comes from log2 of the norm.
+    /// A non-finite A·h is refused before the exponential, whose squaring count comes from
+    /// log2 of the norm and would otherwise have no bound.
     #[test]
     fn a_non_finite_step_matrix_is_refused_before_the_exponential() {
         let (send, receive) = std::sync::mpsc::channel();

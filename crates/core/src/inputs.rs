@@ -328,8 +328,8 @@ mod tests {
         }
     }
 
-    /// Found by `halfcar-fuzz` (issue 10): rows far apart in time made the interpolated
-    /// value overflow to −inf between them.
+    /// Rows far apart in time (a span near the f64 limit) must not make the interpolated
+    /// value overflow to −inf between them: a + t·(b − a) with t from that span would.
     #[test]
     fn interpolation_between_rows_far_apart_stays_finite() {
         let s = InputSeries::from_csv_str("time,body.verticalForce\n-1e308,0\n0.5,-250.5\n1,0\n")

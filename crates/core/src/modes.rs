@@ -404,9 +404,9 @@ mod tests {
         }
     }
 
-    /// Issue 10: values that overflow the model hung the Schur iteration (1e308 kg),
-    /// panicked in the SVD (a 1e308 kg axle) or gave an unstable set of "modes" with a
-    /// NaN frequency (a 1e-300 N/m tyre). Each is now an error, at once.
+    /// Values that overflow the model would hang the Schur iteration (1e308 kg), panic in
+    /// the SVD (a 1e308 kg axle) or give an unstable set of "modes" with a NaN frequency (a
+    /// 1e-300 N/m tyre): each must be an error, at once.
     #[test]
     fn overflowing_models_are_errors_not_hangs_panics_or_unstable_modes() {
         type Setter = fn(&mut Vehicle, f64);

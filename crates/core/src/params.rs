@@ -1184,8 +1184,8 @@ mod tests {
         assert_eq!(p, Parameters::default());
     }
 
-    /// Issue 10: 1e308 kg passed every rule and hung the eigen-solver; the limits of the
-    /// model are now part of the rules and named in the message, in short numbers.
+    /// The limits of the model are part of the rules (1e308 kg would pass a rule of "> 0"
+    /// and hang the eigen-solver), named in the message, in short numbers.
     #[test]
     fn values_outside_the_model_limits_are_refused_with_the_bound_named() {
         let mut p = Parameters::default();
@@ -1244,7 +1244,7 @@ mod tests {
         assert!(err.contains("value -1e308 for"), "{err}");
     }
 
-    /// Issue 10, decided: surrounding whitespace is trimmed everywhere a value is read as
+    /// Surrounding whitespace is trimmed everywhere a value is read as
     /// text (`--set`, TOML strings, UI fields); inner whitespace is kept.
     #[test]
     fn surrounding_whitespace_is_trimmed_everywhere() {

@@ -463,7 +463,7 @@ mod tests {
         assert_eq!(fingerprint(z), 0x4db2_867a_3b12_3dff);
     }
 
-    /// Issue 10: without a floor the 1 km road of 1000 harmonics had 2.63 m RMS elevation
+    /// Without a floor the 1 km road of 1000 harmonics would have 2.63 m RMS elevation
     /// (hills, not roughness); with the default floor it keeps the wavelengths up to 100 m
     /// and about 32 mm, the variance of ∫G dν over 0.0095…1.0005 cycles/m.
     #[test]

@@ -240,7 +240,8 @@ mod tests {
         assert!(err.message.contains("tables such as [body]"), "{err}");
     }
 
-    /// Issue 10: `mass = 1e308` in a file hung `halfcar modes`; it is refused at its line.
+    /// A value beyond the model's limits (`mass = 1e308`, which would hang the
+    /// eigen-solver) is refused at its line, as any other bad value is.
     #[test]
     fn values_outside_the_model_limits_are_refused_at_their_line() {
         let err = Parameters::from_toml_str("[body]\n\nmass = 1e308\n").unwrap_err();

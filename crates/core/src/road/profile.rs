@@ -147,7 +147,8 @@ mod tests {
         assert_eq!(without.elevation(0.0), 0.5);
     }
 
-    /// Issue 10: `0.000,0.000000,7` was read as if the third column were not there.
+    /// A profile has two columns: a third (`0.500,0.000000,7`) is refused with its line,
+    /// never read as if it were not there.
     #[test]
     fn a_row_with_a_third_column_is_refused_with_its_line() {
         let err = ProfileRoad::from_csv_str("x_m,elevation_m\n0,0\n0.500,0.000000,7\n1,0\n")
@@ -194,7 +195,7 @@ mod tests {
     }
 
     /// Samples far apart (distances or elevations near the f64 limit) interpolate to a
-    /// value between their neighbours, never to inf or NaN (issue 10's fuzzing).
+    /// value between their neighbours, never to inf or NaN.
     #[test]
     fn samples_far_apart_interpolate_without_overflow() {
         let p = ProfileRoad::from_csv_str("-1e308,-1e308\n1e308,1e308\n").unwrap();

@@ -61,17 +61,7 @@ impl Stepper {
             && let Some((k, road)) = self.knot
             && !self.road.external()
         {
-            let held = self.held;
-            let (next, road_next) = self.state_at_next_knot(k, road);
-            if !all_finite(next.as_slice()) {
-                self.held = held;
-                return Err(Self::not_finite(end));
-            }
-            self.x = next;
-            self.knot = Some((k + 1, road_next));
-            self.time = end;
-            self.outputs_valid = false;
-            return Ok(());
+            return self.step_to_next_knot(k, road, end);
         }
         self.advance_step_of_intervals(current, step)
     }
@@ -88,19 +78,27 @@ impl Stepper {
             && self.fixed.grid.time_of(k + 1) == end
             && !self.road.external()
         {
-            let held = self.held;
-            let (next, road_next) = self.state_at_next_knot(k, road);
-            if !all_finite(next.as_slice()) {
-                self.held = held;
-                return Err(Self::not_finite(end));
-            }
-            self.x = next;
-            self.knot = Some((k + 1, road_next));
-            self.time = end;
-            self.outputs_valid = false;
-            return Ok(());
+            return self.step_to_next_knot(k, road, end);
         }
         self.advance_to(end)
+    }
+
+    /// From knot `k` (with the road sample `road` there) to knot k + 1, whose time is
+    /// `end`: the state computed into a local and kept only if finite, so that a failure
+    /// changes nothing (the held force put back) and nothing has to be saved first.
+    #[inline]
+    fn step_to_next_knot(&mut self, k: i64, road: RoadInput, end: f64) -> Result<(), StepError> {
+        let held = self.held;
+        let (next, road_next) = self.state_at_next_knot(k, road);
+        if !all_finite(next.as_slice()) {
+            self.held = held;
+            return Err(Self::not_finite(end));
+        }
+        self.x = next;
+        self.knot = Some((k + 1, road_next));
+        self.time = end;
+        self.outputs_valid = false;
+        Ok(())
     }
 
     /// [`Stepper::advance_step`] for every step but one interval from a knot on the road's
